@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.20)
+project(clraster LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(CLRASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CLRASTER_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(CLRASTER_SANITIZE "Build host code with AddressSanitizer and UBSan" OFF)
+option(CLRASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(OpenCL REQUIRED)
+find_package(glm REQUIRED)
+# Debian's OpenImageIOConfig.cmake names /usr/include/opencv4 (from an optional
+# OpenCV plugin) as an include path, which breaks configuration without
+# libopencv-dev; find the library directly instead.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(clraster_oiio INTERFACE)
+target_include_directories(clraster_oiio INTERFACE ${OIIO_INCLUDE_DIR})
+target_link_libraries(clraster_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 QUIET)
+find_package(Threads REQUIRED)
+
+# Warnings for our own code only.
+add_library(clraster_warnings INTERFACE)
+target_compile_options(clraster_warnings INTERFACE -Wall -Wextra -Wno-ignored-attributes -Wno-deprecated-declarations)
+if(CLRASTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/EmbedKernels.cmake)
+add_subdirectory(host)
+if(CLRASTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CLRASTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+# clraster_core: the renderer library (scene loading, OpenCL plumbing, passes).
+# clraster: the command-line front end over it.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
+     scene/*.cpp cl/*.cpp render/*.cpp passes/*.cpp image/*.cpp reference/*.cpp compare/*.cpp)
+set(embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp")
+clraster_embed_kernels("${embedded_cpp}")
+
+add_library(clraster_core STATIC ${core_sources} "${embedded_cpp}")
+target_include_directories(clraster_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/kernels"
+                                                "${PROJECT_SOURCE_DIR}/include")
+target_compile_definitions(clraster_core PUBLIC CL_HPP_TARGET_OPENCL_VERSION=300
+                           CL_HPP_MINIMUM_OPENCL_VERSION=200 CL_HPP_ENABLE_EXCEPTIONS)
+target_link_libraries(clraster_core PUBLIC OpenCL::OpenCL glm::glm clraster_oiio
+                      nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader Threads::Threads
+                      PRIVATE clraster_warnings)
+
+add_executable(clraster cli/main.cpp)
+target_link_libraries(clraster PRIVATE clraster_core clraster_warnings)
