@@ -57,7 +57,7 @@ struct Light {
   glm::vec3 color{1.0f};
   float intensity = 1.0f;
   glm::dvec3 position{0, 0, 0};
-  glm::dvec3 direction{0, -1, 0}; // directional/spot: the direction light travels in
+  glm::dvec3 direction{0, -1, 0}; // directional/spot: the direction light travels in (unit length)
   double cutoff_deg = 90;         // spot half-angle, (0, 90]
   double exponent = 0;            // spot fall-off exponent, >= 0
   glm::dvec3 attenuation{0, 0, 1}; // [kc, kl, kq]
@@ -89,6 +89,14 @@ struct Object {
   Cull cull = Cull::back;
   bool casts_shadows = true;
   bool transparent = false;       // any of its materials has alpha < 1
+  // Scene-level `material` of the object: overrides the mesh's (MTL) per-triangle
+  // materials. Meshes are shared between objects, so the override lives here.
+  std::int32_t material_override = -1; // index into Scene::materials, -1: none
+  std::uint32_t material_of(std::size_t tri) const {
+    if (material_override >= 0)
+      return std::uint32_t(material_override);
+    return mesh->tri_material.empty() ? 0 : mesh->tri_material[tri];
+  }
 };
 
 enum class Reflection { phong, blinn_phong };
@@ -110,6 +118,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Object> objects;
   Render render;
+  std::vector<std::string> warnings; // non-fatal findings of loading, one line each (the CLI prints them)
 };
 
 } // namespace clr
