@@ -4,6 +4,7 @@ project(clraster LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}") # build/clraster, build/test_*
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
@@ -28,6 +29,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 QUIET)
 find_package(Threads REQUIRED)
+# Intel Embree 3 (Debian libembree-dev): the reference renderer's ray queries.
+find_package(embree 3 REQUIRED)
 
 # Warnings for our own code only.
 add_library(clraster_warnings INTERFACE)

@@ -1,1 +1,193 @@
-// placeholder
+/* clr_shared.h - THE data that crosses the host <-> kernel boundary.
+ *
+ * This header compiles as OpenCL C (kernels) and as C++ (host). Every struct
+ * here uses only 4-byte scalars with padding written out, so both compilers
+ * agree on the layout; host/cl/shared_layout.cpp static_asserts every size and
+ * offset, and tests/kernels/test_layout.cpp checks the device compiler too.
+ * No float3 (16 bytes in OpenCL C), no bool, no size_t, no pointers: buffers
+ * are kernel arguments, structs hold sizes and parameters only.
+ *
+ * Pipeline, one triangle from scene to pixel (one file per stage in kernels/):
+ *   vertex.cl  object -> view -> homogeneous pixel space  (clr_ObjectXform, clr_ViewParams)
+ *   setup.cl   cull, clip (clip.clh), snap, edge setup    -> clr_RasterTri, clr_ShadeTri
+ *   bin.cl     raster triangles into screen tiles         -> bin_counts/bin_offsets/bin_tri_ids
+ *   raster.cl  coverage + depth per tile                  -> visibility buffer (depth|id keys)
+ *   shade.cl   shading equation per sample                -> linear float colour
+ *   output.cl  supersample box filter + pixel format      -> the image
+ */
+#ifndef CLR_SHARED_H
+#define CLR_SHARED_H
+
+#ifdef __OPENCL_VERSION__
+typedef uint clr_u32;
+typedef int clr_i32;
+typedef float clr_f32;
+#else
+#include <cstdint>
+typedef std::uint32_t clr_u32;
+typedef std::int32_t clr_i32;
+typedef float clr_f32;
+#endif
+
+/* ---- constants: LOG2 plus derived values ------------------------------ */
+#define CLR_SUBPIXEL_LOG2 8 /* fraction bits of snapped vertex coordinates (1/256 pixel) */
+#define CLR_SUBPIXEL_SIZE (1 << CLR_SUBPIXEL_LOG2)
+#define CLR_TILE_W_LOG2 4 /* tile width in pixels = lanes of one raster work-item (float16) */
+#define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
+#ifndef CLR_TILE_H_LOG2
+#define CLR_TILE_H_LOG2 4 /* tile height in pixels = work-items of one raster work-group */
+#endif
+#define CLR_TILE_H (1 << CLR_TILE_H_LOG2)
+/* Guard band: snapped coordinates stay within +-CLR_GUARD_PIXELS of the
+ * viewport, so float pixel coordinates keep >= 9 fraction bits before the snap
+ * and 64-bit edge functions cannot overflow (|x|,|y| < 2^23 subpixels gives
+ * |A*x + B*y + C| < 2^50). Triangles reaching beyond it are clipped. */
+#define CLR_GUARD_PIXELS 16384.0f
+#define CLR_MAX_CLIP_VERTS 9 /* triangle clipped by 5 planes (near + 4 guard) */
+#define CLR_MAX_CLIP_TRIS (CLR_MAX_CLIP_VERTS - 2)
+
+/* Visibility-buffer key: depth in the high 32 bits, triangle id in the low 32.
+ * The smallest key wins, so nearer fragments win and equal depths are broken
+ * by the lower triangle id, whatever order the atomics run in. */
+#define CLR_KEY_CLEAR 0xFFFFFFFFFFFFFFFFUL
+#define CLR_DEPTH_CLEAR 0xFFFFFFFFu
+#define CLR_NO_TRIANGLE 0xFFFFFFFFu
+
+/* Vertex stage output: one float array per component, component k of vertex
+ * v at vtx[k * vertex_stride + v] (structure of arrays, 16-lane loads). */
+#define CLR_VTX_X 0  /* homogeneous sample-space x: x_sample * w */
+#define CLR_VTX_Y 1  /* homogeneous sample-space y: y_sample * w (row 0 at the top) */
+#define CLR_VTX_W 2  /* clip w: d (perspective) or 1 (orthographic) */
+#define CLR_VTX_D 3  /* view depth d = -z_view */
+#define CLR_VTX_CLIP_COMPONENTS 4 /* all a depth-only view needs */
+#define CLR_VTX_PX 4 /* view-space position */
+#define CLR_VTX_PY 5
+#define CLR_VTX_PZ 6
+#define CLR_VTX_NX 7 /* view-space normal (unit, or 0 where the mesh has none) */
+#define CLR_VTX_NY 8
+#define CLR_VTX_NZ 9
+#define CLR_VTX_COMPONENTS 10
+#define CLR_VERTEX_BLOCK 16 /* vertices per work-item; object ranges are padded to it */
+
+/* Gouraud and flat colours are carried as colour sets: set 0 holds
+ * ke + ka*I_a + the lights without shadows, set 1+k the light with shadow
+ * slot k (unshadowed), so every sample can apply its own visibility.
+ * Per vertex (vertex_light) and per triangle (face_light): component c of set
+ * s for side f (0 front, 1 back) at colors[((f*sets + s)*3 + c) * stride + i].
+ * Per visible triangle (setup -> shade_colors): sets * 9 floats, the r, g, b
+ * planes of each set (see clr_ShadeTri). */
+#ifndef CLR_COLOR_SETS
+#define CLR_COLOR_SETS 1
+#endif
+#define CLR_COLOR_SET_FLOATS 9
+
+/* clr_ShadeTri.flags */
+#define CLR_TRI_BACK_FACE 1u    /* seen from behind: lit with the flipped normal */
+#define CLR_TRI_SHADING_SHIFT 1 /* bits 1-2: 0 flat, 1 gouraud, 2 phong */
+#define CLR_TRI_SHADING_MASK 3u
+#define CLR_SHADING_FLAT 0u
+#define CLR_SHADING_GOURAUD 1u
+#define CLR_SHADING_PHONG 2u
+
+/* clr_Light.type; lights are sorted by type on the host so each kernel loop
+ * runs over one type (and is compiled only when that type is present). */
+#define CLR_LIGHT_POINT 0u
+#define CLR_LIGHT_DIRECTIONAL 1u
+#define CLR_LIGHT_SPOT 2u
+
+/* ---- per-object, per-view transform (vertex stage input) -------------- */
+typedef struct clr_ObjectXform {
+  clr_f32 mv[12];     /* object -> view space, rows 0..2 of a 3x4 matrix, row-major */
+  clr_f32 normal[12]; /* inverse transpose of mv's 3x3 block, rows 0..2 padded to 4 */
+  clr_u32 first_vertex, vertex_count; /* the object's range in the vertex arrays (16-aligned) */
+  clr_u32 shading;    /* CLR_SHADING_* of the object */
+  clr_u32 two_sided;  /* 1: cull none (back faces drawn and lit flipped) */
+  clr_u32 cull_back;  /* 1: back faces are culled in this view */
+  clr_u32 pad_[3];
+} clr_ObjectXform;    /* 128 bytes */
+
+/* ---- one view: camera or light (uniform for every kernel of a pass) ---- */
+typedef struct clr_ViewParams {
+  clr_f32 proj_x, proj_y;   /* perspective: 1/(aspect*tan(fov/2)), 1/tan(fov/2); ortho: 2/w, 2/h */
+  clr_f32 near, far;        /* view depth d = -z_view range */
+  clr_u32 width, height;    /* target size in samples (pixels * supersampling) */
+  clr_u32 tiles_x, tiles_y; /* ceil(width / CLR_TILE_W), ceil(height / CLR_TILE_H) */
+  clr_u32 orthographic;     /* 1: w = 1, depth key = d; 0: w = d, depth key = ~bits(1/d) */
+  clr_u32 samples_log2;     /* per-axis supersampling: 0, 1 (4 samples) or 2 (16 samples) */
+  clr_u32 tri_count;        /* input triangles of this view */
+  clr_u32 raster_capacity;  /* setup_tris holds raster_capacity clr_RasterTri */
+  clr_u32 bin_capacity;     /* bin_tri_ids holds bin_capacity clr_u32 */
+  clr_u32 pad_[3];
+} clr_ViewParams;           /* 64 bytes */
+
+/* ---- a triangle after setup, as the rasterizer consumes it ------------ */
+/* Edge i (opposite vertex i) has E_i(x,y) = a_i*x + b_i*y + c_i at subpixel
+ * sample positions; a sample is covered when every E_i >= bias_i (0 for
+ * top-left edges, 1 otherwise), which is the top-left rule in exact integers.
+ * The depth at a covered sample is sum(E_i * z_i) / sum(E_i): every term is
+ * non-negative, so the interpolation has no cancellation (stable at any
+ * near/far ratio). */
+typedef struct clr_RasterTri {
+  clr_i32 a[3], b[3];        /* edge coefficients (subpixel units) */
+  clr_u32 c_lo[3];           /* c_i as 64-bit: low and high words */
+  clr_i32 c_hi[3];
+  clr_f32 z[3];              /* per-vertex depth value (1/d perspective, d ortho) */
+  clr_f32 inv_area;          /* 1 / sum(E_i), constant over the triangle */
+  clr_i32 min_x, min_y, max_x, max_y; /* sample bounding box, clamped to the target */
+  clr_u32 tri_id;            /* input triangle index (key low bits, shading record) */
+  clr_u32 bias;              /* bit i set: edge i is not top-left (needs E_i >= 1) */
+  clr_u32 pad_[2];
+} clr_RasterTri;             /* 96 bytes */
+
+/* ---- a visible triangle's shading record (indexed by tri_id) ---------- */
+/* Attributes are interpolated from planes in sample coordinates relative to
+ * (ref_x, ref_y): value(x,y) = p.x*(x-ref_x) + p.y*(y-ref_y) + p.z, multiplied
+ * by the sample's view depth d when perspective-correct (the planes are then
+ * those of attribute/d, which is linear in screen space). */
+typedef struct clr_ShadeTri {
+  clr_f32 n_plane[9];      /* normal x, y, z planes (view space, unnormalised) */
+  clr_f32 face_n[3];       /* unit face normal in view space, facing the viewer when drawn */
+  clr_f32 ref_x, ref_y;    /* plane origin in samples */
+  clr_u32 material;        /* index into the materials buffer */
+  clr_u32 flags;           /* CLR_TRI_* */
+} clr_ShadeTri;            /* 64 bytes */
+
+/* ---- materials and lights (view space) --------------------------------- */
+typedef struct clr_Material {
+  clr_f32 ka[4], kd[4], ks[4], ke[4]; /* rgb + pad */
+  clr_f32 ns, alpha;
+  clr_u32 pad_[2];
+} clr_Material;            /* 80 bytes */
+
+typedef struct clr_Light {
+  clr_f32 position[4];     /* view space (point, spot) */
+  clr_f32 direction[4];    /* view space unit vector the light travels in (directional, spot) */
+  clr_f32 intensity[4];    /* rgb = color * intensity */
+  clr_f32 attenuation[4];  /* kc, kl, kq, pad */
+  clr_f32 cos_cutoff, exponent; /* spot */
+  clr_u32 type;            /* CLR_LIGHT_* */
+  clr_i32 shadow_slot;     /* index into shadow records, -1: none */
+} clr_Light;               /* 80 bytes */
+
+/* ---- per-frame shading parameters ------------------------------------- */
+typedef struct clr_ShadeParams {
+  clr_f32 ambient[4];      /* I_a: sum of ambient lights */
+  clr_f32 background[4];
+  clr_u32 point_count;     /* lights[0 .. point_count) are point lights, */
+  clr_u32 spot_count;      /* then spot_count spot lights, */
+  clr_u32 directional_count; /* then directional lights */
+  clr_u32 shadowed_count;  /* lights with a shadow slot */
+} clr_ShadeParams;         /* 48 bytes */
+
+/* ---- counters, cleared by clear_counters, read back once per frame ----- */
+typedef struct clr_Counters {
+  clr_u32 raster_tris;     /* 0: triangles emitted by setup (may exceed capacity) */
+  clr_u32 culled;          /* 0: back-facing or zero-area triangles dropped */
+  clr_u32 clipped;         /* 0: input triangles that needed clipping */
+  clr_u32 outside;         /* 0: triangles entirely outside the view */
+  clr_u32 bin_entries;     /* 0: (triangle, tile) pairs (may exceed capacity) */
+  clr_u32 fragments;       /* 0: covered samples tested against depth */
+  clr_u32 pad_[2];
+} clr_Counters;            /* 32 bytes */
+
+#endif /* CLR_SHARED_H */

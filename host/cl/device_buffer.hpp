@@ -1,0 +1,61 @@
+// DeviceBuffer<T>: a cl::Buffer with its element count and name; grows (never
+// shrinks) on demand, so a frame loop reuses allocations and an overflow retry
+// only reallocates what overflowed. Allocation failures name the buffer.
+#pragma once
+
+#include "cl/error.hpp"
+
+#include <CL/opencl.hpp>
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace clr {
+
+template <class T> class DeviceBuffer {
+public:
+  explicit DeviceBuffer(std::string name = "buffer") : name_(std::move(name)) {}
+
+  // Ensures room for `count` elements (at least 1, so the buffer can always be
+  // bound); returns true when it had to reallocate (old contents are lost).
+  bool reserve(cl::Context& ctx, std::size_t count) {
+    count = std::max<std::size_t>(count, 16);
+    if (count <= capacity_ && buffer_())
+      return false;
+    cl_call("clCreateBuffer(" + name_ + ", " + std::to_string(count * sizeof(T)) + " bytes)", [&] {
+      buffer_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, count * sizeof(T));
+    });
+    capacity_ = count;
+    return true;
+  }
+
+  // Blocking: the caller may free `data` as soon as this returns.
+  void upload(cl::Context& ctx, cl::CommandQueue& q, const std::vector<T>& data) {
+    reserve(ctx, data.size());
+    if (!data.empty())
+      cl_call("clEnqueueWriteBuffer(" + name_ + ")", [&] {
+        q.enqueueWriteBuffer(buffer_, CL_TRUE, 0, data.size() * sizeof(T), data.data());
+      });
+  }
+
+  std::vector<T> download(cl::CommandQueue& q, std::size_t count) const {
+    std::vector<T> out(count);
+    if (count)
+      cl_call("clEnqueueReadBuffer(" + name_ + ")", [&] {
+        q.enqueueReadBuffer(buffer_, CL_TRUE, 0, count * sizeof(T), out.data());
+      });
+    return out;
+  }
+
+  const cl::Buffer& buffer() const { return buffer_; }
+  std::size_t capacity() const { return capacity_; }
+  std::size_t bytes() const { return capacity_ * sizeof(T); }
+  const std::string& name() const { return name_; }
+
+private:
+  std::string name_;
+  cl::Buffer buffer_;
+  std::size_t capacity_ = 0;
+};
+
+} // namespace clr

@@ -1,0 +1,31 @@
+// clr::ClError: every OpenCL failure as one exception carrying the error code,
+// its CL_* name, the call (with the launch or buffer name) and, for program
+// builds, the build log. Thrown only from the cl/ layer and the passes.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace clr {
+
+const char* cl_error_name(int code);
+
+class ClError : public std::runtime_error {
+public:
+  ClError(int code, std::string call, std::string build_log = {});
+  int code() const { return code_; }
+  const std::string& call() const { return call_; }
+  const std::string& build_log() const { return build_log_; }
+
+private:
+  int code_;
+  std::string call_;
+  std::string build_log_;
+};
+
+// Runs `f`, turning a cl::Error thrown inside into a ClError naming `call`.
+template <class F> decltype(auto) cl_call(const std::string& call, F&& f);
+
+} // namespace clr
+
+#include "cl/error_impl.hpp"

@@ -1,0 +1,54 @@
+// Launch rounding, error naming and per-stage profiling sums.
+#include "cl/launcher.hpp"
+
+#include <algorithm>
+
+namespace clr {
+namespace {
+
+cl::NDRange round_up(const cl::NDRange& global, const cl::NDRange& local) {
+  std::size_t g[3] = {1, 1, 1};
+  for (cl_uint i = 0; i < global.dimensions(); ++i) {
+    std::size_t l = local.dimensions() > i ? local.get()[i] : 1;
+    g[i] = (global.get()[i] + l - 1) / l * l;
+  }
+  if (global.dimensions() == 1)
+    return cl::NDRange(g[0]);
+  if (global.dimensions() == 2)
+    return cl::NDRange(g[0], g[1]);
+  return cl::NDRange(g[0], g[1], g[2]);
+}
+
+} // namespace
+
+void Launcher::launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global,
+                      cl::NDRange local) {
+  for (cl_uint i = 0; i < global.dimensions(); ++i)
+    if (global.get()[i] == 0)
+      return; // nothing to do (an empty view or list)
+  cl::Event event;
+  std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
+  cl_call("clEnqueueNDRangeKernel(" + stage + ": " + name + ")", [&] {
+    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, round_up(global, local), local, nullptr,
+                                &event);
+  });
+  events_.emplace_back(stage, event);
+}
+
+std::vector<StageTime> Launcher::collect() {
+  cl_call("clFinish", [&] { queue_.finish(); });
+  std::vector<StageTime> out;
+  for (auto& [stage, event] : events_) {
+    cl_ulong start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+    cl_ulong end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+    auto it = std::find_if(out.begin(), out.end(), [&](const StageTime& s) { return s.stage == stage; });
+    if (it == out.end())
+      it = out.insert(out.end(), StageTime{stage, 0, 0});
+    it->ms += double(end - start) * 1e-6;
+    ++it->launches;
+  }
+  events_.clear();
+  return out;
+}
+
+} // namespace clr

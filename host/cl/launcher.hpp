@@ -1,0 +1,46 @@
+// Named kernel launches on the in-order queue. Every launch carries its stage
+// name (for errors and timing); its profiling event is kept until collect(),
+// which waits once for the whole frame and sums device time per stage.
+#pragma once
+
+#include "cl/error.hpp"
+
+#include <CL/opencl.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace clr {
+
+struct StageTime {
+  std::string stage;
+  double ms = 0;
+  int launches = 0;
+};
+
+class Launcher {
+public:
+  explicit Launcher(cl::CommandQueue& queue) : queue_(queue) {}
+
+  // `global` is rounded up to a multiple of `local` (PoCL rejects non-uniform
+  // work-groups); kernels bound-check their ids.
+  void launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local);
+  // Waits for the queue, then returns per-stage device times in first-launch order.
+  std::vector<StageTime> collect();
+  cl::CommandQueue& queue() { return queue_; }
+
+private:
+  cl::CommandQueue& queue_;
+  std::vector<std::pair<std::string, cl::Event>> events_;
+};
+
+// Sets kernel arguments 0..n-1 in order, naming the kernel in errors.
+template <class... Args> void set_args(cl::Kernel& kernel, const Args&... args) {
+  cl_uint index = 0;
+  std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
+  (cl_call("clSetKernelArg(" + name + ", " + std::to_string(index) + ")",
+           [&] { kernel.setArg(index++, args); }),
+   ...);
+}
+
+} // namespace clr

@@ -1,0 +1,33 @@
+// Compile-time check that the host sees clr_shared.h with the layout the
+// kernels use: sizes and the offsets that follow padding. A mismatch here is a
+// build error, not a silent garbage read on the device.
+#include "clr_shared.h"
+
+#include <cstddef>
+
+static_assert(sizeof(clr_ObjectXform) == 128);
+static_assert(offsetof(clr_ObjectXform, normal) == 48);
+static_assert(offsetof(clr_ObjectXform, first_vertex) == 96);
+static_assert(offsetof(clr_ObjectXform, cull_back) == 112);
+static_assert(sizeof(clr_ViewParams) == 64);
+static_assert(offsetof(clr_ViewParams, width) == 16);
+static_assert(offsetof(clr_ViewParams, orthographic) == 32);
+static_assert(offsetof(clr_ViewParams, bin_capacity) == 48);
+static_assert(sizeof(clr_RasterTri) == 96);
+static_assert(offsetof(clr_RasterTri, c_lo) == 24);
+static_assert(offsetof(clr_RasterTri, z) == 48);
+static_assert(offsetof(clr_RasterTri, inv_area) == 60);
+static_assert(offsetof(clr_RasterTri, min_x) == 64);
+static_assert(offsetof(clr_RasterTri, tri_id) == 80);
+static_assert(offsetof(clr_RasterTri, bias) == 84);
+static_assert(sizeof(clr_ShadeTri) == 64);
+static_assert(offsetof(clr_ShadeTri, face_n) == 36);
+static_assert(offsetof(clr_ShadeTri, material) == 56);
+static_assert(sizeof(clr_Material) == 80);
+static_assert(offsetof(clr_Material, ns) == 64);
+static_assert(sizeof(clr_Light) == 80);
+static_assert(offsetof(clr_Light, cos_cutoff) == 64);
+static_assert(offsetof(clr_Light, shadow_slot) == 76);
+static_assert(sizeof(clr_ShadeParams) == 48);
+static_assert(offsetof(clr_ShadeParams, point_count) == 32);
+static_assert(sizeof(clr_Counters) == 32);

@@ -1,0 +1,20 @@
+// BinPass (kernels/bin.cl): count, prefix-sum, scatter raster triangles into tiles.
+#pragma once
+
+#include "cl/launcher.hpp"
+#include "cl/program_cache.hpp"
+#include "passes/clear_pass.hpp"
+#include "render/frame_buffers.hpp"
+
+namespace clr {
+
+class BinPass {
+public:
+  explicit BinPass(ProgramCache& cache);
+  void enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const clr_ViewParams& params);
+
+private:
+  cl::Kernel count_, offsets_, scatter_;
+};
+
+} // namespace clr

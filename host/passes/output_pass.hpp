@@ -1,0 +1,23 @@
+// OutputPass (kernels/output.cl): box filter and pixel format on the device,
+// so the host only copies finished pixels into the image file.
+#pragma once
+
+#include "cl/launcher.hpp"
+#include "cl/program_cache.hpp"
+#include "render/frame_buffers.hpp"
+
+namespace clr {
+
+enum class PixelFormat { rgb8, float_rgb };
+
+class OutputPass {
+public:
+  explicit OutputPass(ProgramCache& cache);
+  void enqueue(Launcher& l, ShadeBuffers& shade, const SampleGrid& grid, std::uint32_t samples_log2,
+               std::uint32_t width, std::uint32_t height, PixelFormat format, bool srgb);
+
+private:
+  cl::Kernel rgb8_, float_;
+};
+
+} // namespace clr

@@ -1,0 +1,25 @@
+#include "passes/raster_pass.hpp"
+
+namespace clr {
+namespace {
+std::vector<std::string> mode_defines(RasterMode mode) {
+  switch (mode) {
+  case RasterMode::depth_only: return {"CLR_DEPTH_ONLY"};
+  case RasterMode::coverage_count: return {"CLR_RASTER_COUNT"};
+  default: return {};
+  }
+}
+} // namespace
+
+RasterPass::RasterPass(ProgramCache& cache, RasterMode mode)
+    : raster_(cache.kernel("raster.cl", mode_defines(mode), "raster_tiles")) {}
+
+void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params,
+                         const cl::Buffer& target, std::uint32_t pitch) {
+  std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
+  set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(),
+           view.bin_tri_ids.buffer(), target, cl_uint(pitch), view.counters.buffer());
+  l.launch("raster", raster_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+}
+
+} // namespace clr

@@ -1,0 +1,24 @@
+// RasterPass (kernels/raster.cl): one work-group per tile, nearest key per
+// sample into the target (64-bit depth|id keys, or 32-bit depth for
+// depth-only views, or coverage counts for tests).
+#pragma once
+
+#include "cl/launcher.hpp"
+#include "cl/program_cache.hpp"
+#include "render/frame_buffers.hpp"
+
+namespace clr {
+
+enum class RasterMode { visibility, depth_only, coverage_count };
+
+class RasterPass {
+public:
+  RasterPass(ProgramCache& cache, RasterMode mode);
+  void enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params,
+               const cl::Buffer& target, std::uint32_t pitch);
+
+private:
+  cl::Kernel raster_;
+};
+
+} // namespace clr

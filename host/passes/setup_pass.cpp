@@ -1,0 +1,25 @@
+#include "passes/setup_pass.hpp"
+
+namespace clr {
+
+SetupPass::SetupPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_only) {
+  setup_ = depth_only ? cache.kernel("setup.cl", {"CLR_DEPTH_ONLY"}, "setup_triangles")
+                      : cache.kernel("setup.cl", plan.program("setup.cl").defines, "setup_triangles");
+}
+
+void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view,
+                        ShadeBuffers* shade, const clr_ViewParams& params) {
+  if (!unused_.buffer()()) {
+    cl::Context ctx = l.queue().getInfo<CL_QUEUE_CONTEXT>();
+    unused_.reserve(ctx, 16);
+  }
+  const cl::Buffer& none = unused_.buffer();
+  set_args(setup_, scene.tris.buffer(), scene.tri_material.buffer(), view.xforms.buffer(),
+           view.vtx.buffer(), cl_uint(scene.vertex_stride), params, view.setup_tris.buffer(),
+           shade ? shade->shade_tris.buffer() : none, shade ? shade->vtx_colors.buffer() : none,
+           shade ? shade->tri_colors.buffer() : none, cl_uint(scene.tri_stride),
+           shade ? shade->shade_colors.buffer() : none, view.counters.buffer());
+  l.launch("setup", setup_, cl::NDRange(scene.tri_count), cl::NDRange(64));
+}
+
+} // namespace clr

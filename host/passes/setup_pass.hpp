@@ -1,0 +1,24 @@
+// SetupPass (kernels/setup.cl): cull, clip, snap and emit raster triangles;
+// for the camera view also the per-triangle shading records.
+#pragma once
+
+#include "cl/launcher.hpp"
+#include "cl/program_cache.hpp"
+#include "render/feature_plan.hpp"
+#include "render/frame_buffers.hpp"
+
+namespace clr {
+
+class SetupPass {
+public:
+  SetupPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_only);
+  // `shade` may be null for depth-only views.
+  void enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view, ShadeBuffers* shade,
+               const clr_ViewParams& params);
+
+private:
+  cl::Kernel setup_;
+  DeviceBuffer<float> unused_{"unused"};
+};
+
+} // namespace clr

@@ -1,0 +1,45 @@
+#include "passes/vertex_pass.hpp"
+
+namespace clr {
+
+VertexPass::VertexPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_only) : plan_(plan) {
+  std::vector<std::string> defines = plan.program("vertex.cl").defines;
+  if (depth_only) {
+    transform_ = cache.kernel("vertex.cl", {"CLR_DEPTH_ONLY"}, "vertex_transform");
+    return;
+  }
+  transform_ = cache.kernel("vertex.cl", defines, "vertex_transform");
+  if (plan.gouraud)
+    vertex_light_ = cache.kernel("vertex.cl", defines, "vertex_light");
+  if (plan.flat)
+    face_light_ = cache.kernel("vertex.cl", defines, "face_light");
+}
+
+void VertexPass::transform(Launcher& l, const SceneBuffers& scene, ViewBuffers& view,
+                           const clr_ViewParams& params) {
+  set_args(transform_, scene.mesh_pos.buffer(), scene.mesh_nrm.buffer(), cl_uint(scene.vertex_stride),
+           scene.block_object.buffer(), view.xforms.buffer(), params, view.vtx.buffer(),
+           cl_uint(scene.vertex_stride), cl_uint(scene.block_count));
+  l.launch("vertex", transform_, cl::NDRange(scene.block_count), cl::NDRange(8));
+}
+
+void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view,
+                       ShadeBuffers& shade, const clr_ShadeParams& sp, const clr_ViewParams& params) {
+  if (plan_.gouraud) {
+    set_args(vertex_light_, view.vtx.buffer(), cl_uint(scene.vertex_stride),
+             scene.block_object.buffer(), view.xforms.buffer(), scene.vertex_material.buffer(),
+             scene.materials.buffer(), scene.lights.buffer(), sp, params.orthographic,
+             shade.vtx_colors.buffer(), cl_uint(scene.block_count));
+    l.launch("vertex_light", vertex_light_, cl::NDRange(scene.block_count), cl::NDRange(8));
+  }
+  if (plan_.flat) {
+    cl_uint blocks = scene.tri_stride / CLR_VERTEX_BLOCK;
+    set_args(face_light_, view.vtx.buffer(), cl_uint(scene.vertex_stride), scene.tris.buffer(),
+             scene.tri_material.buffer(), view.xforms.buffer(), scene.materials.buffer(),
+             scene.lights.buffer(), sp, params.orthographic, shade.tri_colors.buffer(),
+             cl_uint(scene.tri_stride), cl_uint(scene.tri_count));
+    l.launch("face_light", face_light_, cl::NDRange(blocks), cl::NDRange(8));
+  }
+}
+
+} // namespace clr

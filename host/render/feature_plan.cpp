@@ -1,0 +1,142 @@
+// Scene analysis -> feature plan. Each decision records why it was made.
+#include "render/feature_plan.hpp"
+
+#include "render/scene_geometry.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace clr {
+namespace {
+
+void analyse_lights(const Scene& scene, FeaturePlan& p) {
+  for (const Light& l : scene.lights) {
+    p.point |= l.type == LightType::point;
+    p.spot |= l.type == LightType::spot;
+    p.directional |= l.type == LightType::directional;
+    bool attenuated = l.type == LightType::point || l.type == LightType::spot;
+    p.attenuation |= attenuated && l.attenuation != glm::dvec3(0, 0, 1);
+  }
+}
+
+void analyse_objects(const Scene& scene, FeaturePlan& p) {
+  for (const Object& o : scene.objects) {
+    p.phong |= o.shading == Shading::phong;
+    p.gouraud |= o.shading == Shading::gouraud;
+    p.flat |= o.shading == Shading::flat;
+    for (std::size_t t = 0; t < o.mesh->triangles.size() && !p.specular; ++t)
+      p.specular |= scene.materials[o.material_of(t)].ks != glm::vec3(0.0f);
+  }
+  bool any_light = p.point || p.spot || p.directional;
+  p.specular &= any_light;
+}
+
+std::vector<std::string> lighting_defines(const FeaturePlan& p) {
+  std::vector<std::string> d;
+  if (p.point) d.push_back("CLR_HAS_POINT");
+  if (p.spot) d.push_back("CLR_HAS_SPOT");
+  if (p.directional) d.push_back("CLR_HAS_DIRECTIONAL");
+  if (p.specular) d.push_back("CLR_HAS_SPECULAR");
+  if (p.attenuation) d.push_back("CLR_HAS_ATTENUATION");
+  if (p.specular && p.blinn) d.push_back("CLR_BLINN");
+  return d;
+}
+
+std::vector<std::string> shading_defines(const FeaturePlan& p) {
+  std::vector<std::string> d;
+  if (p.phong) d.push_back("CLR_HAS_PHONG");
+  if (p.gouraud) d.push_back("CLR_HAS_GOURAUD");
+  if (p.flat) d.push_back("CLR_HAS_FLAT");
+  if (p.color_sets != 1) d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
+  return d;
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+void plan_programs(FeaturePlan& p) {
+  auto light = lighting_defines(p);
+  auto shade = shading_defines(p);
+  p.programs.push_back({"clear.cl", {}, "targets and counters reset every frame"});
+  p.programs.push_back({"vertex.cl", concat(light, shade),
+                        "vertex transform; per-vertex/per-face lighting for the shading models used"});
+  p.programs.push_back({"setup.cl", shade, "cull, clip, snap; attribute planes of the shading models used"});
+  p.programs.push_back({"bin.cl", {}, "triangles into 16-pixel tiles"});
+  p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
+  p.programs.push_back({"shade.cl", concat(light, shade), "the shading equation for the lights and models present"});
+  p.programs.push_back({"output.cl", {}, "box filter + pixel format"});
+}
+
+void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
+  std::uint64_t samples = std::uint64_t(p.sample_width) * p.sample_height;
+  std::uint64_t tris = 0, verts = 0;
+  for (const Object& o : scene.objects) {
+    tris += o.mesh->triangles.size();
+    verts += o.mesh->positions.size();
+  }
+  p.passes.push_back({"camera view: vertex, setup, bin, raster", "every scene"});
+  if (p.gouraud)
+    p.passes.push_back({"vertex_light", "Gouraud objects present"});
+  if (p.flat)
+    p.passes.push_back({"face_light", "flat objects present"});
+  p.passes.push_back({"shade", "colour of every visible sample"});
+  p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
+                      "image format conversion on the device"});
+  p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
+  p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
+  p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
+  p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
+  p.buffers.push_back({"shade_tris", tris * 64, "per-triangle shading records"});
+  if (p.gouraud || p.flat)
+    p.buffers.push_back({"shade_colors", tris * 9 * 4 * std::uint64_t(p.color_sets),
+                         "Gouraud/flat colour-set planes"});
+}
+
+} // namespace
+
+const PlannedProgram& FeaturePlan::program(const std::string& file) const {
+  for (const PlannedProgram& prog : programs)
+    if (prog.file == file)
+      return prog;
+  throw std::logic_error("feature plan has no program " + file);
+}
+
+FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
+  FeaturePlan p;
+  p.aov = options.aov;
+  p.blinn = scene.render.reflection == Reflection::blinn_phong;
+  p.perspective_correct = scene.render.perspective_correct;
+  p.samples = scene.render.samples;
+  p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
+  p.width = std::uint32_t(scene.image.width);
+  p.height = std::uint32_t(scene.image.height);
+  p.sample_width = p.width << p.samples_log2;
+  p.sample_height = p.height << p.samples_log2;
+  analyse_lights(scene, p);
+  analyse_objects(scene, p);
+  plan_programs(p);
+  plan_passes_and_buffers(scene, p);
+  return p;
+}
+
+std::string FeaturePlan::describe() const {
+  std::ostringstream s;
+  s << "passes:\n";
+  for (const PlannedPass& pass : passes)
+    s << "  " << pass.name << "  (" << pass.why << ")\n";
+  s << "buffers:\n";
+  for (const PlannedBuffer& b : buffers)
+    s << "  " << b.name << "  " << (b.bytes + 1023) / 1024 << " KiB  (" << b.why << ")\n";
+  s << "kernel programs:\n";
+  for (const PlannedProgram& prog : programs) {
+    s << "  " << prog.file;
+    for (const std::string& d : prog.defines)
+      s << " -D" << d;
+    s << "  (" << prog.why << ")\n";
+  }
+  return s.str();
+}
+
+} // namespace clr

@@ -1,0 +1,56 @@
+// The feature plan: the one place that looks at a scene and decides what runs.
+// Passes, buffers (with sizes) and the -D defines of every kernel program
+// follow from it; everything downstream reads the plan and re-decides nothing.
+// `clraster plan SCENE` and `render --stats` print it.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace clr {
+
+struct PlannedPass {
+  std::string name, why;
+};
+struct PlannedBuffer {
+  std::string name;
+  std::uint64_t bytes = 0;
+  std::string why;
+};
+struct PlannedProgram {
+  std::string file;
+  std::vector<std::string> defines;
+  std::string why;
+};
+
+struct PlanOptions {
+  std::string aov; // "" = colour
+};
+
+struct FeaturePlan {
+  // What the scene uses.
+  bool point = false, spot = false, directional = false;
+  bool specular = false, attenuation = false, blinn = false;
+  bool phong = false, gouraud = false, flat = false;
+  bool perspective_correct = true;
+  int samples = 1, samples_log2 = 0; // per pixel; per axis log2
+  std::uint32_t width = 0, height = 0;                 // output pixels
+  std::uint32_t sample_width = 0, sample_height = 0;   // sample grid
+  int color_sets = 1;
+  std::string aov;
+
+  // Derived: what runs, what is allocated, what is compiled.
+  std::vector<PlannedPass> passes;
+  std::vector<PlannedBuffer> buffers;
+  std::vector<PlannedProgram> programs;
+
+  const PlannedProgram& program(const std::string& file) const;
+  std::string describe() const; // human-readable, one item per line
+};
+
+FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options = {});
+
+} // namespace clr

@@ -1,0 +1,59 @@
+// The device buffers of a render, grouped by lifetime and named
+// <producer>_<content>: scene buffers are uploaded once per scene, view
+// buffers are reused by every view of a frame (camera, then light views),
+// shade buffers belong to the camera view. All grow on demand and are reused
+// frame to frame (DeviceBuffer never shrinks).
+#pragma once
+
+#include "cl/device_buffer.hpp"
+#include "clr_shared.h"
+
+#include <CL/opencl.hpp>
+#include <cstdint>
+
+namespace clr {
+
+struct SceneBuffers {
+  DeviceBuffer<float> mesh_pos{"mesh_pos"};              // 3 SoA arrays, object space
+  DeviceBuffer<float> mesh_nrm{"mesh_nrm"};
+  DeviceBuffer<std::uint32_t> block_object{"block_object"};
+  DeviceBuffer<std::uint32_t> vertex_material{"vertex_material"};
+  DeviceBuffer<cl_uint4> tris{"tris"};                   // v0, v1, v2, object
+  DeviceBuffer<std::uint32_t> tri_material{"tri_material"};
+  DeviceBuffer<clr_Material> materials{"materials"};
+  DeviceBuffer<clr_Light> lights{"lights"};
+  std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
+};
+
+struct ViewBuffers {
+  DeviceBuffer<clr_ObjectXform> xforms{"xforms"};
+  DeviceBuffer<float> vtx{"vtx"};                         // CLR_VTX_* components
+  DeviceBuffer<clr_RasterTri> setup_tris{"setup_tris"};
+  DeviceBuffer<std::uint32_t> bin_counts{"bin_counts"};   // per tile; fill counters during scatter
+  DeviceBuffer<std::uint32_t> bin_offsets{"bin_offsets"}; // per tile + 1 (total)
+  DeviceBuffer<std::uint32_t> bin_tri_ids{"bin_tri_ids"};
+  DeviceBuffer<clr_Counters> counters{"counters"};
+};
+
+struct ShadeBuffers {
+  DeviceBuffer<clr_ShadeTri> shade_tris{"shade_tris"};   // per input triangle
+  DeviceBuffer<float> vtx_colors{"vtx_colors"};          // vertex_light output
+  DeviceBuffer<float> tri_colors{"tri_colors"};          // face_light output
+  DeviceBuffer<float> shade_colors{"shade_colors"};      // colour-set planes per triangle
+  DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
+  DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
+  DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
+  DeviceBuffer<float> out_float{"out_float"};
+};
+
+// The padded sample grid of a view: whole tiles, so 16-lane rows never go out of bounds.
+struct SampleGrid {
+  std::uint32_t pitch = 0, rows = 0; // samples per row, rows
+  std::size_t count() const { return std::size_t(pitch) * rows; }
+};
+
+inline SampleGrid sample_grid(const clr_ViewParams& v) {
+  return {v.tiles_x * CLR_TILE_W, v.tiles_y * CLR_TILE_H};
+}
+
+} // namespace clr

@@ -1,0 +1,272 @@
+// The renderer: runs the planned passes of a frame in order on one in-order
+// queue, reads back once (counters + image), and re-renders when a buffer
+// overflowed (setup_tris, bin_tri_ids) after growing it, CudaRaster-style.
+#include "clraster/clraster.hpp"
+
+#include "cl/device.hpp"
+#include "passes/bin_pass.hpp"
+#include "passes/clear_pass.hpp"
+#include "passes/output_pass.hpp"
+#include "passes/raster_pass.hpp"
+#include "passes/setup_pass.hpp"
+#include "passes/shade_pass.hpp"
+#include "passes/vertex_pass.hpp"
+#include "render/feature_plan.hpp"
+#include "render/frame_buffers.hpp"
+#include "render/scene_geometry.hpp"
+#include "render/view_setup.hpp"
+
+#include <chrono>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+namespace clr {
+namespace {
+
+constexpr int kMaxRetries = 6;
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<cl_uint4> to_uint4(const std::vector<std::array<std::uint32_t, 4>>& tris) {
+  std::vector<cl_uint4> out(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 4; ++k)
+      out[i].s[k] = tris[i][k];
+  return out;
+}
+
+// The passes of the camera view, created from the plan (only what it needs).
+struct CameraPasses {
+  CameraPasses(ProgramCache& cache, const FeaturePlan& plan)
+      : clear(cache), vertex(cache, plan, false), setup(cache, plan, false), bin(cache),
+        raster(cache, RasterMode::visibility), shade(cache, plan), output(cache) {}
+  ClearPass clear;
+  VertexPass vertex;
+  SetupPass setup;
+  BinPass bin;
+  RasterPass raster;
+  ShadePass shade;
+  OutputPass output;
+};
+
+} // namespace
+
+struct Renderer::Impl {
+  explicit Impl(const RenderOptions& o)
+      : options(o), device(o.device),
+        cache(device, !o.disk_cache        ? std::filesystem::path()
+                      : o.cache_dir.empty() ? ProgramCache::default_disk_dir()
+                                            : o.cache_dir) {}
+
+  RenderOptions options;
+  ClDevice device;
+  ProgramCache cache;
+  RenderStats stats;
+
+  std::optional<Scene> scene;
+  FeaturePlan plan;
+  SceneGeometry geometry;
+  SceneBuffers scene_buffers;
+  ViewBuffers view_buffers;
+  ShadeBuffers shade_buffers;
+  std::unique_ptr<CameraPasses> passes;
+  std::uint32_t raster_capacity = 0, bin_capacity = 0;
+
+  void prepare(const Scene& s);
+  RenderResult render_frame(const Camera& camera);
+  clr_ViewParams camera_params(const Camera& camera) const;
+  void reserve_frame_buffers(const clr_ViewParams& params);
+  void enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights);
+  bool grow_after_overflow(const clr_Counters& c);
+};
+
+void Renderer::Impl::prepare(const Scene& s) {
+  auto t0 = std::chrono::steady_clock::now();
+  scene = s;
+  plan = make_feature_plan(s, PlanOptions{options.aov});
+  geometry = build_scene_geometry(s);
+  cl::Context& ctx = device.context();
+  cl::CommandQueue& q = device.queue();
+  SceneBuffers& b = scene_buffers;
+  b.vertex_stride = geometry.vertex_stride;
+  b.block_count = geometry.vertex_stride / CLR_VERTEX_BLOCK;
+  b.tri_count = std::uint32_t(geometry.tris.size());
+  b.tri_stride = geometry.tri_stride;
+  b.mesh_pos.upload(ctx, q, geometry.positions);
+  b.mesh_nrm.upload(ctx, q, geometry.normals);
+  b.block_object.upload(ctx, q, geometry.block_object);
+  b.vertex_material.upload(ctx, q, geometry.vertex_material);
+  b.tris.upload(ctx, q, to_uint4(geometry.tris));
+  b.tri_material.upload(ctx, q, geometry.tri_material);
+  b.materials.upload(ctx, q, geometry.materials);
+  passes = std::make_unique<CameraPasses>(cache, plan);
+  // First guesses; overflow grows them and re-renders (counted in stats.retries).
+  raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
+  bin_capacity = 2 * raster_capacity + 4096;
+  stats.device = device.info().describe();
+  stats.plan = plan.describe();
+  stats.prepare_ms = ms_since(t0);
+  stats.compile = cache.stats();
+}
+
+clr_ViewParams Renderer::Impl::camera_params(const Camera& camera) const {
+  clr_ViewParams p = camera_view_params(camera, plan.sample_width, plan.sample_height);
+  p.samples_log2 = std::uint32_t(plan.samples_log2);
+  p.tri_count = scene_buffers.tri_count;
+  p.raster_capacity = raster_capacity;
+  p.bin_capacity = bin_capacity;
+  return p;
+}
+
+void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
+  cl::Context& ctx = device.context();
+  const SceneBuffers& b = scene_buffers;
+  SampleGrid grid = sample_grid(params);
+  std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
+  std::size_t sets = std::size_t(plan.color_sets);
+  view_buffers.vtx.reserve(ctx, std::size_t(CLR_VTX_COMPONENTS) * b.vertex_stride);
+  view_buffers.setup_tris.reserve(ctx, raster_capacity);
+  view_buffers.bin_counts.reserve(ctx, tiles);
+  view_buffers.bin_offsets.reserve(ctx, tiles + 1);
+  view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
+  view_buffers.counters.reserve(ctx, 1);
+  shade_buffers.shade_tris.reserve(ctx, b.tri_count);
+  if (plan.gouraud)
+    shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
+  if (plan.flat)
+    shade_buffers.tri_colors.reserve(ctx, 2 * sets * 3 * b.tri_stride);
+  if (plan.gouraud || plan.flat)
+    shade_buffers.shade_colors.reserve(ctx, sets * CLR_COLOR_SET_FLOATS * b.tri_count);
+  shade_buffers.vis.reserve(ctx, grid.count());
+  shade_buffers.color.reserve(ctx, 3 * grid.count());
+  std::size_t pixels = std::size_t(plan.width) * plan.height;
+  if (options.format == OutputFormat::rgb8)
+    shade_buffers.out_rgb8.reserve(ctx, 3 * pixels);
+  else
+    shade_buffers.out_float.reserve(ctx, 3 * pixels);
+}
+
+void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
+                                   const LightSetup& lights) {
+  CameraPasses& p = *passes;
+  SampleGrid grid = sample_grid(params);
+  p.clear.u32(l, view_buffers.counters.buffer(), sizeof(clr_Counters) / 4, 0);
+  p.clear.u64(l, shade_buffers.vis.buffer(), grid.count(), CLR_KEY_CLEAR);
+  p.vertex.transform(l, scene_buffers, view_buffers, params);
+  p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
+  p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
+  p.bin.enqueue(l, p.clear, view_buffers, params);
+  p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
+  p.shade.enqueue(l, scene_buffers, shade_buffers, params, lights.params, grid);
+  p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
+                   options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
+                   options.srgb);
+}
+
+bool Renderer::Impl::grow_after_overflow(const clr_Counters& c) {
+  bool grew = false;
+  if (c.raster_tris > raster_capacity) {
+    raster_capacity = c.raster_tris + c.raster_tris / 4;
+    bin_capacity = std::max(bin_capacity, 2 * raster_capacity);
+    grew = true;
+  } else if (c.bin_entries > bin_capacity) {
+    bin_capacity = c.bin_entries + c.bin_entries / 4;
+    grew = true;
+  }
+  return grew;
+}
+
+RenderResult Renderer::Impl::render_frame(const Camera& camera) {
+  if (!scene)
+    throw std::logic_error("Renderer::render_frame before prepare");
+  glm::dmat4 view = look_at(camera.eye, camera.target, camera.up);
+  LightSetup lights = light_setup(*scene, view);
+  cl::Context& ctx = device.context();
+  cl::CommandQueue& q = device.queue();
+  scene_buffers.lights.upload(ctx, q, lights.lights);
+  view_buffers.xforms.upload(ctx, q, object_xforms(*scene, geometry, view, true));
+  stats.retries = 0;
+  RenderResult result;
+  result.width = int(plan.width);
+  result.height = int(plan.height);
+  for (int attempt = 0;; ++attempt) {
+    auto t0 = std::chrono::steady_clock::now();
+    clr_ViewParams params = camera_params(camera);
+    reserve_frame_buffers(params);
+    Launcher launcher(q);
+    enqueue_frame(launcher, params, lights);
+    std::vector<clr_Counters> counters = view_buffers.counters.download(q, 1);
+    std::size_t pixels = std::size_t(plan.width) * plan.height;
+    if (options.format == OutputFormat::rgb8) {
+      result.rgb8 = shade_buffers.out_rgb8.download(q, 3 * pixels);
+    } else {
+      result.rgb = shade_buffers.out_float.download(q, 3 * pixels);
+    }
+    stats.stages = launcher.collect();
+    stats.frame_wall_ms = ms_since(t0);
+    const clr_Counters& c = counters.front();
+    if (grow_after_overflow(c)) {
+      if (attempt >= kMaxRetries)
+        throw std::runtime_error("render: buffers still overflow after " +
+                                 std::to_string(kMaxRetries) + " retries");
+      ++stats.retries;
+      continue;
+    }
+    stats.frame_device_ms = 0;
+    for (const StageTime& s : stats.stages)
+      stats.frame_device_ms += s.ms;
+    stats.counters = {scene_buffers.tri_count, c.culled, c.outside, c.clipped, c.raster_tris,
+                      c.bin_entries, c.fragments};
+    stats.compile = cache.stats();
+    return result;
+  }
+}
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+void Renderer::prepare(const Scene& scene) { impl_->prepare(scene); }
+
+RenderResult Renderer::render_frame(const Camera* camera) {
+  if (!impl_->scene)
+    throw std::logic_error("Renderer::render_frame before prepare");
+  return impl_->render_frame(camera ? *camera : impl_->scene->camera);
+}
+
+RenderResult Renderer::render(const Scene& scene) {
+  prepare(scene);
+  return render_frame();
+}
+
+const RenderStats& Renderer::stats() const { return impl_->stats; }
+std::string Renderer::device_description() const { return impl_->device.info().describe(); }
+
+std::string RenderStats::describe() const {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  s << "device: " << device << "\n";
+  s << "compile: " << compile.compile_ms << " ms (" << compile.built_from_source << " built, "
+    << compile.loaded_from_disk << " from disk cache, " << compile.reused_in_memory
+    << " reused in memory)\n";
+  for (const std::string& p : compile.programs)
+    s << "  program " << p << "\n";
+  s << "prepare: " << prepare_ms << " ms (upload, plan, passes; includes compile)\n";
+  s << "frame: " << frame_device_ms << " ms device, " << frame_wall_ms << " ms wall";
+  if (retries)
+    s << ", " << retries << " re-render(s) after buffer growth";
+  s << "\n";
+  for (const StageTime& st : stages)
+    s << "  " << st.stage << ": " << st.ms << " ms (" << st.launches << " launch"
+      << (st.launches == 1 ? "" : "es") << ")\n";
+  s << "triangles: " << counters.triangles_in << " in, " << counters.culled << " culled, "
+    << counters.outside << " outside, " << counters.clipped << " clipped, "
+    << counters.raster_triangles << " rasterised\n";
+  s << "bin entries: " << counters.bin_entries << ", fragments tested: " << counters.fragments << "\n";
+  return s.str();
+}
+
+} // namespace clr

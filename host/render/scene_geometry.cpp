@@ -1,0 +1,116 @@
+// Flattening of the scene's objects into device-ready arrays. Gouraud objects
+// light each vertex with one material, so their vertices are split where
+// triangles of different materials meet; mirrored objects (negative
+// determinant) get their winding reversed so their outside stays front-facing.
+#include "render/scene_geometry.hpp"
+
+#include <map>
+#include <utility>
+
+namespace clr {
+namespace {
+
+std::uint32_t pad_to_block(std::size_t n) {
+  return std::uint32_t((n + CLR_VERTEX_BLOCK - 1) / CLR_VERTEX_BLOCK * CLR_VERTEX_BLOCK);
+}
+
+clr_Material device_material(const Material& m) {
+  clr_Material d{};
+  for (int c = 0; c < 3; ++c) {
+    d.ka[c] = m.ka[c];
+    d.kd[c] = m.kd[c];
+    d.ks[c] = m.ks[c];
+    d.ke[c] = m.ke[c];
+  }
+  d.ns = m.ns;
+  d.alpha = m.alpha;
+  return d;
+}
+
+// One object's vertex list: mesh vertex index and material per emitted vertex.
+struct ObjectVertices {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> source; // (mesh vertex, material)
+  std::vector<std::array<std::uint32_t, 3>> tris;               // indices into `source`
+};
+
+ObjectVertices object_vertices(const Object& obj) {
+  const Mesh& mesh = *obj.mesh;
+  ObjectVertices out;
+  bool split = obj.shading == Shading::gouraud;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> index;
+  if (!split)
+    for (std::uint32_t v = 0; v < mesh.positions.size(); ++v)
+      out.source.emplace_back(v, 0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::uint32_t mat = obj.material_of(t);
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t v = mesh.triangles[t][k];
+      if (!split) {
+        tri[k] = v;
+        out.source[v].second = mat; // last writer wins; unused for non-Gouraud
+        continue;
+      }
+      auto [it, inserted] = index.try_emplace({v, mat}, std::uint32_t(out.source.size()));
+      if (inserted)
+        out.source.emplace_back(v, mat);
+      tri[k] = it->second;
+    }
+    out.tris.push_back(tri);
+  }
+  return out;
+}
+
+void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry& g,
+                   std::vector<glm::vec3>& pos, std::vector<glm::vec3>& nrm) {
+  ObjectVertices ov = object_vertices(obj);
+  ObjectRange range;
+  range.first_vertex = std::uint32_t(pos.size());
+  range.vertex_count = pad_to_block(ov.source.size());
+  range.first_tri = std::uint32_t(g.tris.size());
+  range.tri_count = std::uint32_t(ov.tris.size());
+  range.transparent = obj.transparent;
+  bool mirrored = glm::determinant(glm::dmat3(obj.model)) < 0;
+  for (auto [v, mat] : ov.source) {
+    pos.push_back(obj.mesh->positions[v]);
+    nrm.push_back(v < obj.mesh->normals.size() ? obj.mesh->normals[v] : glm::vec3(0.0f));
+    g.vertex_material.push_back(mat);
+  }
+  pos.resize(range.first_vertex + range.vertex_count, glm::vec3(0.0f));
+  nrm.resize(pos.size(), glm::vec3(0.0f));
+  g.vertex_material.resize(pos.size(), 0);
+  for (std::size_t b = range.first_vertex / CLR_VERTEX_BLOCK; b < pos.size() / CLR_VERTEX_BLOCK; ++b)
+    g.block_object.push_back(object_index);
+  for (std::size_t t = 0; t < ov.tris.size(); ++t) {
+    auto [a, b, c] = ov.tris[t];
+    if (mirrored)
+      std::swap(b, c);
+    g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c,
+                      object_index});
+    g.tri_material.push_back(obj.material_of(t));
+  }
+  g.objects.push_back(range);
+}
+
+} // namespace
+
+SceneGeometry build_scene_geometry(const Scene& scene) {
+  SceneGeometry g;
+  std::vector<glm::vec3> pos, nrm;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    append_object(scene.objects[i], std::uint32_t(i), g, pos, nrm);
+  g.vertex_stride = std::uint32_t(pos.size());
+  g.positions.resize(3 * pos.size());
+  g.normals.resize(3 * pos.size());
+  for (std::size_t v = 0; v < pos.size(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      g.positions[k * pos.size() + v] = pos[v][k];
+      g.normals[k * pos.size() + v] = nrm[v][k];
+    }
+  for (const Material& m : scene.materials)
+    g.materials.push_back(device_material(m));
+  g.tri_stride = pad_to_block(g.tris.size());
+  return g;
+}
+
+} // namespace clr

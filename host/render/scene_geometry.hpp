@@ -1,0 +1,38 @@
+// Scene -> the flat arrays the device consumes, built once per scene on the
+// host (no per-pixel work): every object's vertices concatenated in
+// structure-of-arrays form with each object's range padded to
+// CLR_VERTEX_BLOCK, triangles as (v0, v1, v2, object), per-triangle and
+// per-vertex material indices, and the device form of materials.
+#pragma once
+
+#include "clr_shared.h"
+#include "scene/scene.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace clr {
+
+struct ObjectRange {
+  std::uint32_t first_vertex = 0, vertex_count = 0; // padded range in the vertex arrays
+  std::uint32_t first_tri = 0, tri_count = 0;
+  bool transparent = false;
+};
+
+struct SceneGeometry {
+  std::uint32_t vertex_stride = 0; // padded vertex count: component k of vertex v at k*stride+v
+  std::vector<float> positions;    // 3 * vertex_stride, object space
+  std::vector<float> normals;      // 3 * vertex_stride, object space (0 where none)
+  std::vector<std::uint32_t> block_object;    // per CLR_VERTEX_BLOCK vertices
+  std::vector<std::uint32_t> vertex_material; // per vertex (Gouraud lighting)
+  std::vector<std::array<std::uint32_t, 4>> tris; // v0, v1, v2, object
+  std::vector<std::uint32_t> tri_material;
+  std::vector<ObjectRange> objects;
+  std::vector<clr_Material> materials;
+  std::uint32_t tri_stride = 0; // triangle count padded to CLR_VERTEX_BLOCK
+};
+
+SceneGeometry build_scene_geometry(const Scene& scene);
+
+} // namespace clr

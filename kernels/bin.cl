@@ -1,0 +1,76 @@
+/* bin.cl - binning: raster triangles into per-tile lists.
+ * bin_count:   for each raster triangle, count it in every tile it overlaps
+ *              (bounding box, then an exact edge test against the tile).
+ * bin_offsets: exclusive prefix sum of the counts (one work-item, serial: it
+ *              is ~1 ns per tile, pocl-notes rule 5) and reset of the fill counters.
+ * bin_scatter: the same walk, writing triangle indices into each tile's range.
+ * The order inside a tile depends on thread timing; nothing downstream cares
+ * (depth|id keys and (depth, id) sorts make every result order independent).
+ */
+#include "clr_shared.h"
+#include "lib/fixed_point.clh"
+
+#define BIN_COUNT 0
+#define BIN_SCATTER 1
+
+/* Walks the tiles of one raster triangle, counting or scattering. */
+inline void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
+                     volatile __global uint* tile_counts, __global const uint* tile_offsets,
+                     __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
+  __global const clr_RasterTri* t = setup_tris + tri;
+  int tx0 = t->min_x >> CLR_TILE_W_LOG2, tx1 = t->max_x >> CLR_TILE_W_LOG2;
+  int ty0 = t->min_y >> CLR_TILE_H_LOG2, ty1 = t->max_y >> CLR_TILE_H_LOG2;
+  bool single = tx0 == tx1 && ty0 == ty1;
+  uint entries = 0;
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      int x0 = max(tx << CLR_TILE_W_LOG2, t->min_x), x1 = min(((tx + 1) << CLR_TILE_W_LOG2) - 1, t->max_x);
+      int y0 = max(ty << CLR_TILE_H_LOG2, t->min_y), y1 = min(((ty + 1) << CLR_TILE_H_LOG2) - 1, t->max_y);
+      if (!single && !triangle_overlaps_rect(t, x0, y0, x1, y1))
+        continue;
+      uint tile = (uint)ty * view->tiles_x + (uint)tx;
+      uint n = atomic_inc(&tile_counts[tile]);
+      ++entries;
+      if (mode == BIN_SCATTER) {
+        uint slot = tile_offsets[tile] + n;
+        if (slot < view->bin_capacity)
+          bin_tri_ids[slot] = tri;
+      }
+    }
+  }
+  if (mode == BIN_COUNT && entries)
+    atomic_add(&counters->bin_entries, entries);
+}
+
+inline uint raster_tri_count(const clr_ViewParams* view, volatile __global clr_Counters* counters) {
+  return min(counters->raster_tris, view->raster_capacity);
+}
+
+__kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
+                        volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
+  uint tri = get_global_id(0);
+  if (tri < raster_tri_count(&view, counters))
+    bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+}
+
+/* One work-item: tile_offsets[i] = sum of counts before i; counts become fill counters (0). */
+__kernel void bin_offsets(clr_ViewParams view, __global uint* tile_counts, __global uint* tile_offsets) {
+  if (get_global_id(0) != 0)
+    return;
+  uint n = view.tiles_x * view.tiles_y, sum = 0;
+  for (uint i = 0; i < n; ++i) {
+    uint c = tile_counts[i];
+    tile_offsets[i] = sum;
+    sum += c;
+    tile_counts[i] = 0;
+  }
+  tile_offsets[n] = sum;
+}
+
+__kernel void bin_scatter(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
+                          volatile __global uint* tile_fill, __global const uint* tile_offsets,
+                          __global uint* bin_tri_ids, volatile __global clr_Counters* counters) {
+  uint tri = get_global_id(0);
+  if (tri < raster_tri_count(&view, counters))
+    bin_walk(tri, setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, counters, BIN_SCATTER);
+}

@@ -1,0 +1,17 @@
+/* clear.cl - resets targets and counters at the start of a pass.
+ * Kernels, not clEnqueueFillBuffer: PoCL's fill is single-threaded and 4.5x
+ * slower for a framebuffer (pocl-notes section 2). 16 elements per work-item.
+ */
+#include "clr_shared.h"
+
+__kernel void clear_u64(__global ulong* dst, ulong value, uint count16) {
+  uint i = get_global_id(0);
+  if (i < count16)
+    vstore16((ulong16)value, i, dst);
+}
+
+__kernel void clear_u32(__global uint* dst, uint value, uint count16) {
+  uint i = get_global_id(0);
+  if (i < count16)
+    vstore16((uint16)value, i, dst);
+}

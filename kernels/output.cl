@@ -1,0 +1,45 @@
+/* output.cl - from the sample grid to the written image.
+ * Consumes the three colour planes (padded sample grid, `pitch` samples per
+ * row); averages each pixel's s x s samples (box filter, s = 1, 2 or 4 per
+ * axis) and writes either RGB8 (PNG: round(255 * clamp(c, 0, 1)), optional
+ * sRGB curve) or float RGB (EXR). One work-item per output pixel.
+ */
+#include "clr_shared.h"
+
+inline float3 box_filter(__global const float* color, uint plane_stride, uint pitch, uint x, uint y,
+                         uint samples_log2) {
+  uint s = 1u << samples_log2;
+  float3 sum = (float3)(0.0f);
+  for (uint j = 0; j < s; ++j) {
+    size_t row = (size_t)((y << samples_log2) + j) * pitch + (x << samples_log2);
+    for (uint i = 0; i < s; ++i)
+      sum += (float3)(color[row + i], color[plane_stride + row + i], color[2 * plane_stride + row + i]);
+  }
+  return sum / (float)(s * s);
+}
+
+inline float srgb_encode(float c) {
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+__kernel void output_rgb8(__global const float* color, uint plane_stride, uint pitch,
+                          uint samples_log2, uint width, uint height, uint srgb,
+                          __global uchar* out) {
+  uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= width || y >= height)
+    return;
+  float3 c = clamp(box_filter(color, plane_stride, pitch, x, y, samples_log2), 0.0f, 1.0f);
+  if (srgb)
+    c = (float3)(srgb_encode(c.x), srgb_encode(c.y), srgb_encode(c.z));
+  uint3 q = convert_uint3_rte(c * 255.0f);
+  vstore3((uchar3)((uchar)q.x, (uchar)q.y, (uchar)q.z), (size_t)y * width + x, out);
+}
+
+__kernel void output_float(__global const float* color, uint plane_stride, uint pitch,
+                           uint samples_log2, uint width, uint height, __global float* out) {
+  uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= width || y >= height)
+    return;
+  float3 c = box_filter(color, plane_stride, pitch, x, y, samples_log2);
+  vstore3(c, (size_t)y * width + x, out);
+}

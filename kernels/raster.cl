@@ -1,0 +1,128 @@
+/* raster.cl - coverage and depth per tile.
+ * One work-group per tile, one work-item per tile row, 16 samples of the row
+ * in vector lanes (pocl-notes: 22x over one sample per work-item). Each
+ * work-item walks the tile's triangle list (bin.cl) keeping the nearest key
+ * per lane, then merges into the visibility buffer with a test and an atomic
+ * min on the 64-bit depth|id key, so the nearest fragment wins, equal depths go
+ * to the lower triangle id, and no result depends on thread timing.
+ * Variants: CLR_DEPTH_ONLY (shadow maps: 32-bit depth, no ids),
+ * CLR_RASTER_COUNT (tests: counts how often each sample is covered).
+ */
+#include "clr_shared.h"
+#include "lib/depth.clh"
+#include "lib/fixed_point.clh"
+#pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
+#pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
+
+/* Coverage of one triangle over 16 samples of row y: lanes with all E_i >= bias_i. */
+inline long16 raster_row_coverage(__global const clr_RasterTri* t, long16 xs, long ys, long16* e0,
+                                  long16* e1, long16* e2) {
+  *e0 = (long16)t->a[0] * xs + ((long)t->b[0] * ys + raster_edge_c(t, 0));
+  *e1 = (long16)t->a[1] * xs + ((long)t->b[1] * ys + raster_edge_c(t, 1));
+  *e2 = (long16)t->a[2] * xs + ((long)t->b[2] * ys + raster_edge_c(t, 2));
+  return (*e0 >= (long16)(t->bias & 1u)) & (*e1 >= (long16)((t->bias >> 1) & 1u)) &
+         (*e2 >= (long16)((t->bias >> 2) & 1u));
+}
+
+/* z at the samples: sum(E_i z_i) / sum(E_i), all terms >= 0 where covered. */
+inline float16 raster_row_depth(__global const clr_RasterTri* t, long16 e0, long16 e1, long16 e2) {
+  float16 z = convert_float16(e0) * t->z[0];
+  z = mad(convert_float16(e1), (float16)t->z[1], z);
+  z = mad(convert_float16(e2), (float16)t->z[2], z);
+  return z * t->inv_area;
+}
+
+#if defined(CLR_DEPTH_ONLY)
+typedef uint16 key16;
+#define KEY_CLEAR ((uint16)CLR_DEPTH_CLEAR)
+#define KEY_TAKE(m) convert_int16(m)
+#else
+typedef ulong16 key16;
+#define KEY_CLEAR ((ulong16)CLR_KEY_CLEAR)
+#define KEY_TAKE(m) (m)
+#endif
+
+/* Merges one row's nearest keys into the target: test first, atomic only when nearer. */
+#ifdef CLR_DEPTH_ONLY
+inline void raster_merge_row(volatile __global uint* dst, key16 best) {
+  uint16 cur = vload16(0, (__global uint*)dst);
+  if (!any(best < cur))
+    return;
+  uint b[16];
+  vstore16(best, 0, b);
+  for (int k = 0; k < 16; ++k)
+    if (b[k] < dst[k])
+      atomic_min(dst + k, b[k]);
+}
+#else
+inline void raster_merge_row(volatile __global ulong* dst, key16 best) {
+  ulong16 cur = vload16(0, (__global ulong*)dst);
+  if (!any(best < cur))
+    return;
+  ulong b[16];
+  vstore16(best, 0, b);
+  for (int k = 0; k < 16; ++k)
+    if (b[k] < dst[k])
+      atom_min(dst + k, b[k]);
+}
+#endif
+
+__kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
+                           __global const uint* tile_offsets, __global const uint* bin_tri_ids,
+#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT)
+                           volatile __global uint* target,
+#else
+                           volatile __global ulong* target,
+#endif
+                           uint pitch, volatile __global clr_Counters* counters) {
+  uint tile = get_group_id(0);
+  int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
+  int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
+  int x0 = tx << CLR_TILE_W_LOG2;
+  long ys = sample_subpixel(y);
+  long16 lane = (long16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  long16 xs = (long16)sample_subpixel(x0) + lane * CLR_SUBPIXEL_SIZE;
+  uint begin = tile_offsets[tile];
+  uint end = min(tile_offsets[tile + 1], view.bin_capacity);
+  int16 covered = 0;
+#ifndef CLR_RASTER_COUNT
+  key16 best = KEY_CLEAR;
+#endif
+  for (uint i = begin; i < end; ++i) {
+    uint tri = bin_tri_ids[i];
+    __global const clr_RasterTri* t = setup_tris + tri;
+    if (y < t->min_y || y > t->max_y)
+      continue;
+    long16 e0, e1, e2;
+    long16 mask = raster_row_coverage(t, xs, ys, &e0, &e1, &e2);
+    if (!any(mask))
+      continue;
+#ifdef CLR_RASTER_COUNT
+    int c[16];
+    vstore16(convert_int16(mask), 0, c);
+    for (int k = 0; k < 16; ++k)
+      if (c[k])
+        atomic_inc(target + (size_t)y * pitch + x0 + k);
+#else
+    float16 z = raster_row_depth(t, e0, e1, e2);
+    mask &= depth_within_far(z, &view);
+#ifdef CLR_DEPTH_ONLY
+    key16 key = depth_key_hi(z, view.orthographic);
+#else
+    key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)t->tri_id;
+#endif
+    best = select(best, key, KEY_TAKE(mask & convert_long16(key < best)));
+#endif
+    covered -= convert_int16(mask);
+  }
+#ifndef CLR_RASTER_COUNT
+  raster_merge_row(target + (size_t)y * pitch + x0, best);
+#endif
+  int total = 0;
+  int c[16];
+  vstore16(covered, 0, c);
+  for (int k = 0; k < 16; ++k)
+    total += c[k];
+  if (total)
+    atomic_add(&counters->fragments, (uint)total);
+}
