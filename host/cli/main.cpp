@@ -7,7 +7,11 @@
 #include "scene/scene_error.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <iostream>
 
 namespace {
@@ -41,6 +45,78 @@ int run_render(const RenderArgs& a) {
   return 0;
 }
 
+struct BenchArgs {
+  std::string scene, device;
+  int frames = 10, warmup = 2;
+  bool orbit = false;
+  std::vector<std::string> overrides;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Camera for frame i of an orbit: the eye turns around the target's vertical axis.
+clr::Camera orbit_camera(const clr::Camera& base, int i, int frames) {
+  clr::Camera c = base;
+  double angle = 2.0 * 3.14159265358979 * double(i) / double(std::max(frames, 1));
+  glm::dvec3 d = base.eye - base.target;
+  c.eye = base.target + glm::dvec3(d.x * std::cos(angle) - d.z * std::sin(angle), d.y,
+                                   d.x * std::sin(angle) + d.z * std::cos(angle));
+  return c;
+}
+
+int run_bench(const BenchArgs& a) {
+  clr::Scene scene = clr::load_scene_file(a.scene, a.overrides);
+  clr::RenderOptions options;
+  options.device = a.device;
+  clr::Renderer renderer(options);
+  auto t0 = std::chrono::steady_clock::now();
+  renderer.prepare(scene);
+  double prepare_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> wall, device;
+  std::map<std::string, std::vector<double>> per_stage;
+  std::vector<std::string> stage_order;
+  double first_frame_ms = 0;
+  for (int i = 0; i < a.warmup + a.frames; ++i) {
+    clr::Camera cam = a.orbit ? orbit_camera(scene.camera, i, a.frames) : scene.camera;
+    renderer.render_frame(&cam);
+    const clr::RenderStats& st = renderer.stats();
+    if (i == 0)
+      first_frame_ms = st.frame_wall_ms;
+    if (i < a.warmup)
+      continue;
+    wall.push_back(st.frame_wall_ms);
+    device.push_back(st.frame_device_ms);
+    for (const clr::StageTime& s : st.stages) {
+      if (!per_stage.count(s.stage))
+        stage_order.push_back(s.stage);
+      per_stage[s.stage].push_back(s.ms);
+    }
+  }
+  const clr::RenderStats& st = renderer.stats();
+  std::printf("scene: %s  %dx%d  %d samples  %llu triangles\n", a.scene.c_str(), scene.image.width,
+              scene.image.height, scene.render.samples,
+              static_cast<unsigned long long>(st.counters.triangles_in));
+  std::printf("device: %s\n", st.device.c_str());
+  std::printf("compile: %.1f ms (%d built, %d from disk cache); prepare %.1f ms; first frame %.1f ms\n",
+              st.compile.compile_ms, st.compile.built_from_source, st.compile.loaded_from_disk,
+              prepare_ms, first_frame_ms);
+  auto mm = [](const std::vector<double>& v) {
+    return std::make_pair(*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+  };
+  auto [wmin, wmax] = mm(wall);
+  std::printf("frames: %d (warm-up %d)%s: median %.2f ms/frame wall (min %.2f, max %.2f), device %.2f ms\n",
+              a.frames, a.warmup, a.orbit ? ", orbiting" : "", median(wall), wmin, wmax, median(device));
+  for (const std::string& name : stage_order) {
+    auto [smin, smax] = mm(per_stage[name]);
+    std::printf("  %-14s median %8.3f ms  (min %.3f, max %.3f)\n", name.c_str(), median(per_stage[name]),
+                smin, smax);
+  }
+  return 0;
+}
+
 int run_devices() {
   for (const clr::DeviceInfo& d : clr::list_devices())
     std::cout << d.describe() << (d.is_cpu ? "  [cpu]" : "") << "\n";
@@ -65,6 +141,14 @@ int main(int argc, char** argv) {
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
+  BenchArgs bench;
+  CLI::App* cmd_bench = app.add_subcommand("bench", "render N frames, reusing programs and buffers");
+  cmd_bench->add_option("scene", bench.scene, "scene file")->required();
+  cmd_bench->add_option("--frames", bench.frames, "timed frames")->check(CLI::Range(1, 100000));
+  cmd_bench->add_option("--warmup", bench.warmup, "untimed frames first")->check(CLI::Range(0, 1000));
+  cmd_bench->add_flag("--orbit", bench.orbit, "orbit the camera around its target");
+  cmd_bench->add_option("--set", bench.overrides, "override a scene value: json.path=value");
+  cmd_bench->add_option("--device", bench.device, "OpenCL device");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -75,6 +159,8 @@ int main(int argc, char** argv) {
       return run_render(render);
     if (*cmd_devices)
       return run_devices();
+    if (*cmd_bench)
+      return run_bench(bench);
   } catch (const std::exception& e) {
     std::string msg = e.what();
     std::cerr << "clraster: " << msg << (msg.empty() || msg.back() != '\n' ? "\n" : "");

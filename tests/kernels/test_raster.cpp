@@ -1,0 +1,209 @@
+// Raster stage (setup -> bin -> raster) against the exact host reference:
+// coverage with the top-left rule, watertight shared edges, nearest-wins depth
+// with triangle-id tie-breaks.
+#include "support/raster_harness.hpp"
+#include "support/ref_raster.hpp"
+
+#include <gtest/gtest.h>
+#include <cstring>
+#include <random>
+
+namespace clr::test {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+
+HarnessTri tri2d(double x0, double y0, double x1, double y1, double x2, double y2, double d = 1.0) {
+  return {{screen_vertex(x0, y0, d), screen_vertex(x1, y1, d), screen_vertex(x2, y2, d)}};
+}
+
+SnappedTri snapped(const HarnessTri& t) {
+  return snap({t.v[0].X, t.v[1].X, t.v[2].X}, {t.v[0].Y, t.v[1].Y, t.v[2].Y});
+}
+
+// Reference count of covering triangles per sample.
+std::vector<std::uint32_t> ref_counts(const std::vector<HarnessTri>& tris, int w, int h) {
+  std::vector<std::uint32_t> counts(std::size_t(w) * h, 0);
+  for (const HarnessTri& t : tris) {
+    SnappedTri s = snapped(t);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        counts[std::size_t(y) * w + x] += ref_covers(s, x, y);
+  }
+  return counts;
+}
+
+// Compares kernel counts with the reference; returns the number of mismatching samples.
+int count_mismatches(const HarnessResult& got, const std::vector<std::uint32_t>& want, int w, int h) {
+  int bad = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (got.at(x, y) != want[std::size_t(y) * w + x]) {
+        if (++bad <= 5)
+          ADD_FAILURE() << "sample (" << x << ", " << y << "): kernel " << got.at(x, y)
+                        << " covering triangles, reference " << want[std::size_t(y) * w + x];
+      }
+  return bad;
+}
+
+// A coordinate on the subpixel grid; a third of them exactly on sample centres,
+// so edges and vertices through centres are exercised.
+double grid_coord(std::mt19937& rng, int extent) {
+  std::uniform_int_distribution<int> sub(-8 * 256, (extent + 8) * 256);
+  int v = sub(rng);
+  if (rng() % 3 == 0)
+    v = (v / 256) * 256 + 128;
+  return v / 256.0;
+}
+
+TEST(Raster, RandomTrianglesMatchExactTopLeftCoverage) {
+  std::mt19937 rng(1234);
+  HarnessOptions o;
+  o.width = kW;
+  o.height = kH;
+  for (int batch = 0; batch < 40; ++batch) {
+    std::vector<HarnessTri> tris;
+    for (int i = 0; i < 50; ++i) {
+      double x0 = grid_coord(rng, kW), y0 = grid_coord(rng, kH);
+      double x1 = grid_coord(rng, kW), y1 = grid_coord(rng, kH);
+      double x2 = grid_coord(rng, kW), y2 = grid_coord(rng, kH);
+      switch (rng() % 4) { // axis-aligned edges are where fill rules go wrong
+      case 0: y1 = y0; break;
+      case 1: x1 = x0; break;
+      default: break;
+      }
+      tris.push_back(tri2d(x0, y0, x1, y1, x2, y2));
+    }
+    HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+    ASSERT_EQ(count_mismatches(r, ref_counts(tris, kW, kH), kW, kH), 0) << "batch " << batch;
+  }
+}
+
+TEST(Raster, EdgesThroughSampleCentresFollowTopLeftRule) {
+  // A square of two triangles whose edges pass exactly through sample centres.
+  // Samples on the left and top edges are in, right and bottom out.
+  HarnessOptions o;
+  o.width = 16;
+  o.height = 16;
+  std::vector<HarnessTri> tris = {tri2d(2.5, 2.5, 10.5, 2.5, 10.5, 10.5), tri2d(2.5, 2.5, 10.5, 10.5, 2.5, 10.5)};
+  HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      std::uint32_t want = (x >= 2 && x < 10 && y >= 2 && y < 10) ? 1 : 0;
+      ASSERT_EQ(r.at(x, y), want) << "sample " << x << "," << y;
+    }
+}
+
+// Triangles of a mesh sharing edges and vertices cover each sample once.
+void expect_exactly_once(const std::vector<HarnessTri>& tris, int w, int h) {
+  HarnessOptions o;
+  o.width = w;
+  o.height = h;
+  HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+  std::vector<std::uint32_t> want = ref_counts(tris, w, h);
+  EXPECT_EQ(count_mismatches(r, want, w, h), 0);
+  int covered = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      ASSERT_LE(r.at(x, y), 1u) << "double coverage at " << x << "," << y;
+      covered += int(r.at(x, y));
+    }
+  EXPECT_GT(covered, 0);
+}
+
+TEST(Raster, SliverFanAroundSampleCentreCoversOnce) {
+  // 200 long slivers meeting at a vertex on a sample centre, closing a full turn.
+  std::vector<HarnessTri> tris;
+  const double cx = 32.5, cy = 24.5, r = 40.0;
+  const int n = 200;
+  auto ring = [&](int i) {
+    double a = 2.0 * 3.14159265358979 * i / n;
+    return std::pair<double, double>{std::round((cx + r * std::cos(a)) * 256) / 256,
+                                     std::round((cy + r * std::sin(a)) * 256) / 256};
+  };
+  for (int i = 0; i < n; ++i) {
+    auto [x1, y1] = ring(i);
+    auto [x2, y2] = ring(i + 1);
+    tris.push_back(tri2d(cx, cy, x1, y1, x2, y2));
+  }
+  expect_exactly_once(tris, kW, kH);
+}
+
+TEST(Raster, JitteredGridMeshCoversOnce) {
+  // A grid of quads split into triangles, vertices jittered on the subpixel grid
+  // (half of the grid lines exactly on sample centres), both diagonal directions.
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int> jitter(-90, 90);
+  const int nx = 9, ny = 7;
+  std::vector<std::pair<double, double>> v;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      bool centre = (i + j) % 2 == 0;
+      double x = i * 7.0 + 0.5 + (centre ? 0 : jitter(rng) / 256.0);
+      double y = j * 6.5 + 0.5 + (centre ? 0 : jitter(rng) / 256.0);
+      v.emplace_back(x, y);
+    }
+  std::vector<HarnessTri> tris;
+  auto at = [&](int i, int j) { return v[std::size_t(j) * (nx + 1) + i]; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      auto a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if ((i + j) % 2) {
+        tris.push_back(tri2d(a.first, a.second, b.first, b.second, c.first, c.second));
+        tris.push_back(tri2d(a.first, a.second, c.first, c.second, d.first, d.second));
+      } else {
+        tris.push_back(tri2d(a.first, a.second, b.first, b.second, d.first, d.second));
+        tris.push_back(tri2d(b.first, b.second, c.first, c.second, d.first, d.second));
+      }
+    }
+  expect_exactly_once(tris, kW, kH);
+}
+
+TEST(Raster, NearestDepthWinsAndTiesGoToLowerTriangleId) {
+  HarnessOptions o;
+  o.width = 32;
+  o.height = 32;
+  // Three full-screen triangles: id 0 at depth 5, id 1 at depth 2, id 2 at depth 2.
+  std::vector<HarnessTri> tris = {tri2d(-40, -40, 200, -40, -40, 200, 5.0),
+                                  tri2d(-40, -40, 200, -40, -40, 200, 2.0),
+                                  tri2d(-40, -40, 200, -40, -40, 200, 2.0)};
+  // Reverse order too: the result must not depend on submission order.
+  for (bool reversed : {false, true}) {
+    std::vector<HarnessTri> in = tris;
+    if (reversed)
+      std::swap(in[1], in[2]); // ids swap; the lower id still wins
+    HarnessResult r = run_raster(in, RasterMode::visibility, o);
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        std::uint64_t k = r.key(x, y);
+        ASSERT_EQ(std::uint32_t(k), 1u) << "sample " << x << "," << y;
+        float depth;
+        std::uint32_t hi = std::uint32_t(k >> 32);
+        std::memcpy(&depth, &hi, 4); // orthographic harness: the key holds d itself
+        ASSERT_FLOAT_EQ(depth, 2.0f);
+      }
+  }
+}
+
+TEST(Raster, DepthInterpolationIsExactAtVerticesAndOrdered) {
+  // Two interpenetrating triangles: which one is nearer switches along x.
+  HarnessOptions o;
+  o.width = 32;
+  o.height = 32;
+  std::vector<HarnessTri> tris = {
+      {{screen_vertex(-8, -8, 1.0), screen_vertex(40, -8, 3.0), screen_vertex(-8, 40, 1.0)}},
+      {{screen_vertex(-8, -8, 3.0), screen_vertex(40, -8, 1.0), screen_vertex(-8, 40, 3.0)}}};
+  HarnessResult r = run_raster(tris, RasterMode::visibility, o);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) {
+      double s = (x + 0.5 + 8) / 48.0 + 0 * y; // barycentric weight of vertex 1 along x
+      double d0 = 1.0 + 2.0 * s, d1 = 3.0 - 2.0 * s;
+      if (std::abs(d0 - d1) < 1e-3 || x + y > 30)
+        continue; // the crossing line, or outside both triangles
+      std::uint32_t want = d0 < d1 ? 0u : 1u;
+      ASSERT_EQ(std::uint32_t(r.key(x, y)), want) << "sample " << x << "," << y;
+    }
+}
+
+} // namespace
+} // namespace clr::test

@@ -1,0 +1,117 @@
+#include "support/raster_harness.hpp"
+
+#include "passes/bin_pass.hpp"
+#include "passes/clear_pass.hpp"
+#include "passes/setup_pass.hpp"
+#include "render/feature_plan.hpp"
+
+namespace clr::test {
+namespace {
+
+// Fills the view buffers as if vertex_transform had produced the given vertices.
+void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers& scene,
+                   ViewBuffers& view, const HarnessOptions& o) {
+  std::uint32_t n = std::uint32_t(tris.size() * 3);
+  std::uint32_t stride = (n + 15) / 16 * 16;
+  std::vector<float> vtx(std::size_t(CLR_VTX_COMPONENTS) * stride, 0.0f);
+  std::vector<cl_uint4> t(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      std::size_t v = 3 * i + k;
+      vtx[CLR_VTX_X * stride + v] = tris[i].v[k].X;
+      vtx[CLR_VTX_Y * stride + v] = tris[i].v[k].Y;
+      vtx[CLR_VTX_W * stride + v] = tris[i].v[k].W;
+      vtx[CLR_VTX_D * stride + v] = tris[i].v[k].D;
+      vtx[CLR_VTX_NZ * stride + v] = 1.0f;
+      t[i].s[k] = cl_uint(v);
+    }
+    t[i].s[3] = 0;
+  }
+  cl::Context& ctx = env.device.context();
+  cl::CommandQueue& q = env.device.queue();
+  view.vtx.upload(ctx, q, vtx);
+  scene.tris.upload(ctx, q, t);
+  scene.tri_material.upload(ctx, q, std::vector<std::uint32_t>(tris.size(), 0));
+  clr_ObjectXform x{};
+  x.shading = CLR_SHADING_PHONG;
+  x.cull_back = o.cull_back ? 1 : 0;
+  view.xforms.upload(ctx, q, std::vector<clr_ObjectXform>{x});
+  scene.vertex_stride = stride;
+  scene.tri_count = std::uint32_t(tris.size());
+  scene.tri_stride = (scene.tri_count + 15) / 16 * 16;
+}
+
+clr_ViewParams harness_view(const HarnessOptions& o, std::uint32_t tri_count) {
+  clr_ViewParams p{};
+  p.width = std::uint32_t(o.width);
+  p.height = std::uint32_t(o.height);
+  p.tiles_x = (p.width + CLR_TILE_W - 1) / CLR_TILE_W;
+  p.tiles_y = (p.height + CLR_TILE_H - 1) / CLR_TILE_H;
+  p.orthographic = o.orthographic ? 1 : 0;
+  p.near = o.near;
+  p.far = o.far;
+  p.proj_x = p.proj_y = 1.0f;
+  p.tri_count = tri_count;
+  p.raster_capacity = tri_count * CLR_MAX_CLIP_TRIS + 16;
+  return p;
+}
+
+} // namespace
+
+HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
+                         const HarnessOptions& o) {
+  ClEnv& env = cl_env();
+  cl::Context& ctx = env.device.context();
+  cl::CommandQueue& q = env.device.queue();
+  SceneBuffers scene;
+  ViewBuffers view;
+  ShadeBuffers shade;
+  load_vertices(env, tris, scene, view, o);
+  clr_ViewParams params = harness_view(o, scene.tri_count);
+  SampleGrid grid = sample_grid(params);
+  FeaturePlan plan;
+  plan.phong = true;
+  plan.programs.push_back({"setup.cl", {"CLR_HAS_PHONG"}, "test"});
+  ClearPass clear(env.cache);
+  SetupPass setup(env.cache, plan, false);
+  BinPass bin(env.cache);
+  RasterPass raster(env.cache, mode);
+  std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
+  HarnessResult r;
+  r.pitch = grid.pitch;
+  for (params.bin_capacity = std::uint32_t(tris.size() * 4 + 64);;) {
+    view.setup_tris.reserve(ctx, params.raster_capacity);
+    view.bin_counts.reserve(ctx, tiles);
+    view.bin_offsets.reserve(ctx, tiles + 1);
+    view.bin_tri_ids.reserve(ctx, params.bin_capacity);
+    view.counters.reserve(ctx, 1);
+    shade.shade_tris.reserve(ctx, scene.tri_count);
+    DeviceBuffer<std::uint64_t> target("target");
+    target.reserve(ctx, grid.count());
+    Launcher l(q);
+    clear.u32(l, view.counters.buffer(), sizeof(clr_Counters) / 4, 0);
+    if (mode == RasterMode::visibility)
+      clear.u64(l, target.buffer(), grid.count(), CLR_KEY_CLEAR);
+    else
+      clear.u32(l, target.buffer(), grid.count(), mode == RasterMode::depth_only ? CLR_DEPTH_CLEAR : 0);
+    setup.enqueue(l, scene, view, &shade, params);
+    bin.enqueue(l, clear, view, params);
+    raster.enqueue(l, view, params, target.buffer(), grid.pitch);
+    l.collect();
+    r.counters = view.counters.download(q, 1).front();
+    if (r.counters.bin_entries > params.bin_capacity) {
+      params.bin_capacity = r.counters.bin_entries;
+      continue;
+    }
+    std::vector<std::uint64_t> raw = target.download(q, grid.count());
+    if (mode == RasterMode::visibility) {
+      r.keys = raw;
+    } else {
+      const std::uint32_t* p = reinterpret_cast<const std::uint32_t*>(raw.data());
+      (mode == RasterMode::coverage_count ? r.counts : r.depth).assign(p, p + grid.count());
+    }
+    return r;
+  }
+}
+
+} // namespace clr::test
