@@ -12,7 +12,7 @@ target_compile_definitions(clraster_core PUBLIC CL_HPP_TARGET_OPENCL_VERSION=300
                            CL_HPP_MINIMUM_OPENCL_VERSION=200 CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(clraster_core PUBLIC OpenCL::OpenCL glm::glm clraster_oiio
                       nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader Threads::Threads
-                      PRIVATE clraster_warnings)
+                      PRIVATE clraster_warnings embree)
 
 add_executable(clraster cli/main.cpp)
 target_link_libraries(clraster PRIVATE clraster_core clraster_warnings)

@@ -1,0 +1,48 @@
+// Consumes a scene path, an output path and options; produces the reference
+// image file (via image_write's temp-then-rename) and an exit code with a
+// one-line summary or error.
+#include "reference/reference_command.hpp"
+
+#include "image/image_write.hpp"
+#include "scene/scene_load.hpp"
+
+#include <chrono>
+#include <exception>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace clr {
+
+int run_reference_command(const std::filesystem::path &scene_path,
+                          const std::filesystem::path &out_path,
+                          const ReferenceCommandOptions &options, std::ostream &out,
+                          std::ostream &err) {
+  try {
+    const Scene scene = load_scene_file(scene_path, options.overrides);
+    for (const std::string &w : scene.warnings)
+      err << "warning: " << w << "\n";
+    const auto start = std::chrono::steady_clock::now();
+    const FloatImage image = ref::render_reference(scene, options.render);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    write_image(out_path, image, options.srgb);
+    const int samples = options.render.samples > 0 ? options.render.samples : scene.render.samples;
+    std::ostringstream line;
+    line << "reference: wrote " << out_path.string() << " (" << image.width << "x" << image.height
+         << ", " << ref::aov_name(options.render.aov) << ", " << samples << " spp, " << std::fixed
+         << std::setprecision(2) << took.count() << " s)\n";
+    out << line.str();
+    return 0;
+  } catch (const std::exception &e) {
+    err << "clraster reference: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int run_reference_command(const std::filesystem::path &scene_path,
+                          const std::filesystem::path &out_path,
+                          const ReferenceCommandOptions &options) {
+  return run_reference_command(scene_path, out_path, options, std::cout, std::cerr);
+}
+
+} // namespace clr

@@ -1,0 +1,67 @@
+// The exact reference renderer: a double-precision ray caster over an Embree
+// BVH that evaluates the contract's shading equation (shared/docs/scene-format.md)
+// at the true hit point of every camera-ray sample. It is the ground truth the
+// rasterizer is measured against; docs/reference-renderer.md lists its
+// choices, epsilons and sample patterns, docs/aov.md its AOVs.
+#pragma once
+
+#include "image/float_image.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string_view>
+
+namespace clr::ref {
+
+using clr::FloatImage;
+
+// What each pixel holds (docs/aov.md). `color` is the shaded, blended image.
+enum class Aov {
+  color,
+  normal,
+  depth,
+  albedo,
+  diffuse,
+  specular,
+  ambient,
+  emission,
+  shadow,
+  triangle_id
+};
+
+std::optional<Aov> parse_aov(std::string_view name); // "normal", "triangle-id", ...
+const char *aov_name(Aov aov);
+
+struct ReferenceOptions {
+  Aov aov = Aov::color;
+  // true: flat and gouraud objects are shaded as the rasterizer must (one
+  // evaluation at the centroid / per vertex, interpolated), and
+  // render.perspective_correct = false interpolates linearly in screen space.
+  // false: the ideal, exact per-pixel Phong at the true hit for every object.
+  bool follow_shading_model = true;
+  int samples = 0;            // per pixel, a square (1, 4, 16, ...); 0 = scene render.samples
+  int area_light_samples = 0; // per area light; 0 = each light's own area.samples
+  int max_layers = 0;         // transparent layers kept per sample (nearest first); 0 = all
+  // true: a light with shadow method "planar" shadows only points lying on
+  // its plane (planar-shadow ground truth); false: exact visibility everywhere.
+  bool planar_shadows_on_plane_only = false;
+  int threads = 0; // rows are spread over this many threads; 0 = hardware concurrency
+};
+
+// Epsilons, as fractions of the diagonal D of the scene's world bounding box
+// (D = 1 for an empty or single-point scene).
+struct ReferenceEpsilons {
+  static constexpr double shadow_offset = 1e-5; // shadow-ray origin offset along the face normal
+  static constexpr double min_light_distance = 1e-9; // s below this: s = this, l = n
+  static constexpr double on_plane = 1e-5; // planar_shadows_on_plane_only: |plane distance| <= this
+  static constexpr double attenuation_floor =
+      1e-12; // kc + kl*s + kq*s^2 is at least this (absolute)
+};
+
+// Linear float RGB, scene.image.width x height, row 0 at the top.
+// Throws std::invalid_argument for scenes it cannot render (bad indices,
+// degenerate camera, non-square sample count) and std::runtime_error for
+// Embree failures.
+FloatImage render_reference(const Scene &scene, const ReferenceOptions &options = {});
+
+} // namespace clr::ref
