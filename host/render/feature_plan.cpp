@@ -94,6 +94,29 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                          "Gouraud/flat colour-set planes"});
 }
 
+// Features of the contract this build does not render yet: a clear error,
+// never a silently different image.
+void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(scene.path + ": " + what + " is not implemented yet in this build");
+  };
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    if (l.shadow.method != ShadowMethod::none)
+      fail("lights[" + std::to_string(i) + "].shadow (shadows)");
+    if (l.area)
+      fail("lights[" + std::to_string(i) + "].area (area lights)");
+  }
+  if (scene.render.transparency != Transparency::none)
+    for (const Object& o : scene.objects)
+      if (o.transparent)
+        fail("transparency (objects with alpha < 1)");
+  if (!p.perspective_correct)
+    fail("render.perspective_correct = false");
+  if (!p.aov.empty())
+    fail("--aov " + p.aov);
+}
+
 } // namespace
 
 const PlannedProgram& FeaturePlan::program(const std::string& file) const {
@@ -116,6 +139,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   p.sample_height = p.height << p.samples_log2;
   analyse_lights(scene, p);
   analyse_objects(scene, p);
+  reject_unimplemented(scene, p);
   plan_programs(p);
   plan_passes_and_buffers(scene, p);
   return p;

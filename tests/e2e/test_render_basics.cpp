@@ -1,0 +1,178 @@
+// End to end on small scenes with known answers: the whole pipeline through
+// clr::Renderer, compared with analytic expectations and with the exact
+// double-precision reference renderer (host/reference).
+#include "clraster/clraster.hpp"
+#include "reference/reference_renderer.hpp"
+#include "support/scene_builder.hpp"
+
+#include <gtest/gtest.h>
+
+namespace clr::test {
+namespace {
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<float> rgb;
+  glm::vec3 at(int x, int y) const {
+    const float* p = &rgb[3 * (std::size_t(y) * w + x)];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+Image render(const Scene& s) {
+  Renderer r;
+  RenderResult out = r.render(s);
+  return {out.width, out.height, out.rgb};
+}
+
+// The pixel whose centre is nearest to where view-space direction `p` projects.
+glm::ivec2 project_to_pixel(const Scene& s, glm::dvec3 world) {
+  glm::dvec3 f = glm::normalize(s.camera.target - s.camera.eye);
+  glm::dvec3 r = glm::normalize(glm::cross(f, s.camera.up)), u = glm::cross(r, f);
+  glm::dvec3 d = world - s.camera.eye;
+  double t = std::tan(glm::radians(s.camera.fov_y_deg) / 2);
+  double aspect = double(s.image.width) / s.image.height;
+  double ndc_x = glm::dot(d, r) / glm::dot(d, f) / (t * aspect), ndc_y = glm::dot(d, u) / glm::dot(d, f) / t;
+  return {int(std::floor((ndc_x + 1) / 2 * s.image.width)), int(std::floor((1 - ndc_y) / 2 * s.image.height))};
+}
+
+Scene lit_sphere_scene(glm::dvec3 centre) {
+  Scene s = empty_scene(96, 72);
+  Material m;
+  m.kd = glm::vec3(0.5f);
+  m.ka = glm::vec3(0.1f);
+  m.ks = glm::vec3(0.5f);
+  m.ns = 40;
+  int mat = add_material(s, m);
+  add_object(s, make_sphere(1.0, 96, 48), mat, glm::translate(glm::dmat4(1.0), centre));
+  s.lights.push_back(point_light(s.camera.eye, 25.0f)); // at the eye: l = v everywhere
+  return s;
+}
+
+TEST(EndToEnd, BrightestPixelOfLitSphereIsTheAnalyticHighlight) {
+  for (glm::dvec3 centre : {glm::dvec3(0, 0, 0), glm::dvec3(0.8, -0.5, -1)}) {
+    Scene s = lit_sphere_scene(centre);
+    Image img = render(s);
+    glm::ivec2 best{0, 0};
+    float best_v = -1;
+    for (int y = 0; y < img.h; ++y)
+      for (int x = 0; x < img.w; ++x)
+        if (float v = img.at(x, y).r; v > best_v) {
+          best_v = v;
+          best = {x, y};
+        }
+    // With the light at the eye the highlight is where the normal points at
+    // the eye: the sphere point nearest to it.
+    glm::dvec3 peak = centre + glm::normalize(s.camera.eye - centre);
+    glm::ivec2 want = project_to_pixel(s, peak);
+    EXPECT_LE(std::abs(best.x - want.x), 1) << "centre " << centre.x << "," << centre.y;
+    EXPECT_LE(std::abs(best.y - want.y), 1) << "centre " << centre.x << "," << centre.y;
+  }
+}
+
+TEST(EndToEnd, BackgroundPixelsStayBackground) {
+  Scene s = lit_sphere_scene({0, 0, 0});
+  Image img = render(s);
+  for (glm::ivec2 p : {glm::ivec2(0, 0), glm::ivec2(95, 0), glm::ivec2(0, 71), glm::ivec2(95, 71)})
+    EXPECT_EQ(img.at(p.x, p.y), s.image.background) << p.x << "," << p.y;
+}
+
+TEST(EndToEnd, TriangleBehindTheCameraDrawsNothing) {
+  Scene s = empty_scene(64, 48);
+  Material m;
+  m.ke = glm::vec3(1.0f);
+  int mat = add_material(s, m);
+  // A plane behind the eye (camera at z = 5 looking at -z), facing it.
+  add_object(s, make_plane(4, 4), mat,
+             glm::rotate(glm::translate(glm::dmat4(1.0), {0, 0, 8}), glm::radians(90.0), glm::dvec3(1, 0, 0)));
+  s.objects.back().cull = Cull::none;
+  Image img = render(s);
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x)
+      ASSERT_EQ(img.at(x, y), s.image.background) << x << "," << y;
+}
+
+// Pixels away from silhouettes: the 3x3 neighbourhood sees one triangle-id
+// object in the reference. Returns the worst per-channel difference there.
+float max_interior_error(const Scene& s, const Image& img) {
+  ref::ReferenceOptions ro;
+  ref::FloatImage want = ref::render_reference(s, ro);
+  ro.aov = ref::Aov::triangle_id;
+  ref::FloatImage ids = ref::render_reference(s, ro);
+  auto id = [&](int x, int y) {
+    const float* p = &ids.pixels[3 * (std::size_t(y) * s.image.width + x)];
+    return int(std::lround(p[0] * 255)) + 256 * int(std::lround(p[1] * 255)) + 65536 * int(std::lround(p[2] * 255));
+  };
+  auto object_of = [&](int code) {
+    if (code == 0)
+      return -1;
+    int tri = code - 1;
+    for (std::size_t o = 0; o < s.objects.size(); ++o) {
+      int n = int(s.objects[o].mesh->triangles.size());
+      if (tri < n)
+        return int(o);
+      tri -= n;
+    }
+    return -2;
+  };
+  float worst = 0;
+  int checked = 0;
+  for (int y = 1; y + 1 < img.h; ++y)
+    for (int x = 1; x + 1 < img.w; ++x) {
+      int o = object_of(id(x, y));
+      bool interior = o >= 0;
+      for (int dy = -1; dy <= 1 && interior; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          interior &= object_of(id(x + dx, y + dy)) == o;
+      if (!interior)
+        continue;
+      ++checked;
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(img.rgb[3 * (std::size_t(y) * img.w + x) + c] -
+                                         want.pixels[3 * (std::size_t(y) * img.w + x) + c]));
+    }
+  EXPECT_GT(checked, img.w * img.h / 4);
+  return worst;
+}
+
+Scene mixed_lights_scene(Reflection reflection) {
+  Scene s = empty_scene(80, 60);
+  s.camera.eye = {0.5, 2.0, 5.0};
+  s.camera.target = {0, 0.3, 0};
+  s.render.reflection = reflection;
+  Material ball;
+  ball.kd = glm::vec3(0.7f, 0.3f, 0.2f);
+  ball.ka = glm::vec3(0.2f);
+  ball.ks = glm::vec3(0.6f);
+  ball.ns = 60;
+  Material floor;
+  floor.kd = glm::vec3(0.4f, 0.5f, 0.6f);
+  floor.ks = glm::vec3(0.2f);
+  floor.ns = 8;
+  add_object(s, make_sphere(0.8, 64, 32), add_material(s, ball), glm::translate(glm::dmat4(1.0), {0, 0.8, 0}));
+  add_object(s, make_plane(6, 6), add_material(s, floor));
+  s.lights.push_back(ambient_light(0.1f));
+  s.lights.push_back(point_light({2, 3, 2}, 12.0f, {1.0f, 0.9f, 0.8f}));
+  s.lights.push_back(directional_light({-1, -2, -0.5}, 0.5f, {0.7f, 0.8f, 1.0f}));
+  return s;
+}
+
+// Tolerance: float32 shading (16-lane fast log2/exp2, rel. error ~1e-7) on
+// interpolated normals of a tessellated sphere vs the reference's
+// double-precision evaluation at the exact hit: 2e-4 absolute in linear colour.
+TEST(EndToEnd, PhongShadingMatchesDoubleReference) {
+  Scene s = mixed_lights_scene(Reflection::phong);
+  float err = max_interior_error(s, render(s));
+  RecordProperty("max_error", std::to_string(err));
+  EXPECT_LT(err, 2e-4f);
+}
+
+TEST(EndToEnd, BlinnPhongShadingMatchesDoubleReference) {
+  Scene s = mixed_lights_scene(Reflection::blinn_phong);
+  float err = max_interior_error(s, render(s));
+  RecordProperty("max_error", std::to_string(err));
+  EXPECT_LT(err, 2e-4f);
+}
+
+} // namespace
+} // namespace clr::test
