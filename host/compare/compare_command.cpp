@@ -44,11 +44,12 @@ int run_compare_command(const std::string &a, const std::string &b,
       throw std::invalid_argument("--threshold must be a number >= 0");
     CompareOptions opts;
     opts.threshold = options.threshold;
-    const CompareResult r = compare_image_files(a, b, opts, options.flip);
-    if (options.diff) {
-      const FloatImage ia = to_rgb(read_image(a)), ib = to_rgb(read_image(b));
-      write_image(*options.diff, error_image(ia, ib, options.diff_max));
-    }
+    const RgbPair pair = read_rgb_pair(a, b);
+    CompareResult r = compare_images(pair.a, pair.b, opts);
+    if (options.flip)
+      r.flip = flip_mean_error(a, b);
+    if (options.diff)
+      write_image(*options.diff, error_image(pair.a, pair.b, options.diff_max));
     print_metrics(r, out);
     return 0;
   } catch (const std::exception &e) {

@@ -115,16 +115,20 @@ FloatImage error_image(const FloatImage &a, const FloatImage &b, double max_erro
   return out;
 }
 
+RgbPair read_rgb_pair(const std::filesystem::path &a, const std::filesystem::path &b) {
+  RgbPair pair{to_rgb(read_image(a)), to_rgb(read_image(b))};
+  if (pair.a.width != pair.b.width || pair.a.height != pair.b.height)
+    throw std::runtime_error(a.string() + " is " + std::to_string(pair.a.width) + "x" +
+                             std::to_string(pair.a.height) + " but " + b.string() + " is " +
+                             std::to_string(pair.b.width) + "x" + std::to_string(pair.b.height) +
+                             ": images must be the same size");
+  return pair;
+}
+
 CompareResult compare_image_files(const std::filesystem::path &a, const std::filesystem::path &b,
                                   const CompareOptions &options, bool with_flip) {
-  const FloatImage ia = to_rgb(read_image(a));
-  const FloatImage ib = to_rgb(read_image(b));
-  if (ia.width != ib.width || ia.height != ib.height)
-    throw std::runtime_error(a.string() + " is " + std::to_string(ia.width) + "x" +
-                             std::to_string(ia.height) + " but " + b.string() + " is " +
-                             std::to_string(ib.width) + "x" + std::to_string(ib.height) +
-                             ": images must be the same size");
-  CompareResult r = compare_images(ia, ib, options);
+  const RgbPair pair = read_rgb_pair(a, b);
+  CompareResult r = compare_images(pair.a, pair.b, options);
   if (with_flip)
     r.flip = flip_mean_error(a, b);
   return r;

@@ -62,7 +62,14 @@ FloatImage to_rgb(const FloatImage &image);
 // bottom of viridis, `max_error` (or more) to its top.
 FloatImage error_image(const FloatImage &a, const FloatImage &b, double max_error);
 
-// Reads both files (any format read_image knows), compares them as RGB and,
+// Reads both files (any format read_image knows) as RGB; throws
+// std::runtime_error naming the files when they differ in size.
+struct RgbPair {
+  FloatImage a, b;
+};
+RgbPair read_rgb_pair(const std::filesystem::path &a, const std::filesystem::path &b);
+
+// Reads both files with read_rgb_pair, compares them and,
 // when `with_flip`, adds FLIP if available. Throws std::runtime_error naming
 // the files for unreadable or differently sized images.
 CompareResult compare_image_files(const std::filesystem::path &a, const std::filesystem::path &b,

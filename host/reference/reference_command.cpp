@@ -27,10 +27,13 @@ int run_reference_command(const std::filesystem::path &scene_path,
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     write_image(out_path, image, options.srgb);
     const int samples = options.render.samples > 0 ? options.render.samples : scene.render.samples;
+    std::size_t triangles = 0;
+    for (const Object &o : scene.objects)
+      triangles += o.mesh ? o.mesh->triangles.size() : 0;
     std::ostringstream line;
     line << "reference: wrote " << out_path.string() << " (" << image.width << "x" << image.height
-         << ", " << ref::aov_name(options.render.aov) << ", " << samples << " spp, " << std::fixed
-         << std::setprecision(2) << took.count() << " s)\n";
+         << ", " << triangles << " triangles, " << ref::aov_name(options.render.aov) << ", "
+         << samples << " spp, " << std::fixed << std::setprecision(2) << took.count() << " s)\n";
     out << line.str();
     return 0;
   } catch (const std::exception &e) {
