@@ -83,11 +83,25 @@ typedef float clr_f32;
 
 /* clr_ShadeTri.flags */
 #define CLR_TRI_BACK_FACE 1u    /* seen from behind: lit with the flipped normal */
+#define CLR_TRI_PERSPECTIVE 8u  /* screen-linear mode: this triangle's planes are
+                                   perspective-correct anyway (it was clipped) */
 #define CLR_TRI_SHADING_SHIFT 1 /* bits 1-2: 0 flat, 1 gouraud, 2 phong */
 #define CLR_TRI_SHADING_MASK 3u
 #define CLR_SHADING_FLAT 0u
 #define CLR_SHADING_GOURAUD 1u
 #define CLR_SHADING_PHONG 2u
+
+/* -DCLR_AOV=n: what shade.cl writes instead of the colour (docs/aov.md). */
+#define CLR_AOV_COLOR 0
+#define CLR_AOV_NORMAL 1
+#define CLR_AOV_DEPTH 2
+#define CLR_AOV_ALBEDO 3
+#define CLR_AOV_DIFFUSE 4
+#define CLR_AOV_SPECULAR 5
+#define CLR_AOV_AMBIENT 6
+#define CLR_AOV_EMISSION 7
+#define CLR_AOV_SHADOW 8
+#define CLR_AOV_TRIANGLE_ID 9
 
 /* clr_Light.type; lights are sorted by type on the host so each kernel loop
  * runs over one type (and is compiled only when that type is present). */

@@ -6,16 +6,22 @@
  */
 #include "clr_shared.h"
 
+/* Mean of the pixel's s x s samples, summed pairwise (a tree): exact for a
+ * pixel whose samples are all equal, so uniform regions (the background) keep
+ * their value bit for bit under supersampling. */
 inline float3 box_filter(__global const float* color, uint plane_stride, uint pitch, uint x, uint y,
                          uint samples_log2) {
-  uint s = 1u << samples_log2;
-  float3 sum = (float3)(0.0f);
+  uint s = 1u << samples_log2, n = s * s;
+  float3 v[16];
   for (uint j = 0; j < s; ++j) {
     size_t row = (size_t)((y << samples_log2) + j) * pitch + (x << samples_log2);
     for (uint i = 0; i < s; ++i)
-      sum += (float3)(color[row + i], color[plane_stride + row + i], color[2 * plane_stride + row + i]);
+      v[j * s + i] = (float3)(color[row + i], color[plane_stride + row + i], color[2 * plane_stride + row + i]);
   }
-  return sum / (float)(s * s);
+  for (uint width = n / 2; width >= 1; width /= 2)
+    for (uint i = 0; i < width; ++i)
+      v[i] = v[2 * i] + v[2 * i + 1];
+  return v[0] / (float)n;
 }
 
 inline float srgb_encode(float c) {

@@ -119,6 +119,17 @@ inline PlaneBasis plane_basis(float4 v0, float4 v1, float4 v2, float2 ref, real 
   return b;
 }
 
+/* Screen-linear planes (perspective_correct: false): the same construction on
+ * the projected vertices (w = 1), giving plain 2D barycentrics. */
+inline PlaneBasis screen_linear_basis(float4 v0, float4 v1, float4 v2, float2 ref) {
+  float4 p0 = (float4)(v0.x / v0.z, v0.y / v0.z, 1.0f, 0.0f);
+  float4 p1 = (float4)(v1.x / v1.z, v1.y / v1.z, 1.0f, 0.0f);
+  float4 p2 = (float4)(v2.x / v2.z, v2.y / v2.z, 1.0f, 0.0f);
+  real3 c0 = (real3)(p0.x - ref.x, p0.y - ref.y, 1), c1 = (real3)(p1.x - ref.x, p1.y - ref.y, 1),
+        c2 = (real3)(p2.x - ref.x, p2.y - ref.y, 1);
+  return plane_basis(p0, p1, p2, ref, dot(c0, cross(c1, c2)));
+}
+
 /* The plane of attribute/w for per-vertex values a0, a1, a2, stored as 3 floats. */
 inline void store_plane(const PlaneBasis* b, real a0, real a1, real a2, __global float* dst) {
   real3 plane = b->r[0] * a0 + b->r[1] * a1 + b->r[2] * a2;
@@ -131,7 +142,7 @@ inline real3 load_view_pos(__global const float* vtx, uint stride, uint v) {
   return (real3)(vtx[CLR_VTX_PX * stride + v], vtx[CLR_VTX_PY * stride + v], vtx[CLR_VTX_PZ * stride + v]);
 }
 
-inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint back_face, uint tri_id,
+inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flags, uint tri_id,
                             uint material, uint shading, __global const float* vtx, uint stride,
                             __global clr_ShadeTri* shade_tris) {
   __global clr_ShadeTri* s = shade_tris + tri_id;
@@ -149,8 +160,19 @@ inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint back
   s->ref_x = ref.x;
   s->ref_y = ref.y;
   s->material = material;
-  s->flags = back_face | (shading << CLR_TRI_SHADING_SHIFT);
+  s->flags = flags | (shading << CLR_TRI_SHADING_SHIFT);
 }
+
+#ifdef CLR_SCREEN_LINEAR
+/* Screen-linear view-position planes (the positions themselves, not over w). */
+inline void write_shade_positions(const PlaneBasis* b, uint3 vi, uint tri_id, __global const float* vtx,
+                                  uint stride, __global float* shade_positions) {
+  for (int k = 0; k < 3; ++k) {
+    __global const float* p = vtx + (CLR_VTX_PX + k) * stride;
+    store_plane(b, p[vi.x], p[vi.y], p[vi.z], shade_positions + (size_t)tri_id * 9 + 3 * k);
+  }
+}
+#endif
 
 #if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
 /* Colour-set planes of a Gouraud triangle (colour/w planes of its vertex
@@ -184,6 +206,7 @@ typedef struct SetupColors {
   __global const float* tri_colors; /* face_light output, tri_stride */
   uint tri_stride;
   __global float* shade_colors;     /* per visible triangle colour-set planes */
+  __global float* shade_positions;  /* screen-linear mode: position planes */
 } SetupColors;
 
 inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
@@ -235,8 +258,17 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
       emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, view, setup_tris, counters);
   }
 #ifndef CLR_DEPTH_ONLY
+  uint flags = back_face;
+#ifdef CLR_SCREEN_LINEAR
+  /* Clipped triangles have vertices behind the eye, whose projection means
+     nothing: they keep perspective-correct planes (flagged). */
+  PlaneBasis basis = inside ? screen_linear_basis(v0, v1, v2, ref) : plane_basis(v0, v1, v2, ref, det);
+  flags |= inside ? 0u : CLR_TRI_PERSPECTIVE;
+  write_shade_positions(&basis, t.xyz, tri_id, vtx, stride, attr->shade_positions);
+#else
   PlaneBasis basis = plane_basis(v0, v1, v2, ref, det);
-  write_shade_tri(&basis, ref, t.xyz, back_face, tri_id, tri_material[tri_id], obj->shading, vtx,
+#endif
+  write_shade_tri(&basis, ref, t.xyz, flags, tri_id, tri_material[tri_id], obj->shading, vtx,
                   stride, shade_tris);
 #if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
   if (obj->shading != CLR_SHADING_PHONG)
@@ -251,9 +283,10 @@ __kernel void setup_triangles(__global const uint4* tris, __global const uint* t
                               uint stride, clr_ViewParams view, __global clr_RasterTri* setup_tris,
                               __global clr_ShadeTri* shade_tris, __global const float* vtx_colors,
                               __global const float* tri_colors, uint tri_stride,
-                              __global float* shade_colors, volatile __global clr_Counters* counters) {
+                              __global float* shade_colors, __global float* shade_positions,
+                              volatile __global clr_Counters* counters) {
   uint tri_id = get_global_id(0);
-  SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors};
+  SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors, shade_positions};
   if (tri_id < view.tri_count)
     setup_triangle_impl(tri_id, tris, tri_material, xforms, vtx, stride, &view, setup_tris,
                         shade_tris, &attr, counters);

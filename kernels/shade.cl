@@ -15,6 +15,7 @@ typedef struct ShadeInputs {
   __global const clr_Material* mats;
   __global const clr_Light* lights;
   __global const float* shade_colors;
+  __global const float* shade_positions; /* screen-linear mode: position planes */
 } ShadeInputs;
 
 /* View-space positions of the sample centres (x + 0.5, y + 0.5) at view depth d. */
@@ -59,17 +60,79 @@ inline clr_v3 color_set(__global const float* colors, uint16 tri, int s, float16
 }
 #endif
 
+/* Lanes whose attributes interpolate linearly in screen space
+ * (perspective_correct: false), except clipped triangles (flagged). */
+inline int16 screen_linear_lanes(uint16 flags) {
+#ifdef CLR_SCREEN_LINEAR
+  return (flags & CLR_TRI_PERSPECTIVE) == 0;
+#else
+  return (int16)0;
+#endif
+}
+
+/* View-space position of the surface at the samples: from the depth in the key
+ * (exact), or from screen-linear position planes. */
+inline clr_v3 surface_position(uint16 tri, float16 sx, float16 sy, float16 dx, float16 dy, float16 d,
+                               int16 linear, const clr_ViewParams* view, const ShadeInputs* in) {
+  clr_v3 p = sample_view_position(sx, sy, d, view);
+#ifdef CLR_SCREEN_LINEAR
+  if (any(linear)) {
+    __global const float* P = in->shade_positions;
+    uint16 b = tri * 9u;
+    clr_v3 q = v3(mad(CLR_GATHER16_ARRAY(P, b), dx, mad(CLR_GATHER16_ARRAY(P, b + 1u), dy, CLR_GATHER16_ARRAY(P, b + 2u))),
+                  mad(CLR_GATHER16_ARRAY(P, b + 3u), dx, mad(CLR_GATHER16_ARRAY(P, b + 4u), dy, CLR_GATHER16_ARRAY(P, b + 5u))),
+                  mad(CLR_GATHER16_ARRAY(P, b + 6u), dx, mad(CLR_GATHER16_ARRAY(P, b + 7u), dy, CLR_GATHER16_ARRAY(P, b + 8u))));
+    p = v3_select(p, q, linear);
+  }
+#endif
+  return p;
+}
+
+#if defined(CLR_AOV) && (CLR_AOV == CLR_AOV_NORMAL || CLR_AOV == CLR_AOV_DEPTH ||             \
+                         CLR_AOV == CLR_AOV_ALBEDO || CLR_AOV == CLR_AOV_SHADOW ||             \
+                         CLR_AOV == CLR_AOV_TRIANGLE_ID)
+#define CLR_GEOMETRIC_AOV 1
+/* The AOVs that are not a term of the equation (docs/aov.md). */
+inline clr_v3 geometric_aov(uint16 tri, float16 dx, float16 dy, float16 d, uint16 flags,
+                            uint16 shading, const ShadeInputs* in) {
+  __global const clr_ShadeTri* T = in->tris;
+#if CLR_AOV == CLR_AOV_NORMAL
+  int16 back = (flags & CLR_TRI_BACK_FACE) != 0;
+  clr_v3 face = v3(CLR_GATHER16(T, tri, face_n[0]), CLR_GATHER16(T, tri, face_n[1]),
+                   CLR_GATHER16(T, tri, face_n[2]));
+  clr_v3 n = v3_select(shading_normal(T, tri, dx, dy, back), v3_select(face, v3_neg(face), back),
+                       shading == (uint16)CLR_SHADING_FLAT);
+  return v3_mad(n, (float16)0.5f, v3s(0.5f, 0.5f, 0.5f));
+#elif CLR_AOV == CLR_AOV_DEPTH
+  return v3(d, d, d);
+#elif CLR_AOV == CLR_AOV_ALBEDO
+  clr_Mat16 m = clr_material_gather(in->mats, CLR_GATHER16_U(T, tri, material));
+  return m.kd;
+#elif CLR_AOV == CLR_AOV_SHADOW
+  return v3s(1.0f, 1.0f, 1.0f); /* no light casts shadows in this variant */
+#else
+  uint16 code = tri + 1u;
+  return v3(convert_float16(code & 255u) / 255.0f, convert_float16((code >> 8) & 255u) / 255.0f,
+            convert_float16((code >> 16) & 255u) / 255.0f);
+#endif
+}
+#endif
+
 inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const clr_ViewParams* view,
                           const clr_ShadeParams* sp, const ShadeInputs* in) {
   __global const clr_ShadeTri* T = in->tris;
   float16 dx = sx - CLR_GATHER16(T, tri, ref_x), dy = sy - CLR_GATHER16(T, tri, ref_y);
   uint16 flags = CLR_GATHER16_U(T, tri, flags);
   uint16 shading = (flags >> CLR_TRI_SHADING_SHIFT) & CLR_TRI_SHADING_MASK;
+#ifdef CLR_GEOMETRIC_AOV
+  return geometric_aov(tri, dx, dy, d, flags, shading, in);
+#endif
+  int16 linear = screen_linear_lanes(flags);
   clr_v3 color = v3s(0.0f, 0.0f, 0.0f);
 #ifdef CLR_HAS_PHONG
   int16 phong = shading == (uint16)CLR_SHADING_PHONG;
   if (any(phong)) {
-    clr_v3 p = sample_view_position(sx, sy, d, view);
+    clr_v3 p = surface_position(tri, sx, sy, dx, dy, d, linear, view, in);
     clr_v3 n = shading_normal(T, tri, dx, dy, (flags & CLR_TRI_BACK_FACE) != 0);
     clr_v3 v = clr_view_vector(p, view->orthographic);
     clr_Mat16 m = clr_material_gather(in->mats, CLR_GATHER16_U(T, tri, material));
@@ -80,7 +143,7 @@ inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const c
 #if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
   int16 interp = shading != (uint16)CLR_SHADING_PHONG;
   if (any(interp)) {
-    float16 scale = select((float16)1.0f, d, shading == (uint16)CLR_SHADING_GOURAUD);
+    float16 scale = select((float16)1.0f, d, shading == (uint16)CLR_SHADING_GOURAUD && !linear);
     clr_v3 c = color_set(in->shade_colors, tri, 0, dx, dy, scale);
     color = v3_select(color, c, interp);
   }
@@ -91,7 +154,8 @@ inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const c
 __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParams view,
                             clr_ShadeParams sp, __global const clr_ShadeTri* shade_tris,
                             __global const clr_Material* mats, __global const clr_Light* lights,
-                            __global const float* shade_colors, __global float* color,
+                            __global const float* shade_colors,
+                            __global const float* shade_positions, __global float* color,
                             uint plane_stride) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= pitch)
@@ -99,7 +163,11 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
   size_t offset = (size_t)y * pitch + x0;
   ulong16 key = vload16(0, vis + offset);
   int16 background = convert_int16(key == (ulong16)CLR_KEY_CLEAR);
+#if defined(CLR_AOV) && CLR_AOV != CLR_AOV_COLOR
+  clr_v3 c = v3s(0.0f, 0.0f, 0.0f); /* AOVs are 0 where no surface is seen */
+#else
   clr_v3 c = v3s(sp.background[0], sp.background[1], sp.background[2]);
+#endif
   if (!all(background)) {
     uint16 tri = convert_uint16(key & 0xffffffffUL);
     /* Background lanes borrow a drawn lane's triangle so every gather is in range. */
@@ -113,7 +181,7 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     float16 d = view_depth_from_z(z, view.orthographic);
     float16 sx = convert_float16((int16)x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)) + 0.5f;
     float16 sy = (float16)((float)y + 0.5f);
-    ShadeInputs in = {shade_tris, mats, lights, shade_colors};
+    ShadeInputs in = {shade_tris, mats, lights, shade_colors, shade_positions};
     clr_v3 lit = shade_block(tri, sx, sy, d, &view, &sp, &in);
     c = v3_select(lit, c, background);
   }

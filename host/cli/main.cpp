@@ -4,6 +4,9 @@
 // Every error is one line on stderr and a non-zero exit; no partial output file.
 #include "image/render_output.hpp"
 #include "clraster/clraster.hpp"
+#include "compare/compare_command.hpp"
+#include "reference/reference_command.hpp"
+#include "render/feature_plan.hpp"
 #include "scene/scene_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -117,6 +120,13 @@ int run_bench(const BenchArgs& a) {
   return 0;
 }
 
+int run_plan(const std::string& scene_path, const std::vector<std::string>& overrides,
+             const std::string& aov) {
+  clr::Scene scene = clr::load_scene_file(scene_path, overrides);
+  std::cout << clr::make_feature_plan(scene, clr::PlanOptions{aov}).describe();
+  return 0;
+}
+
 int run_devices() {
   for (const clr::DeviceInfo& d : clr::list_devices())
     std::cout << d.describe() << (d.is_cpu ? "  [cpu]" : "") << "\n";
@@ -141,6 +151,30 @@ int main(int argc, char** argv) {
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
+  std::string plan_scene, plan_aov;
+  std::vector<std::string> plan_overrides;
+  CLI::App* cmd_plan = app.add_subcommand("plan", "print the feature plan: passes, buffers, kernel variants");
+  cmd_plan->add_option("scene", plan_scene, "scene file")->required();
+  cmd_plan->add_option("--set", plan_overrides, "override a scene value: json.path=value");
+  cmd_plan->add_option("--aov", plan_aov, "plan for an AOV instead of the colour");
+  std::string cmp_a, cmp_b;
+  clr::CompareCliOptions cmp;
+  std::string cmp_diff;
+  CLI::App* cmd_compare = app.add_subcommand("compare", "error metrics between two images (PNG/EXR)");
+  cmd_compare->add_option("a", cmp_a, "first image")->required();
+  cmd_compare->add_option("b", cmp_b, "second image")->required();
+  cmd_compare->add_option("--diff", cmp_diff, "write a false-colour error image");
+  cmd_compare->add_option("--threshold", cmp.threshold, "per-pixel max-channel error counted as over");
+  cmd_compare->add_option("--diff-max", cmp.diff_max, "error at the top of the colour map");
+  std::string ref_scene, ref_out, ref_aov;
+  clr::ReferenceCommandOptions ref;
+  CLI::App* cmd_ref = app.add_subcommand("reference", "render the exact ray-cast reference image");
+  cmd_ref->add_option("scene", ref_scene, "scene file")->required();
+  cmd_ref->add_option("-o,--output", ref_out, "output image (.png or .exr)")->required();
+  cmd_ref->add_option("--set", ref.overrides, "override a scene value: json.path=value");
+  cmd_ref->add_option("--aov", ref_aov, "write one quantity instead of the colour");
+  cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)");
+  cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");
   BenchArgs bench;
   CLI::App* cmd_bench = app.add_subcommand("bench", "render N frames, reusing programs and buffers");
   cmd_bench->add_option("scene", bench.scene, "scene file")->required();
@@ -161,6 +195,22 @@ int main(int argc, char** argv) {
       return run_devices();
     if (*cmd_bench)
       return run_bench(bench);
+    if (*cmd_plan)
+      return run_plan(plan_scene, plan_overrides, plan_aov);
+    if (*cmd_compare) {
+      if (!cmp_diff.empty())
+        cmp.diff = cmp_diff;
+      return clr::run_compare_command(cmp_a, cmp_b, cmp);
+    }
+    if (*cmd_ref) {
+      if (!ref_aov.empty()) {
+        std::optional<clr::ref::Aov> aov = clr::ref::parse_aov(ref_aov);
+        if (!aov)
+          throw std::runtime_error("--aov: unknown AOV '" + ref_aov + "' (see docs/aov.md)");
+        ref.render.aov = *aov;
+      }
+      return clr::run_reference_command(ref_scene, ref_out, ref);
+    }
   } catch (const std::exception& e) {
     std::string msg = e.what();
     std::cerr << "clraster: " << msg << (msg.empty() || msg.back() != '\n' ? "\n" : "");

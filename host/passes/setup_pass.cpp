@@ -18,7 +18,8 @@ void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& vie
            view.vtx.buffer(), cl_uint(scene.vertex_stride), params, view.setup_tris.buffer(),
            shade ? shade->shade_tris.buffer() : none, shade ? shade->vtx_colors.buffer() : none,
            shade ? shade->tri_colors.buffer() : none, cl_uint(scene.tri_stride),
-           shade ? shade->shade_colors.buffer() : none, view.counters.buffer());
+           shade ? shade->shade_colors.buffer() : none, shade ? shade->shade_positions.buffer() : none,
+           view.counters.buffer());
   l.launch("setup", setup_, cl::NDRange(scene.tri_count), cl::NDRange(64));
 }
 

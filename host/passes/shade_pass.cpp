@@ -10,7 +10,7 @@ void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, ShadeBuffers& sh
                         const SampleGrid& grid) {
   set_args(shade_, shade.vis.buffer(), cl_uint(grid.pitch), params, sp, shade.shade_tris.buffer(),
            scene.materials.buffer(), scene.lights.buffer(), shade.shade_colors.buffer(),
-           shade.color.buffer(), cl_uint(grid.count()));
+           shade.shade_positions.buffer(), shade.color.buffer(), cl_uint(grid.count()));
   l.launch("shade", shade_, cl::NDRange(grid.pitch / 16, grid.rows), cl::NDRange(1, 8));
 }
 

@@ -23,7 +23,7 @@ Emitter base_emitter(const Light &light, int index) {
   e.intensity = glm::dvec3(light.rgb_intensity());
   e.attenuation = light.attenuation;
   if (light.type == LightType::spot) {
-    e.cos_cutoff = std::cos(light.cutoff_deg * std::numbers::pi / 180.0);
+    e.cos_cutoff = light.cos_cutoff();
     e.exponent = light.exponent;
   }
   e.shadow = light.shadow.method;

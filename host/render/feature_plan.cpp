@@ -1,6 +1,7 @@
 // Scene analysis -> feature plan. Each decision records why it was made.
 #include "render/feature_plan.hpp"
 
+#include "clr_shared.h"
 #include "render/scene_geometry.hpp"
 
 #include <sstream>
@@ -44,6 +45,8 @@ std::vector<std::string> lighting_defines(const FeaturePlan& p) {
 
 std::vector<std::string> shading_defines(const FeaturePlan& p) {
   std::vector<std::string> d;
+  if (p.aov_code != CLR_AOV_COLOR) d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
+  if (!p.perspective_correct) d.push_back("CLR_SCREEN_LINEAR");
   if (p.phong) d.push_back("CLR_HAS_PHONG");
   if (p.gouraud) d.push_back("CLR_HAS_GOURAUD");
   if (p.flat) d.push_back("CLR_HAS_FLAT");
@@ -89,6 +92,8 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
   p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
   p.buffers.push_back({"shade_tris", tris * 64, "per-triangle shading records"});
+  if (!p.perspective_correct)
+    p.buffers.push_back({"shade_positions", tris * 9 * 4, "screen-linear position planes"});
   if (p.gouraud || p.flat)
     p.buffers.push_back({"shade_colors", tris * 9 * 4 * std::uint64_t(p.color_sets),
                          "Gouraud/flat colour-set planes"});
@@ -111,10 +116,6 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
     for (const Object& o : scene.objects)
       if (o.transparent)
         fail("transparency (objects with alpha < 1)");
-  if (!p.perspective_correct)
-    fail("render.perspective_correct = false");
-  if (!p.aov.empty())
-    fail("--aov " + p.aov);
 }
 
 } // namespace
@@ -126,13 +127,29 @@ const PlannedProgram& FeaturePlan::program(const std::string& file) const {
   throw std::logic_error("feature plan has no program " + file);
 }
 
+int aov_code(const std::string& aov) {
+  static const char* names[] = {"color",    "normal",   "depth",    "albedo",   "diffuse",
+                                "specular", "ambient",  "emission", "shadow",   "triangle-id"};
+  if (aov.empty())
+    return CLR_AOV_COLOR;
+  for (int i = 0; i < 10; ++i)
+    if (aov == names[i])
+      return i;
+  throw std::runtime_error("--aov: unknown AOV '" + aov +
+                           "' (normal, depth, albedo, diffuse, specular, ambient, emission, shadow, "
+                           "triangle-id; see docs/aov.md)");
+}
+
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   FeaturePlan p;
   p.aov = options.aov;
+  p.aov_code = aov_code(options.aov);
   p.blinn = scene.render.reflection == Reflection::blinn_phong;
   p.perspective_correct = scene.render.perspective_correct;
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
+  if (p.aov_code == CLR_AOV_TRIANGLE_ID)
+    p.samples_log2 = 0, p.samples = 1; // the id seen through the pixel centre, never averaged
   p.width = std::uint32_t(scene.image.width);
   p.height = std::uint32_t(scene.image.height);
   p.sample_width = p.width << p.samples_log2;

@@ -41,6 +41,7 @@ struct FeaturePlan {
   std::uint32_t sample_width = 0, sample_height = 0;   // sample grid
   int color_sets = 1;
   std::string aov;
+  int aov_code = 0; // CLR_AOV_*
 
   // Derived: what runs, what is allocated, what is compiled.
   std::vector<PlannedPass> passes;

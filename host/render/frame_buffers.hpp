@@ -40,6 +40,7 @@ struct ShadeBuffers {
   DeviceBuffer<float> vtx_colors{"vtx_colors"};          // vertex_light output
   DeviceBuffer<float> tri_colors{"tri_colors"};          // face_light output
   DeviceBuffer<float> shade_colors{"shade_colors"};      // colour-set planes per triangle
+  DeviceBuffer<float> shade_positions{"shade_positions"}; // screen-linear position planes
   DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
   DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};

@@ -138,6 +138,8 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
   if (plan.flat)
     shade_buffers.tri_colors.reserve(ctx, 2 * sets * 3 * b.tri_stride);
+  if (!plan.perspective_correct)
+    shade_buffers.shade_positions.reserve(ctx, 9 * std::size_t(b.tri_count));
   if (plan.gouraud || plan.flat)
     shade_buffers.shade_colors.reserve(ctx, sets * CLR_COLOR_SET_FLOATS * b.tri_count);
   shade_buffers.vis.reserve(ctx, grid.count());

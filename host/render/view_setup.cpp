@@ -81,7 +81,7 @@ clr_Light device_light(const Light& l, const glm::dmat4& view) {
     d.intensity[c] = i[c];
     d.attenuation[c] = float(l.attenuation[c]);
   }
-  d.cos_cutoff = float(std::cos(glm::radians(l.cutoff_deg)));
+  d.cos_cutoff = float(l.cos_cutoff());
   d.exponent = float(l.exponent);
   d.type = l.type == LightType::directional ? CLR_LIGHT_DIRECTIONAL
            : l.type == LightType::spot      ? CLR_LIGHT_SPOT

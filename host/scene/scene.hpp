@@ -5,6 +5,7 @@
 // coordinates, camera-relative view transforms); per-vertex data is float.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -44,7 +45,7 @@ struct Shadow {
   int resolution = 2048;        // map: texels per side (per cube face for point lights)
   std::optional<double> bias;   // map: world units along the ray to the light; unset = renderer default
   int pcf = 1;                  // map: PCF kernel width in texels (1 = hard)
-  glm::dvec4 plane{0, 1, 0, 0}; // planar: a*x + b*y + c*z + d = 0
+  glm::dvec4 plane{0, 1, 0, 0}; // planar: a*x + b*y + c*z + d = 0, normalised so |(a, b, c)| = 1
 };
 
 struct AreaLight {
@@ -64,6 +65,9 @@ struct Light {
   Shadow shadow;
   std::optional<AreaLight> area;
   glm::vec3 rgb_intensity() const { return color * intensity; }
+  // cos(cutoff), exactly 0 for the 90-degree half-space cone (std::cos gives
+  // 6e-17 there, which would put points exactly at 90 degrees outside it).
+  double cos_cutoff() const { return cutoff_deg == 90.0 ? 0.0 : std::cos(cutoff_deg * 3.14159265358979323846 / 180.0); }
 };
 
 enum class Shading { flat, gouraud, phong };

@@ -3,27 +3,13 @@
 // double-precision reference renderer (host/reference).
 #include "clraster/clraster.hpp"
 #include "reference/reference_renderer.hpp"
+#include "support/reference_compare.hpp"
 #include "support/scene_builder.hpp"
 
 #include <gtest/gtest.h>
 
 namespace clr::test {
 namespace {
-
-struct Image {
-  int w = 0, h = 0;
-  std::vector<float> rgb;
-  glm::vec3 at(int x, int y) const {
-    const float* p = &rgb[3 * (std::size_t(y) * w + x)];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Image render(const Scene& s) {
-  Renderer r;
-  RenderResult out = r.render(s);
-  return {out.width, out.height, out.rgb};
-}
 
 // The pixel whose centre is nearest to where view-space direction `p` projects.
 glm::ivec2 project_to_pixel(const Scene& s, glm::dvec3 world) {
@@ -92,49 +78,6 @@ TEST(EndToEnd, TriangleBehindTheCameraDrawsNothing) {
       ASSERT_EQ(img.at(x, y), s.image.background) << x << "," << y;
 }
 
-// Pixels away from silhouettes: the 3x3 neighbourhood sees one triangle-id
-// object in the reference. Returns the worst per-channel difference there.
-float max_interior_error(const Scene& s, const Image& img) {
-  ref::ReferenceOptions ro;
-  ref::FloatImage want = ref::render_reference(s, ro);
-  ro.aov = ref::Aov::triangle_id;
-  ref::FloatImage ids = ref::render_reference(s, ro);
-  auto id = [&](int x, int y) {
-    const float* p = &ids.pixels[3 * (std::size_t(y) * s.image.width + x)];
-    return int(std::lround(p[0] * 255)) + 256 * int(std::lround(p[1] * 255)) + 65536 * int(std::lround(p[2] * 255));
-  };
-  auto object_of = [&](int code) {
-    if (code == 0)
-      return -1;
-    int tri = code - 1;
-    for (std::size_t o = 0; o < s.objects.size(); ++o) {
-      int n = int(s.objects[o].mesh->triangles.size());
-      if (tri < n)
-        return int(o);
-      tri -= n;
-    }
-    return -2;
-  };
-  float worst = 0;
-  int checked = 0;
-  for (int y = 1; y + 1 < img.h; ++y)
-    for (int x = 1; x + 1 < img.w; ++x) {
-      int o = object_of(id(x, y));
-      bool interior = o >= 0;
-      for (int dy = -1; dy <= 1 && interior; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          interior &= object_of(id(x + dx, y + dy)) == o;
-      if (!interior)
-        continue;
-      ++checked;
-      for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(img.rgb[3 * (std::size_t(y) * img.w + x) + c] -
-                                         want.pixels[3 * (std::size_t(y) * img.w + x) + c]));
-    }
-  EXPECT_GT(checked, img.w * img.h / 4);
-  return worst;
-}
-
 Scene mixed_lights_scene(Reflection reflection) {
   Scene s = empty_scene(80, 60);
   s.camera.eye = {0.5, 2.0, 5.0};
@@ -162,14 +105,14 @@ Scene mixed_lights_scene(Reflection reflection) {
 // double-precision evaluation at the exact hit: 2e-4 absolute in linear colour.
 TEST(EndToEnd, PhongShadingMatchesDoubleReference) {
   Scene s = mixed_lights_scene(Reflection::phong);
-  float err = max_interior_error(s, render(s));
+  float err = max_interior_error(s, render(s), ref::ReferenceOptions{});
   RecordProperty("max_error", std::to_string(err));
   EXPECT_LT(err, 2e-4f);
 }
 
 TEST(EndToEnd, BlinnPhongShadingMatchesDoubleReference) {
   Scene s = mixed_lights_scene(Reflection::blinn_phong);
-  float err = max_interior_error(s, render(s));
+  float err = max_interior_error(s, render(s), ref::ReferenceOptions{});
   RecordProperty("max_error", std::to_string(err));
   EXPECT_LT(err, 2e-4f);
 }
