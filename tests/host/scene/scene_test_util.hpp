@@ -6,6 +6,7 @@
 #include "scene/scene_load.hpp"
 #include "support/test_paths.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -20,6 +21,16 @@ inline std::filesystem::path write_file(const std::filesystem::path &path,
   std::ofstream out(path, std::ios::binary);
   out << text;
   return path;
+}
+
+// A fresh scratch directory private to the running test (ctest runs tests in
+// parallel processes, so a directory shared between tests would race).
+inline std::filesystem::path test_scratch(const std::string &name = "") {
+  const ::testing::TestInfo *info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string id = std::string(info->test_suite_name()) + "." + info->name();
+  std::replace(id.begin(), id.end(), '/', '_'); // parameterised names hold '/'
+  id = "scene/" + id;
+  return scratch_dir(name.empty() ? id : id + "/" + name);
 }
 
 // The message of the SceneError `fn` throws, or "<no error>" / "<other: ...>".

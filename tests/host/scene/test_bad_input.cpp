@@ -76,7 +76,7 @@ TEST_P(SceneBadInput, Rejects) {
   const Case &c = GetParam();
   json doc = base_scene();
   c.mutate(doc);
-  const fs::path dir = test::scratch_dir("bad_input");
+  const fs::path dir = test::test_scratch();
   const std::string message = error_of([&] { load_scene_json(doc, dir, "test.json"); });
   EXPECT_THAT(message, StartsWith("test.json: " + c.path + ": "));
   EXPECT_THAT(message, HasSubstr(c.reason));
@@ -323,7 +323,7 @@ INSTANTIATE_TEST_SUITE_P(Scene, SceneBadInput, ::testing::ValuesIn(cases),
 // ---------------------------------------------------------------- whole files
 
 struct Files {
-  fs::path dir = test::scratch_dir("bad_input_files");
+  fs::path dir = test::test_scratch();
   std::string label(const std::string &name) const { return (dir / name).generic_string(); }
   std::string load(const std::string &name, const std::string &text) const {
     write_file(dir / name, text);

@@ -23,7 +23,7 @@ const fs::path assimp = "/usr/share/assimp/models";
 
 ObjData load_text(const std::string &name, const std::string &text,
                   const std::string &mtl_name = "", const std::string &mtl = "") {
-  const fs::path dir = test::scratch_dir("mesh_obj_" + name);
+  const fs::path dir = test::test_scratch(name);
   if (!mtl_name.empty())
     write_file(dir / mtl_name, mtl);
   return load_obj(write_file(dir / (name + ".obj"), text), name + ".obj");
@@ -269,7 +269,7 @@ TEST(SceneMeshObj, MalformedObjNamesFileAndLine) {
 }
 
 TEST(SceneMeshObj, MissingFile) {
-  const fs::path dir = test::scratch_dir("mesh_obj_missing");
+  const fs::path dir = test::test_scratch();
   EXPECT_EQ(error_of([&] { load_obj(dir / "nothing.obj", "nothing.obj"); }),
             "nothing.obj: cannot open file");
   EXPECT_EQ(error_of([&] { load_obj(dir, "dir.obj"); }), "dir.obj: is a directory, not a file");
@@ -288,7 +288,7 @@ TEST(SceneMeshObj, RandomTextNeverCrashesOrDisagrees) {
   const char *words[] = {"v",   "vn",   "vt",    "f", "1",      "0.5", "1e3", "x",
                          "1/1", "1//1", "3/1/1", "#", "usemtl", "g",   "s",   "o",
                          "nan", "/",    "-4",    "0", "1/",     "//1", "+1",  "1e99"};
-  const fs::path dir = test::scratch_dir("mesh_obj_random");
+  const fs::path dir = test::test_scratch();
   std::uint32_t state = 12345;
   auto next = [&] { return state = state * 1664525u + 1013904223u; };
   int loaded = 0;

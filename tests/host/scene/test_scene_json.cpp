@@ -288,7 +288,7 @@ TEST(SceneJson, ExtensionKeysAreAcceptedEverywhere) {
 // ---------------------------------------------------------------- meshes from files
 
 struct MeshScene {
-  fs::path dir = test::scratch_dir("scene_json_meshes");
+  fs::path dir = test::test_scratch();
   MeshScene() {
     write_file(dir / "models/quad.obj", std::string("mtllib quad.mtl\n") + test::small_obj() +
                                             "usemtl blue\nf 1 3 4\nusemtl glassy\nf 1 2 4\n");
@@ -435,7 +435,7 @@ TEST(SceneJson, ContractExample) {
   ASSERT_NE(start, std::string::npos);
   const std::size_t end = text.find("```", start + 8);
   json doc = json::parse(text.substr(start + 8, end - start - 8));
-  const fs::path dir = test::scratch_dir("scene_json_contract");
+  const fs::path dir = test::test_scratch();
   write_file(dir / "models/bunny.obj", test::small_obj());
   EXPECT_EQ(error_of([&] { load_json(doc, dir); }),
             "test.json: objects[1].material: unknown material 'floor' (the scene defines 'glass', "
@@ -516,7 +516,7 @@ TEST(SceneJson, OverrideErrorsNameTheOverride) {
 }
 
 TEST(SceneJson, OverridesAreValidatedLikeTheFile) {
-  const fs::path dir = test::scratch_dir("scene_json_override_file");
+  const fs::path dir = test::test_scratch();
   write_file(dir / "s.json", minimal_scene().dump());
   const std::string label = (dir / "s.json").generic_string();
   EXPECT_EQ(error_of([&] { load_scene_file(dir / "s.json", {"render.samples=3"}); }),
