@@ -117,7 +117,8 @@ typedef struct clr_ObjectXform {
   clr_u32 shading;    /* CLR_SHADING_* of the object */
   clr_u32 two_sided;  /* 1: cull none (back faces drawn and lit flipped) */
   clr_u32 cull_back;  /* 1: back faces are culled in this view */
-  clr_u32 pad_[3];
+  clr_u32 skip;       /* 1: not drawn in this view (a non-caster in a shadow view) */
+  clr_u32 pad_[2];
 } clr_ObjectXform;    /* 128 bytes */
 
 /* ---- one view: camera or light (uniform for every kernel of a pass) ---- */
@@ -191,7 +192,36 @@ typedef struct clr_ShadeParams {
   clr_u32 spot_count;      /* then spot_count spot lights, */
   clr_u32 directional_count; /* then directional lights */
   clr_u32 shadowed_count;  /* lights with a shadow slot */
-} clr_ShadeParams;         /* 48 bytes */
+  clr_u32 aov_shadow_first, aov_shadow_count; /* `shadow` AOV: slots of the first shadowed light */
+  clr_u32 pad_[2];
+} clr_ShadeParams;         /* 64 bytes */
+
+/* ---- shadows ------------------------------------------------------------ */
+/* Every shadowed light (or area-light sample) has a shadow slot k; its
+ * visibility multiplies the light's contribution (colour set 1+k for Gouraud
+ * and flat). clr_ShadowLight.method says how the visibility is found. */
+#define CLR_SHADOW_MAP 1u
+#define CLR_SHADOW_VOLUME 2u
+#define CLR_SHADOW_PLANAR 3u
+
+typedef struct clr_ShadowView { /* one face of a shadow map, rendered like a camera view */
+  clr_f32 m[12];         /* camera view space -> light view space, 3x4 row-major */
+  clr_f32 proj_x, proj_y;  /* as clr_ViewParams */
+  clr_u32 orthographic;
+  clr_u32 map_offset;    /* first texel of this face in shadow_maps (pitch = resolution) */
+} clr_ShadowView;        /* 64 bytes */
+
+typedef struct clr_ShadowLight {
+  clr_f32 to_world[12];  /* camera view -> world rotation, rows padded to 4 (cube face choice) */
+  clr_f32 light_pos[4];  /* view space */
+  clr_u32 method;        /* CLR_SHADOW_* */
+  clr_u32 first_view, view_count; /* its clr_ShadowView faces: 1, or 6 for a cube */
+  clr_u32 resolution;    /* texels per side of each face (a multiple of 16) */
+  clr_i32 pcf;           /* PCF kernel width in texels (odd) */
+  clr_f32 bias;          /* world units along the ray to the light; < 0: renderer default */
+  clr_u32 plane_bit;     /* planar: bit of this slot in planar_mask */
+  clr_u32 pad_;
+} clr_ShadowLight;       /* 96 bytes */
 
 /* ---- counters, cleared by clear_counters, read back once per frame ----- */
 typedef struct clr_Counters {

@@ -10,7 +10,16 @@
 #include "lib/depth.clh"
 #include "lib/lighting.clh"
 
+#ifdef CLR_HAS_SHADOW_MAP
+#include "lib/shadow_lookup.clh"
+#endif
+
 typedef struct ShadeInputs {
+#ifdef CLR_HAS_SHADOWS
+  __global const clr_ShadowLight* shadow_lights;
+  __global const clr_ShadowView* shadow_views;
+  __global const uint* shadow_maps;
+#endif
   __global const clr_ShadeTri* tris;
   __global const clr_Material* mats;
   __global const clr_Light* lights;
@@ -88,16 +97,31 @@ inline clr_v3 surface_position(uint16 tri, float16 sx, float16 sy, float16 dx, f
   return p;
 }
 
+#ifdef CLR_HAS_SHADOWS
+/* Visibility of shadow slot `slot` at the samples (docs: lib/shadow_lookup.clh). */
+inline float16 slot_visibility(uint slot, clr_v3 p, clr_v3 n, const ShadeInputs* in) {
+  uint method = in->shadow_lights[slot].method;
+#ifdef CLR_HAS_SHADOW_MAP
+  if (method == CLR_SHADOW_MAP) {
+    ShadowInputs si = {in->shadow_lights, in->shadow_views, in->shadow_maps};
+    return shadow_map_visibility(slot, p, n, &si);
+  }
+#endif
+  return (float16)1.0f;
+}
+#endif
+
 #if defined(CLR_AOV) && (CLR_AOV == CLR_AOV_NORMAL || CLR_AOV == CLR_AOV_DEPTH ||             \
                          CLR_AOV == CLR_AOV_ALBEDO || CLR_AOV == CLR_AOV_SHADOW ||             \
                          CLR_AOV == CLR_AOV_TRIANGLE_ID)
 #define CLR_GEOMETRIC_AOV 1
 /* The AOVs that are not a term of the equation (docs/aov.md). */
-inline clr_v3 geometric_aov(uint16 tri, float16 dx, float16 dy, float16 d, uint16 flags,
-                            uint16 shading, const ShadeInputs* in) {
+inline clr_v3 geometric_aov(uint16 tri, float16 sx, float16 sy, float16 dx, float16 dy, float16 d,
+                            uint16 flags, uint16 shading, const clr_ViewParams* view,
+                            const clr_ShadeParams* sp, const ShadeInputs* in) {
   __global const clr_ShadeTri* T = in->tris;
-#if CLR_AOV == CLR_AOV_NORMAL
   int16 back = (flags & CLR_TRI_BACK_FACE) != 0;
+#if CLR_AOV == CLR_AOV_NORMAL
   clr_v3 face = v3(CLR_GATHER16(T, tri, face_n[0]), CLR_GATHER16(T, tri, face_n[1]),
                    CLR_GATHER16(T, tri, face_n[2]));
   clr_v3 n = v3_select(shading_normal(T, tri, dx, dy, back), v3_select(face, v3_neg(face), back),
@@ -109,7 +133,19 @@ inline clr_v3 geometric_aov(uint16 tri, float16 dx, float16 dy, float16 d, uint1
   clr_Mat16 m = clr_material_gather(in->mats, CLR_GATHER16_U(T, tri, material));
   return m.kd;
 #elif CLR_AOV == CLR_AOV_SHADOW
-  return v3s(1.0f, 1.0f, 1.0f); /* no light casts shadows in this variant */
+  float16 vis = 1.0f;
+#ifdef CLR_HAS_SHADOWS
+  if (sp->aov_shadow_count) {
+    clr_v3 p = sample_view_position(sx, sy, d, view);
+    clr_v3 n = v3(CLR_GATHER16(T, tri, face_n[0]), CLR_GATHER16(T, tri, face_n[1]),
+                  CLR_GATHER16(T, tri, face_n[2]));
+    vis = 0.0f;
+    for (uint k = 0; k < sp->aov_shadow_count; ++k)
+      vis += slot_visibility(sp->aov_shadow_first + k, p, n, in);
+    vis /= (float)sp->aov_shadow_count;
+  }
+#endif
+  return v3(vis, vis, vis);
 #else
   uint16 code = tri + 1u;
   return v3(convert_float16(code & 255u) / 255.0f, convert_float16((code >> 8) & 255u) / 255.0f,
@@ -125,18 +161,34 @@ inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const c
   uint16 flags = CLR_GATHER16_U(T, tri, flags);
   uint16 shading = (flags >> CLR_TRI_SHADING_SHIFT) & CLR_TRI_SHADING_MASK;
 #ifdef CLR_GEOMETRIC_AOV
-  return geometric_aov(tri, dx, dy, d, flags, shading, in);
+  return geometric_aov(tri, sx, sy, dx, dy, d, flags, shading, view, sp, in);
 #endif
   int16 linear = screen_linear_lanes(flags);
+  int16 back = (flags & CLR_TRI_BACK_FACE) != 0;
   clr_v3 color = v3s(0.0f, 0.0f, 0.0f);
+#ifdef CLR_HAS_SHADOWS
+  /* Shadows are tested per sample in every shading model, at the true
+     surface point; the receiver plane is the triangle's own (geometric) plane,
+     the surface the shadow map actually stored. */
+  clr_v3 p_true = sample_view_position(sx, sy, d, view);
+  clr_v3 n_shadow = v3(CLR_GATHER16(T, tri, face_n[0]), CLR_GATHER16(T, tri, face_n[1]),
+                       CLR_GATHER16(T, tri, face_n[2]));
+  float16 vis[CLR_SHADOW_SLOTS];
+  for (uint k = 0; k < CLR_SHADOW_SLOTS; ++k)
+    vis[k] = slot_visibility(k, p_true, n_shadow, in);
+#endif
 #ifdef CLR_HAS_PHONG
   int16 phong = shading == (uint16)CLR_SHADING_PHONG;
   if (any(phong)) {
     clr_v3 p = surface_position(tri, sx, sy, dx, dy, d, linear, view, in);
-    clr_v3 n = shading_normal(T, tri, dx, dy, (flags & CLR_TRI_BACK_FACE) != 0);
+    clr_v3 n = shading_normal(T, tri, dx, dy, back);
     clr_v3 v = clr_view_vector(p, view->orthographic);
     clr_Mat16 m = clr_material_gather(in->mats, CLR_GATHER16_U(T, tri, material));
     clr_v3 c = v3_add(clr_ambient_emissive(&m, sp), clr_light_sum(in->lights, sp, -1, p, n, v, &m));
+#ifdef CLR_HAS_SHADOWS
+    for (uint k = 0; k < CLR_SHADOW_SLOTS; ++k)
+      c = v3_mad(clr_light_sum(in->lights, sp, (int)k, p, n, v, &m), vis[k], c);
+#endif
     color = v3_select(color, c, phong);
   }
 #endif
@@ -145,6 +197,10 @@ inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const c
   if (any(interp)) {
     float16 scale = select((float16)1.0f, d, shading == (uint16)CLR_SHADING_GOURAUD && !linear);
     clr_v3 c = color_set(in->shade_colors, tri, 0, dx, dy, scale);
+#ifdef CLR_HAS_SHADOWS
+    for (uint k = 0; k < CLR_SHADOW_SLOTS; ++k)
+      c = v3_mad(color_set(in->shade_colors, tri, (int)k + 1, dx, dy, scale), vis[k], c);
+#endif
     color = v3_select(color, c, interp);
   }
 #endif
@@ -152,7 +208,9 @@ inline clr_v3 shade_block(uint16 tri, float16 sx, float16 sy, float16 d, const c
 }
 
 __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParams view,
-                            clr_ShadeParams sp, __global const clr_ShadeTri* shade_tris,
+                            clr_ShadeParams sp, __global const clr_ShadowLight* shadow_lights,
+                            __global const clr_ShadowView* shadow_views,
+                            __global const uint* shadow_maps, __global const clr_ShadeTri* shade_tris,
                             __global const clr_Material* mats, __global const clr_Light* lights,
                             __global const float* shade_colors,
                             __global const float* shade_positions, __global float* color,
@@ -181,7 +239,11 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     float16 d = view_depth_from_z(z, view.orthographic);
     float16 sx = convert_float16((int16)x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)) + 0.5f;
     float16 sy = (float16)((float)y + 0.5f);
+#ifdef CLR_HAS_SHADOWS
+    ShadeInputs in = {shadow_lights, shadow_views, shadow_maps, shade_tris, mats, lights, shade_colors, shade_positions};
+#else
     ShadeInputs in = {shade_tris, mats, lights, shade_colors, shade_positions};
+#endif
     clr_v3 lit = shade_block(tri, sx, sy, d, &view, &sp, &in);
     c = v3_select(lit, c, background);
   }

@@ -47,6 +47,17 @@ public:
     return out;
   }
 
+  // Elements [first, first + count) as a buffer of their own (a sub-buffer).
+  // The byte offset must meet CL_DEVICE_MEM_BASE_ADDR_ALIGN (128 bytes on PoCL);
+  // callers lay out per-view data at 128-byte strides.
+  cl::Buffer sub(std::size_t first, std::size_t count) const {
+    cl_buffer_region region{first * sizeof(T), std::max<std::size_t>(count, 1) * sizeof(T)};
+    return cl_call("clCreateSubBuffer(" + name_ + ")", [&] {
+      return const_cast<cl::Buffer&>(buffer_).createSubBuffer(CL_MEM_READ_WRITE,
+                                                               CL_BUFFER_CREATE_TYPE_REGION, &region);
+    });
+  }
+
   const cl::Buffer& buffer() const { return buffer_; }
   std::size_t capacity() const { return capacity_; }
   std::size_t bytes() const { return capacity_ * sizeof(T); }

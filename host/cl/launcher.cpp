@@ -32,7 +32,7 @@ void Launcher::launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange 
     queue_.enqueueNDRangeKernel(kernel, cl::NullRange, round_up(global, local), local, nullptr,
                                 &event);
   });
-  events_.emplace_back(stage, event);
+  events_.emplace_back(scope_.empty() ? stage : scope_, event);
 }
 
 std::vector<StageTime> Launcher::collect() {

@@ -29,7 +29,22 @@ public:
   std::vector<StageTime> collect();
   cl::CommandQueue& queue() { return queue_; }
 
+  // While a Scope lives, every launch is timed under its stage name (e.g. all
+  // the passes of one light's shadow map under "shadow map: light 1").
+  class Scope {
+  public:
+    Scope(Launcher& l, std::string stage) : l_(l), saved_(std::move(l.scope_)) { l_.scope_ = std::move(stage); }
+    ~Scope() { l_.scope_ = std::move(saved_); }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+  private:
+    Launcher& l_;
+    std::string saved_;
+  };
+
 private:
+  std::string scope_;
   cl::CommandQueue& queue_;
   std::vector<std::pair<std::string, cl::Event>> events_;
 };

@@ -33,6 +33,8 @@ int run_render(const RenderArgs& a) {
   if (a.height > 0)
     overrides.push_back("image.height=" + std::to_string(a.height));
   clr::Scene scene = clr::load_scene_file(a.scene, overrides);
+  for (const std::string& w : scene.warnings)
+    std::cerr << "clraster: warning: " << w << "\n";
   clr::ImageKind kind = clr::image_kind_for(a.out); // checks the extension before any work
   clr::RenderOptions options;
   options.device = a.device;

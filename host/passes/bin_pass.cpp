@@ -11,12 +11,12 @@ void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const cl
   clear.u32(l, view.bin_counts.buffer(), tiles, 0);
   // The raster triangle count is only known on the device: launch over the
   // capacity, kernels stop at the counter.
-  set_args(count_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.counters.buffer());
+  set_args(count_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.view_counters);
   l.launch("bin", count_, cl::NDRange(params.raster_capacity), cl::NDRange(64));
   set_args(offsets_, params, view.bin_counts.buffer(), view.bin_offsets.buffer());
   l.launch("bin", offsets_, cl::NDRange(1), cl::NDRange(1));
   set_args(scatter_, view.setup_tris.buffer(), params, view.bin_counts.buffer(),
-           view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), view.counters.buffer());
+           view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), view.view_counters);
   l.launch("bin", scatter_, cl::NDRange(params.raster_capacity), cl::NDRange(64));
 }
 

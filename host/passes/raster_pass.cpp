@@ -18,7 +18,7 @@ void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& p
                          const cl::Buffer& target, std::uint32_t pitch) {
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
   set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(),
-           view.bin_tri_ids.buffer(), target, cl_uint(pitch), view.counters.buffer());
+           view.bin_tri_ids.buffer(), target, cl_uint(pitch), view.view_counters);
   l.launch("raster", raster_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
 }
 

@@ -14,12 +14,12 @@ void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& vie
     unused_.reserve(ctx, 16);
   }
   const cl::Buffer& none = unused_.buffer();
-  set_args(setup_, scene.tris.buffer(), scene.tri_material.buffer(), view.xforms.buffer(),
+  set_args(setup_, scene.tris.buffer(), scene.tri_material.buffer(), view.view_xforms,
            view.vtx.buffer(), cl_uint(scene.vertex_stride), params, view.setup_tris.buffer(),
            shade ? shade->shade_tris.buffer() : none, shade ? shade->vtx_colors.buffer() : none,
            shade ? shade->tri_colors.buffer() : none, cl_uint(scene.tri_stride),
            shade ? shade->shade_colors.buffer() : none, shade ? shade->shade_positions.buffer() : none,
-           view.counters.buffer());
+           view.view_counters);
   l.launch("setup", setup_, cl::NDRange(scene.tri_count), cl::NDRange(64));
 }
 

@@ -12,7 +12,8 @@ class ShadePass {
 public:
   ShadePass(ProgramCache& cache, const FeaturePlan& plan);
   void enqueue(Launcher& l, const SceneBuffers& scene, ShadeBuffers& shade,
-               const clr_ViewParams& params, const clr_ShadeParams& sp, const SampleGrid& grid);
+               const ShadowBuffers& shadows, const clr_ViewParams& params,
+               const clr_ShadeParams& sp, const SampleGrid& grid);
 
 private:
   cl::Kernel shade_;

@@ -18,7 +18,7 @@ VertexPass::VertexPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_
 void VertexPass::transform(Launcher& l, const SceneBuffers& scene, ViewBuffers& view,
                            const clr_ViewParams& params) {
   set_args(transform_, scene.mesh_pos.buffer(), scene.mesh_nrm.buffer(), cl_uint(scene.vertex_stride),
-           scene.block_object.buffer(), view.xforms.buffer(), params, view.vtx.buffer(),
+           scene.block_object.buffer(), view.view_xforms, params, view.vtx.buffer(),
            cl_uint(scene.vertex_stride), cl_uint(scene.block_count));
   l.launch("vertex", transform_, cl::NDRange(scene.block_count), cl::NDRange(8));
 }
@@ -27,7 +27,7 @@ void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers
                        ShadeBuffers& shade, const clr_ShadeParams& sp, const clr_ViewParams& params) {
   if (plan_.gouraud) {
     set_args(vertex_light_, view.vtx.buffer(), cl_uint(scene.vertex_stride),
-             scene.block_object.buffer(), view.xforms.buffer(), scene.vertex_material.buffer(),
+             scene.block_object.buffer(), view.view_xforms, scene.vertex_material.buffer(),
              scene.materials.buffer(), scene.lights.buffer(), sp, params.orthographic,
              shade.vtx_colors.buffer(), cl_uint(scene.block_count));
     l.launch("vertex_light", vertex_light_, cl::NDRange(scene.block_count), cl::NDRange(8));
@@ -35,7 +35,7 @@ void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers
   if (plan_.flat) {
     cl_uint blocks = scene.tri_stride / CLR_VERTEX_BLOCK;
     set_args(face_light_, view.vtx.buffer(), cl_uint(scene.vertex_stride), scene.tris.buffer(),
-             scene.tri_material.buffer(), view.xforms.buffer(), scene.materials.buffer(),
+             scene.tri_material.buffer(), view.view_xforms, scene.materials.buffer(),
              scene.lights.buffer(), sp, params.orthographic, shade.tri_colors.buffer(),
              cl_uint(scene.tri_stride), cl_uint(scene.tri_count));
     l.launch("face_light", face_light_, cl::NDRange(blocks), cl::NDRange(8));

@@ -43,8 +43,25 @@ std::vector<std::string> lighting_defines(const FeaturePlan& p) {
   return d;
 }
 
+void analyse_shadows(const Scene& scene, FeaturePlan& p) {
+  p.shadows = plan_shadows(scene, scene_emitters(scene));
+  p.shadow_slots = int(p.shadows.slots.size());
+  for (const ShadowSlot& s : p.shadows.slots) {
+    p.shadow_maps |= s.method == ShadowMethod::map;
+    p.shadow_volumes |= s.method == ShadowMethod::volume;
+    p.planar_shadows |= s.method == ShadowMethod::planar;
+  }
+  p.color_sets = 1 + p.shadow_slots;
+}
+
+
 std::vector<std::string> shading_defines(const FeaturePlan& p) {
   std::vector<std::string> d;
+  if (p.shadow_slots) {
+    d.push_back("CLR_HAS_SHADOWS");
+    d.push_back("CLR_SHADOW_SLOTS=" + std::to_string(p.shadow_slots));
+  }
+  if (p.shadow_maps) d.push_back("CLR_HAS_SHADOW_MAP");
   if (p.aov_code != CLR_AOV_COLOR) d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
   if (!p.perspective_correct) d.push_back("CLR_SCREEN_LINEAR");
   if (p.phong) d.push_back("CLR_HAS_PHONG");
@@ -79,6 +96,17 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
     tris += o.mesh->triangles.size();
     verts += o.mesh->positions.size();
   }
+  for (const ShadowSlot& s : p.shadows.slots) {
+    std::string light = "light " + std::to_string(s.emitter.scene_light) +
+                        (s.emitter.sample || scene.lights[std::size_t(s.emitter.scene_light)].area
+                             ? " sample " + std::to_string(s.emitter.sample)
+                             : "");
+    if (s.method == ShadowMethod::map) {
+      std::string what = std::to_string(s.faces.size()) + " x " + std::to_string(s.resolution) + "^2";
+      p.passes.push_back({"shadow map " + what + " for " + light + " (depth-only vertex, setup, bin, raster)",
+                          "shadow.method map; built once, reused while the scene is unchanged"});
+    }
+  }
   p.passes.push_back({"camera view: vertex, setup, bin, raster", "every scene"});
   if (p.gouraud)
     p.passes.push_back({"vertex_light", "Gouraud objects present"});
@@ -87,6 +115,8 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   p.passes.push_back({"shade", "colour of every visible sample"});
   p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
                       "image format conversion on the device"});
+  if (p.shadows.map_texels)
+    p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
   p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
   p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
   p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
@@ -107,10 +137,10 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
   };
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
-    if (l.shadow.method != ShadowMethod::none)
-      fail("lights[" + std::to_string(i) + "].shadow (shadows)");
-    if (l.area)
-      fail("lights[" + std::to_string(i) + "].area (area lights)");
+    if (l.shadow.method == ShadowMethod::volume)
+      fail("lights[" + std::to_string(i) + "].shadow.method 'volume'");
+    if (l.shadow.method == ShadowMethod::planar)
+      fail("lights[" + std::to_string(i) + "].shadow.method 'planar'");
   }
   if (scene.render.transparency != Transparency::none)
     for (const Object& o : scene.objects)
@@ -157,6 +187,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   analyse_lights(scene, p);
   analyse_objects(scene, p);
   reject_unimplemented(scene, p);
+  analyse_shadows(scene, p);
   plan_programs(p);
   plan_passes_and_buffers(scene, p);
   return p;

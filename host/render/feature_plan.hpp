@@ -4,6 +4,7 @@
 // `clraster plan SCENE` and `render --stats` print it.
 #pragma once
 
+#include "render/shadow_setup.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -39,7 +40,10 @@ struct FeaturePlan {
   int samples = 1, samples_log2 = 0; // per pixel; per axis log2
   std::uint32_t width = 0, height = 0;                 // output pixels
   std::uint32_t sample_width = 0, sample_height = 0;   // sample grid
-  int color_sets = 1;
+  int color_sets = 1;   // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)
+  int shadow_slots = 0;  // emitters with a shadow method
+  bool shadow_maps = false, shadow_volumes = false, planar_shadows = false;
+  ShadowPlan shadows;    // slots and shadow-map faces
   std::string aov;
   int aov_code = 0; // CLR_AOV_*
 

@@ -25,14 +25,24 @@ struct SceneBuffers {
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
 };
 
+// Per-view counters sit kCounterStride elements apart so each view's slot is
+// a sub-buffer at a 128-byte-aligned offset.
+constexpr std::size_t kCounterStride = 4;
+
 struct ViewBuffers {
-  DeviceBuffer<clr_ObjectXform> xforms{"xforms"};
+  DeviceBuffer<clr_ObjectXform> xforms{"xforms"};        // every view's, object_count apart
   DeviceBuffer<float> vtx{"vtx"};                         // CLR_VTX_* components
   DeviceBuffer<clr_RasterTri> setup_tris{"setup_tris"};
   DeviceBuffer<std::uint32_t> bin_counts{"bin_counts"};   // per tile; fill counters during scatter
   DeviceBuffer<std::uint32_t> bin_offsets{"bin_offsets"}; // per tile + 1 (total)
   DeviceBuffer<std::uint32_t> bin_tri_ids{"bin_tri_ids"};
-  DeviceBuffer<clr_Counters> counters{"counters"};
+  DeviceBuffer<clr_Counters> counters{"counters"};       // kCounterStride per view
+  // The view being enqueued: sub-buffers of xforms and counters.
+  cl::Buffer view_xforms, view_counters;
+  void select_view(std::size_t view, std::size_t object_count) {
+    view_xforms = xforms.sub(view * object_count, object_count);
+    view_counters = counters.sub(view * kCounterStride, 1);
+  }
 };
 
 struct ShadeBuffers {
@@ -45,6 +55,12 @@ struct ShadeBuffers {
   DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};
+};
+
+struct ShadowBuffers {
+  DeviceBuffer<clr_ShadowLight> lights{"shadow_lights"}; // per slot
+  DeviceBuffer<clr_ShadowView> views{"shadow_views"};    // per shadow-map face
+  DeviceBuffer<std::uint32_t> maps{"shadow_maps"};       // every face's depth keys
 };
 
 // The padded sample grid of a view: whole tiles, so 16-lane rows never go out of bounds.

@@ -52,6 +52,22 @@ struct CameraPasses {
   OutputPass output;
 };
 
+// The depth-only specialisation of the same stages, for shadow-map faces.
+struct DepthPasses {
+  DepthPasses(ProgramCache& cache, const FeaturePlan& plan)
+      : vertex(cache, plan, true), setup(cache, plan, true), raster(cache, RasterMode::depth_only) {}
+  VertexPass vertex;
+  SetupPass setup;
+  RasterPass raster;
+};
+
+std::string shadow_stage_name(const Scene& scene, const ShadowSlot& s) {
+  std::string name = "shadow map: light " + std::to_string(s.emitter.scene_light);
+  if (scene.lights[std::size_t(s.emitter.scene_light)].area)
+    name += " (area samples)";
+  return name;
+}
+
 } // namespace
 
 struct Renderer::Impl {
@@ -73,14 +89,21 @@ struct Renderer::Impl {
   ViewBuffers view_buffers;
   ShadeBuffers shade_buffers;
   std::unique_ptr<CameraPasses> passes;
+  std::unique_ptr<DepthPasses> depth_passes;
+  ShadowBuffers shadow_buffers;
+  bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
+  std::size_t view_count() const { return 1 + plan.shadows.face_count(); }
   void prepare(const Scene& s);
   RenderResult render_frame(const Camera& camera);
   clr_ViewParams camera_params(const Camera& camera) const;
+  clr_ViewParams with_capacities(clr_ViewParams p) const;
   void reserve_frame_buffers(const clr_ViewParams& params);
+  void upload_view_data(const glm::dmat4& camera_view, const LightSetup& lights);
+  void enqueue_shadow_maps(Launcher& l);
   void enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights);
-  bool grow_after_overflow(const clr_Counters& c);
+  bool grow_after_overflow(const std::vector<clr_Counters>& counters);
 };
 
 void Renderer::Impl::prepare(const Scene& s) {
@@ -103,6 +126,10 @@ void Renderer::Impl::prepare(const Scene& s) {
   b.tri_material.upload(ctx, q, geometry.tri_material);
   b.materials.upload(ctx, q, geometry.materials);
   passes = std::make_unique<CameraPasses>(cache, plan);
+  depth_passes = plan.shadow_maps ? std::make_unique<DepthPasses>(cache, plan) : nullptr;
+  shadow_maps_valid = false;
+  if (plan.shadows.map_texels)
+    shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
   // First guesses; overflow grows them and re-renders (counted in stats.retries).
   raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
   bin_capacity = 2 * raster_capacity + 4096;
@@ -112,13 +139,17 @@ void Renderer::Impl::prepare(const Scene& s) {
   stats.compile = cache.stats();
 }
 
-clr_ViewParams Renderer::Impl::camera_params(const Camera& camera) const {
-  clr_ViewParams p = camera_view_params(camera, plan.sample_width, plan.sample_height);
-  p.samples_log2 = std::uint32_t(plan.samples_log2);
+clr_ViewParams Renderer::Impl::with_capacities(clr_ViewParams p) const {
   p.tri_count = scene_buffers.tri_count;
   p.raster_capacity = raster_capacity;
   p.bin_capacity = bin_capacity;
   return p;
+}
+
+clr_ViewParams Renderer::Impl::camera_params(const Camera& camera) const {
+  clr_ViewParams p = camera_view_params(camera, plan.sample_width, plan.sample_height);
+  p.samples_log2 = std::uint32_t(plan.samples_log2);
+  return with_capacities(p);
 }
 
 void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
@@ -126,13 +157,16 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   const SceneBuffers& b = scene_buffers;
   SampleGrid grid = sample_grid(params);
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
+  for (const ShadowSlot& s : plan.shadows.slots)
+    for (const ShadowFace& f : s.faces)
+      tiles = std::max(tiles, std::size_t(f.params.tiles_x) * f.params.tiles_y);
   std::size_t sets = std::size_t(plan.color_sets);
   view_buffers.vtx.reserve(ctx, std::size_t(CLR_VTX_COMPONENTS) * b.vertex_stride);
   view_buffers.setup_tris.reserve(ctx, raster_capacity);
   view_buffers.bin_counts.reserve(ctx, tiles);
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);
   view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
-  view_buffers.counters.reserve(ctx, 1);
+  view_buffers.counters.reserve(ctx, kCounterStride * view_count());
   shade_buffers.shade_tris.reserve(ctx, b.tri_count);
   if (plan.gouraud)
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
@@ -151,34 +185,91 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     shade_buffers.out_float.reserve(ctx, 3 * pixels);
 }
 
+// Object transforms of every view (camera first, then each shadow face) and
+// the shadow records for this camera, uploaded before the frame is enqueued.
+void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const LightSetup& lights) {
+  cl::Context& ctx = device.context();
+  cl::CommandQueue& q = device.queue();
+  std::vector<clr_ObjectXform> xforms = object_xforms(*scene, geometry, camera_view, true);
+  for (const ShadowSlot& s : plan.shadows.slots)
+    for (const ShadowFace& f : s.faces) {
+      // Shadow views: no culling (open meshes and back faces cast), casters only.
+      std::vector<clr_ObjectXform> fx = object_xforms(*scene, geometry, f.light_view, false);
+      for (std::size_t o = 0; o < fx.size(); ++o)
+        fx[o].skip = scene->objects[o].casts_shadows ? 0 : 1;
+      xforms.insert(xforms.end(), fx.begin(), fx.end());
+    }
+  view_buffers.xforms.upload(ctx, q, xforms);
+  scene_buffers.lights.upload(ctx, q, lights.lights);
+  std::vector<clr_ShadowLight> shadow_lights;
+  std::vector<clr_ShadowView> shadow_views;
+  shadow_records(plan.shadows, camera_view, shadow_lights, shadow_views);
+  shadow_buffers.lights.upload(ctx, q, shadow_lights);
+  shadow_buffers.views.upload(ctx, q, shadow_views);
+  if (!shadow_buffers.maps.buffer()())
+    shadow_buffers.maps.reserve(ctx, 16);
+}
+
+// Depth-only pipeline for every shadow-map face, into its part of the atlas.
+void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
+  CameraPasses& p = *passes;
+  std::size_t view = 1, objects = scene->objects.size();
+  for (const ShadowSlot& s : plan.shadows.slots) {
+    std::string stage = shadow_stage_name(*scene, s);
+    for (const ShadowFace& f : s.faces) {
+      view_buffers.select_view(view++, objects);
+      clr_ViewParams params = with_capacities(f.params);
+      std::size_t texels = std::size_t(f.params.width) * f.params.tiles_y * CLR_TILE_H;
+      cl::Buffer face = shadow_buffers.maps.sub(f.map_offset, texels);
+      Launcher::Scope scope(l, stage);
+      p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
+      p.clear.u32(l, face, texels, CLR_DEPTH_CLEAR);
+      depth_passes->vertex.transform(l, scene_buffers, view_buffers, params);
+      depth_passes->setup.enqueue(l, scene_buffers, view_buffers, nullptr, params);
+      p.bin.enqueue(l, p.clear, view_buffers, params);
+      depth_passes->raster.enqueue(l, view_buffers, params, face, f.params.width);
+    }
+  }
+}
+
 void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
                                    const LightSetup& lights) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
-  p.clear.u32(l, view_buffers.counters.buffer(), sizeof(clr_Counters) / 4, 0);
+  if (depth_passes && !shadow_maps_valid)
+    enqueue_shadow_maps(l);
+  view_buffers.select_view(0, scene->objects.size());
+  p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
   p.clear.u64(l, shade_buffers.vis.buffer(), grid.count(), CLR_KEY_CLEAR);
   p.vertex.transform(l, scene_buffers, view_buffers, params);
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
   p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
   p.bin.enqueue(l, p.clear, view_buffers, params);
   p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
-  p.shade.enqueue(l, scene_buffers, shade_buffers, params, lights.params, grid);
+  p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
   p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
                    options.srgb);
 }
 
-bool Renderer::Impl::grow_after_overflow(const clr_Counters& c) {
-  bool grew = false;
-  if (c.raster_tris > raster_capacity) {
-    raster_capacity = c.raster_tris + c.raster_tris / 4;
-    bin_capacity = std::max(bin_capacity, 2 * raster_capacity);
-    grew = true;
-  } else if (c.bin_entries > bin_capacity) {
-    bin_capacity = c.bin_entries + c.bin_entries / 4;
-    grew = true;
+// Grows setup_tris / bin_tri_ids to what the views needed; true when a view overflowed.
+bool Renderer::Impl::grow_after_overflow(const std::vector<clr_Counters>& counters) {
+  std::uint32_t need_raster = 0, need_bin = 0;
+  for (std::size_t v = 0; v < view_count(); ++v) {
+    const clr_Counters& c = counters[v * kCounterStride];
+    need_raster = std::max(need_raster, c.raster_tris);
+    need_bin = std::max(need_bin, c.bin_entries);
   }
-  return grew;
+  if (need_raster > raster_capacity) {
+    raster_capacity = need_raster + need_raster / 4;
+    bin_capacity = std::max(bin_capacity, 2 * raster_capacity);
+    return true; // bin counts of the overflowing view were incomplete: recount first
+  }
+  if (need_bin > bin_capacity) {
+    bin_capacity = need_bin + need_bin / 4;
+    return true;
+  }
+  return false;
 }
 
 RenderResult Renderer::Impl::render_frame(const Camera& camera) {
@@ -186,10 +277,8 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     throw std::logic_error("Renderer::render_frame before prepare");
   glm::dmat4 view = look_at(camera.eye, camera.target, camera.up);
   LightSetup lights = light_setup(*scene, view);
-  cl::Context& ctx = device.context();
   cl::CommandQueue& q = device.queue();
-  scene_buffers.lights.upload(ctx, q, lights.lights);
-  view_buffers.xforms.upload(ctx, q, object_xforms(*scene, geometry, view, true));
+  upload_view_data(view, lights);
   stats.retries = 0;
   RenderResult result;
   result.width = int(plan.width);
@@ -200,7 +289,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     reserve_frame_buffers(params);
     Launcher launcher(q);
     enqueue_frame(launcher, params, lights);
-    std::vector<clr_Counters> counters = view_buffers.counters.download(q, 1);
+    std::vector<clr_Counters> counters = view_buffers.counters.download(q, kCounterStride * view_count());
     std::size_t pixels = std::size_t(plan.width) * plan.height;
     if (options.format == OutputFormat::rgb8) {
       result.rgb8 = shade_buffers.out_rgb8.download(q, 3 * pixels);
@@ -210,7 +299,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     stats.stages = launcher.collect();
     stats.frame_wall_ms = ms_since(t0);
     const clr_Counters& c = counters.front();
-    if (grow_after_overflow(c)) {
+    if (grow_after_overflow(counters)) {
       if (attempt >= kMaxRetries)
         throw std::runtime_error("render: buffers still overflow after " +
                                  std::to_string(kMaxRetries) + " retries");
@@ -223,6 +312,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     stats.counters = {scene_buffers.tri_count, c.culled, c.outside, c.clipped, c.raster_tris,
                       c.bin_entries, c.fragments};
     stats.compile = cache.stats();
+    shadow_maps_valid = true;
     return result;
   }
 }

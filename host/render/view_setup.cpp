@@ -1,6 +1,9 @@
 // Matrices in double, converted to float only once composed.
 #include "render/view_setup.hpp"
 
+#include "scene/area_light_samples.hpp"
+
+#include <algorithm>
 #include <cmath>
 
 namespace clr {
@@ -70,11 +73,11 @@ std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeomet
 
 namespace {
 
-clr_Light device_light(const Light& l, const glm::dmat4& view) {
+clr_Light device_light(const Light& l, const Emitter& e, float intensity_scale, const glm::dmat4& view) {
   clr_Light d{};
-  glm::dvec3 p = glm::dvec3(view * glm::dvec4(l.position, 1.0));
-  glm::dvec3 dir = glm::normalize(glm::dmat3(view) * l.direction);
-  glm::vec3 i = l.rgb_intensity();
+  glm::dvec3 p = glm::dvec3(view * glm::dvec4(e.position, 1.0));
+  glm::dvec3 dir = glm::normalize(glm::dmat3(view) * e.direction);
+  glm::vec3 i = l.rgb_intensity() * intensity_scale;
   for (int c = 0; c < 3; ++c) {
     d.position[c] = float(p[c]);
     d.direction[c] = float(dir[c]);
@@ -83,36 +86,97 @@ clr_Light device_light(const Light& l, const glm::dmat4& view) {
   }
   d.cos_cutoff = float(l.cos_cutoff());
   d.exponent = float(l.exponent);
-  d.type = l.type == LightType::directional ? CLR_LIGHT_DIRECTIONAL
-           : l.type == LightType::spot      ? CLR_LIGHT_SPOT
+  d.type = e.type == LightType::directional ? CLR_LIGHT_DIRECTIONAL
+           : e.type == LightType::spot      ? CLR_LIGHT_SPOT
                                             : CLR_LIGHT_POINT;
-  d.shadow_slot = -1;
+  d.shadow_slot = e.slot;
   return d;
+}
+
+int sample_count(const Light& l) {
+  return l.area && l.type != LightType::directional ? std::max(1, l.area->samples) : 1;
 }
 
 } // namespace
 
+std::vector<Emitter> scene_emitters(const Scene& scene) {
+  // Slots in scene order first, so slot numbers do not depend on the type sort.
+  std::vector<int> first_slot(scene.lights.size(), -1);
+  int slots = 0;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i)
+    if (scene.lights[i].type != LightType::ambient && scene.lights[i].shadow.method != ShadowMethod::none) {
+      first_slot[i] = slots;
+      slots += sample_count(scene.lights[i]);
+    }
+  std::vector<Emitter> out;
+  for (LightType type : {LightType::point, LightType::spot, LightType::directional})
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      const Light& l = scene.lights[i];
+      if (l.type != type)
+        continue;
+      std::vector<glm::dvec3> positions = type == LightType::directional
+                                              ? std::vector<glm::dvec3>{l.position}
+                                              : area_light_sample_positions(l);
+      for (std::size_t k = 0; k < positions.size(); ++k) {
+        Emitter e;
+        e.type = type;
+        e.position = positions[k];
+        e.direction = glm::normalize(l.direction);
+        e.scene_light = int(i);
+        e.sample = int(k);
+        e.slot = first_slot[i] < 0 ? -1 : first_slot[i] + int(k);
+        out.push_back(e);
+      }
+    }
+  return out;
+}
+
 LightSetup light_setup(const Scene& scene, const glm::dmat4& view) {
   LightSetup out;
-  for (LightType type : {LightType::point, LightType::spot, LightType::directional})
-    for (std::size_t i = 0; i < scene.lights.size(); ++i)
-      if (scene.lights[i].type == type) {
-        out.lights.push_back(device_light(scene.lights[i], view));
-        out.scene_index.push_back(int(i));
-        if (type == LightType::point)
-          ++out.params.point_count;
-        else if (type == LightType::spot)
-          ++out.params.spot_count;
-        else
-          ++out.params.directional_count;
-      }
-  for (const Light& l : scene.lights)
+  out.emitters = scene_emitters(scene);
+  for (const Emitter& e : out.emitters) {
+    const Light& l = scene.lights[std::size_t(e.scene_light)];
+    out.lights.push_back(device_light(l, e, 1.0f / float(sample_count(l)), view));
+    if (e.type == LightType::point)
+      ++out.params.point_count;
+    else if (e.type == LightType::spot)
+      ++out.params.spot_count;
+    else
+      ++out.params.directional_count;
+    if (e.slot >= 0)
+      ++out.params.shadowed_count;
+  }
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
     if (l.type == LightType::ambient)
       for (int c = 0; c < 3; ++c)
         out.params.ambient[c] += l.rgb_intensity()[c];
+    if (out.params.aov_shadow_count == 0 && l.type != LightType::ambient &&
+        l.shadow.method != ShadowMethod::none) {
+      for (const Emitter& e : out.emitters)
+        if (e.scene_light == int(i) && e.sample == 0)
+          out.params.aov_shadow_first = std::uint32_t(e.slot);
+      out.params.aov_shadow_count = std::uint32_t(sample_count(l));
+    }
+  }
   for (int c = 0; c < 3; ++c)
     out.params.background[c] = scene.image.background[c];
   return out;
+}
+
+Bounds scene_bounds(const Scene& scene, bool casters_only) {
+  Bounds b;
+  for (const Object& o : scene.objects) {
+    if (casters_only && !o.casts_shadows)
+      continue;
+    for (const glm::vec3& p : o.mesh->positions) {
+      glm::dvec3 w = glm::dvec3(o.model * glm::dvec4(glm::dvec3(p), 1.0));
+      b.lo = b.empty ? w : glm::min(b.lo, w);
+      b.hi = b.empty ? w : glm::max(b.hi, w);
+      b.empty = false;
+    }
+  }
+  return b;
 }
 
 } // namespace clr

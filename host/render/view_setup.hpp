@@ -23,12 +23,36 @@ clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std
 std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry,
                                            const glm::dmat4& view, bool cull_back_faces);
 
+// A light as the device sees it: an area light becomes its N point (or spot)
+// samples, each with I_l / N and its own shadow slot (docs/scene-format-extensions.md).
+struct Emitter {
+  LightType type = LightType::point;
+  glm::dvec3 position{0.0}, direction{0, -1, 0}; // world space; direction unit
+  int scene_light = 0; // index into scene.lights
+  int sample = 0;      // area-light sample index (0 for a plain light)
+  int slot = -1;       // shadow slot, -1: no shadow
+};
+
+// Every emitter of the scene, in device order (point, spot, directional),
+// shadow slots numbered in scene-light order (so the first shadowed light
+// owns the first slots, which the `shadow` AOV shows).
+std::vector<Emitter> scene_emitters(const Scene& scene);
+
 struct LightSetup {
   std::vector<clr_Light> lights; // point lights, then spot, then directional
-  std::vector<int> scene_index;  // scene.lights index of each entry
+  std::vector<Emitter> emitters; // the same order
   clr_ShadeParams params{};
 };
 
 LightSetup light_setup(const Scene& scene, const glm::dmat4& view);
+
+// World-space bounding box of every object (for fitting shadow views).
+struct Bounds {
+  glm::dvec3 lo{0.0}, hi{0.0};
+  bool empty = true;
+  glm::dvec3 centre() const { return 0.5 * (lo + hi); }
+  double radius() const { return 0.5 * glm::length(hi - lo); }
+};
+Bounds scene_bounds(const Scene& scene, bool casters_only);
 
 } // namespace clr

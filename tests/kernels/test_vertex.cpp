@@ -63,6 +63,8 @@ TEST_P(VertexTest, MatchesGlmInDouble) {
   sb.block_count = g.vertex_stride / CLR_VERTEX_BLOCK;
   glm::dmat4 view = look_at(scene.camera.eye, scene.camera.target, scene.camera.up);
   upload(vb.xforms, object_xforms(scene, g, view, true));
+  vb.counters.reserve(ctx(), kCounterStride);
+  vb.select_view(0, scene.objects.size());
   vb.vtx.reserve(ctx(), std::size_t(CLR_VTX_COMPONENTS) * g.vertex_stride);
   clr_ViewParams params = camera_view_params(scene.camera, 40, 30);
   FeaturePlan plan = make_feature_plan(scene);

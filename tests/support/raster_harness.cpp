@@ -89,7 +89,8 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
     DeviceBuffer<std::uint64_t> target("target");
     target.reserve(ctx, grid.count());
     Launcher l(q);
-    clear.u32(l, view.counters.buffer(), sizeof(clr_Counters) / 4, 0);
+    view.select_view(0, 1);
+    clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
     if (mode == RasterMode::visibility)
       clear.u64(l, target.buffer(), grid.count(), CLR_KEY_CLEAR);
     else
