@@ -1,0 +1,227 @@
+// Shadows end to end: each method's shadow mask (the `shadow` AOV: visibility
+// of the first shadowed light) against the exact ray-cast visibility of the
+// reference renderer at pixel centres, plus the failure modes that must be
+// handled: acne at grazing light, peter-panning at contact, passes that must
+// not run, maps that must not be rebuilt.
+#include "support/reference_compare.hpp"
+#include "support/scene_builder.hpp"
+
+#include <algorithm>
+#include <gtest/gtest.h>
+
+namespace clr::test {
+namespace {
+
+Shadow map_shadow(int resolution, int pcf = 1) {
+  Shadow s;
+  s.method = ShadowMethod::map;
+  s.resolution = resolution;
+  s.pcf = pcf;
+  return s;
+}
+
+// A unit box floating over a floor, lit from above by `light`.
+Scene box_over_plane(Light light, double box_height = 0.8) {
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0, 4.5, 4.5};
+  s.camera.target = {0, 0, 0};
+  Material m;
+  m.kd = glm::vec3(0.7f);
+  int mat = add_material(s, m);
+  add_object(s, make_plane(8, 8), mat);
+  add_object(s, make_cube({0.8, 0.8, 0.8}), mat, glm::translate(glm::dmat4(1.0), {0, box_height, 0}));
+  s.lights.push_back(ambient_light(0.1f));
+  s.lights.push_back(light);
+  return s;
+}
+
+Light point_with(Shadow shadow, glm::dvec3 pos = {0.7, 3.5, 0.25}) {
+  Light l = point_light(pos, 12.0f);
+  l.shadow = shadow;
+  return l;
+}
+
+struct MaskCompare {
+  int floor_pixels = 0;   // pixels where the reference sees the floor
+  int mismatches = 0;     // |vis - vis_ref| > 0.5 there
+  int far_mismatches = 0; // ... farther than `band` pixels from the exact shadow boundary
+  int shadowed = 0;       // reference umbra pixels on the floor
+};
+
+// Unshadowed diffuse light of the scene's shadowed light per pixel (reference):
+// where it is ~0 (the terminator, surfaces facing away) visibility changes nothing.
+std::vector<float> unshadowed_diffuse(Scene s) {
+  for (Light& l : s.lights)
+    l.shadow.method = ShadowMethod::none;
+  ref::ReferenceOptions ro;
+  ro.aov = ref::Aov::diffuse;
+  ref::FloatImage d = ref::render_reference(s, ro);
+  std::vector<float> out(d.pixels.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = d.pixels[3 * i] + d.pixels[3 * i + 1] + d.pixels[3 * i + 2];
+  return out;
+}
+
+// Compares the shadow AOV on the pixels where the reference sees object
+// `receiver` and the light reaches the surface (n.l not ~0).
+MaskCompare compare_mask(const Scene& s, int receiver, int band) {
+  Image got = render(s, "shadow");
+  ref::ReferenceOptions ro;
+  ro.aov = ref::Aov::shadow;
+  ro.planar_shadows_on_plane_only = true;
+  ref::FloatImage want = ref::render_reference(s, ro);
+  std::vector<int> obj = reference_objects(s);
+  std::vector<float> light = unshadowed_diffuse(s);
+  float light_max = *std::max_element(light.begin(), light.end());
+  int w = s.image.width, h = s.image.height;
+  auto vis_ref = [&](int x, int y) { return want.pixels[3 * (std::size_t(y) * w + x)]; };
+  MaskCompare r;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (obj[std::size_t(y) * w + x] != receiver || light[std::size_t(y) * w + x] < 0.05f * light_max)
+        continue;
+      ++r.floor_pixels;
+      float v = got.at(x, y).r, vr = vis_ref(x, y);
+      r.shadowed += vr < 0.5f;
+      if (std::abs(v - vr) <= 0.5f)
+        continue;
+      ++r.mismatches;
+      bool near_boundary = false;
+      for (int dy = -band; dy <= band && !near_boundary; ++dy)
+        for (int dx = -band; dx <= band; ++dx) {
+          int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+          near_boundary |= (vis_ref(xx, yy) < 0.5f) != (vr < 0.5f);
+        }
+      r.far_mismatches += !near_boundary;
+    }
+  return r;
+}
+
+TEST(Shadows, MapMatchesExactVisibilityUpToTheBoundary) {
+  // Boundary error allowed per resolution: a 512 map's texel covers ~1.5 pixels
+  // of this floor, a 2048 map's ~0.4.
+  for (auto [res, band] : {std::pair{512, 3}, std::pair{2048, 1}}) {
+    Scene s = box_over_plane(point_with(map_shadow(res)));
+    MaskCompare r = compare_mask(s, 0, band);
+    EXPECT_GT(r.shadowed, 300) << res;
+    EXPECT_EQ(r.far_mismatches, 0) << res << ": " << r.mismatches << " mismatches";
+  }
+}
+
+TEST(Shadows, SpotAndDirectionalMapsMatchExactVisibility) {
+  Light spot = point_with(map_shadow(2048));
+  spot.type = LightType::spot;
+  spot.direction = glm::dvec3(-0.7, -3.5, -0.25);
+  spot.cutoff_deg = 40;
+  Light sun = directional_light({-0.4, -1.0, -0.3}, 0.8f);
+  sun.shadow = map_shadow(2048);
+  for (const Light& l : {spot, sun}) {
+    MaskCompare r = compare_mask(box_over_plane(l), 0, 1);
+    EXPECT_GT(r.shadowed, 200);
+    EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+  }
+}
+
+TEST(Shadows, ShadowOnCurvedReceiver) {
+  // A small cube over a big sphere: the shadow falls on the sphere.
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0, 3.5, 4.0};
+  s.camera.target = {0, 0, 0};
+  int mat = add_material(s, Material{});
+  add_object(s, make_sphere(1.2, 96, 48), mat);
+  add_object(s, make_cube({0.4, 0.4, 0.4}), mat, glm::translate(glm::dmat4(1.0), {0.2, 1.9, 0.3}));
+  s.lights.push_back(point_with(map_shadow(2048), {0.4, 4.0, 0.8}));
+  MaskCompare r = compare_mask(s, 0, 2);
+  EXPECT_GT(r.shadowed, 100);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(Shadows, NoAcneAtGrazingLight) {
+  // A lone plane lit at 85 and 89 degrees from its normal: nothing can shadow it.
+  for (double deg : {85.0, 89.0}) {
+    for (LightType type : {LightType::directional, LightType::spot}) {
+      Scene s = empty_scene(128, 96);
+      s.camera.eye = {0, 3, 4};
+      int mat = add_material(s, Material{});
+      add_object(s, make_plane(8, 8), mat);
+      double a = glm::radians(deg);
+      glm::dvec3 dir(-std::sin(a), -std::cos(a), 0.0);
+      Light l = directional_light(dir, 1.0f);
+      if (type == LightType::spot) {
+        l.type = LightType::spot;
+        l.position = -dir * 6.0;
+        l.cutoff_deg = 30;
+      }
+      l.shadow = map_shadow(1024, 3);
+      s.lights.push_back(l);
+      Image vis = render(s, "shadow");
+      std::vector<int> obj = reference_objects(s);
+      int plane_pixels = 0;
+      for (int y = 0; y < vis.h; ++y)
+        for (int x = 0; x < vis.w; ++x)
+          if (obj[std::size_t(y) * vis.w + x] == 0) {
+            ++plane_pixels;
+            ASSERT_EQ(vis.at(x, y).r, 1.0f) << deg << " degrees, pixel " << x << "," << y;
+          }
+      EXPECT_GT(plane_pixels, 5000);
+    }
+  }
+}
+
+TEST(Shadows, ContactShadowHasNoVisibleGap) {
+  // The box rests on the floor: the floor right next to its base must be in
+  // shadow where the exact visibility says so, within one pixel.
+  Scene s = box_over_plane(point_with(map_shadow(2048), {1.5, 3.0, 0.2}), 0.4);
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 300);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(Shadows, PcfGivesPartialVisibilityAtTheBoundaryOnly) {
+  Scene hard = box_over_plane(point_with(map_shadow(512, 1)));
+  Scene soft = box_over_plane(point_with(map_shadow(512, 5)));
+  Image vh = render(hard, "shadow"), vs = render(soft, "shadow");
+  int partial_hard = 0, partial_soft = 0;
+  for (std::size_t i = 0; i < vh.rgb.size(); i += 3) {
+    partial_hard += vh.rgb[i] > 0 && vh.rgb[i] < 1;
+    partial_soft += vs.rgb[i] > 0 && vs.rgb[i] < 1;
+  }
+  EXPECT_EQ(partial_hard, 0);
+  EXPECT_GT(partial_soft, 100);
+  MaskCompare r = compare_mask(soft, 0, 4);
+  EXPECT_EQ(r.far_mismatches, 0);
+}
+
+bool has_stage(const RenderStats& st, const std::string& prefix) {
+  for (const StageTime& t : st.stages)
+    if (t.stage.rfind(prefix, 0) == 0)
+      return true;
+  return false;
+}
+
+TEST(Shadows, MethodNoneRunsNoShadowPass) {
+  Scene s = box_over_plane(point_with(Shadow{}));
+  Renderer r;
+  r.render(s);
+  EXPECT_FALSE(has_stage(r.stats(), "shadow"));
+  Scene m = box_over_plane(point_with(map_shadow(256)));
+  r.render(m);
+  EXPECT_TRUE(has_stage(r.stats(), "shadow map: light 1"));
+}
+
+TEST(Shadows, StaticLightMapIsBuiltOnceAcrossFrames) {
+  Scene s = box_over_plane(point_with(map_shadow(512)));
+  Renderer r;
+  r.prepare(s);
+  RenderResult first = r.render_frame();
+  EXPECT_TRUE(has_stage(r.stats(), "shadow map"));
+  Camera moved = s.camera;
+  moved.eye = {1.0, 4.0, 4.8};
+  r.render_frame(&moved);
+  EXPECT_FALSE(has_stage(r.stats(), "shadow map")) << "rebuilt although nothing it depends on changed";
+  RenderResult again = r.render_frame();
+  EXPECT_EQ(first.rgb, again.rgb); // the reused map gives the same image
+}
+
+} // namespace
+} // namespace clr::test
