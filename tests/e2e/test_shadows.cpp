@@ -46,13 +46,16 @@ struct MaskCompare {
   int mismatches = 0;     // |vis - vis_ref| > 0.5 there
   int far_mismatches = 0; // ... farther than `band` pixels from the exact shadow boundary
   int shadowed = 0;       // reference umbra pixels on the floor
+  int got_shadowed = 0;   // ... and the rasterizer's
 };
 
-// Unshadowed diffuse light of the scene's shadowed light per pixel (reference):
+// Unattenuated, unshadowed diffuse light per pixel (reference), ~ n.l:
 // where it is ~0 (the terminator, surfaces facing away) visibility changes nothing.
 std::vector<float> unshadowed_diffuse(Scene s) {
-  for (Light& l : s.lights)
+  for (Light& l : s.lights) {
     l.shadow.method = ShadowMethod::none;
+    l.attenuation = {1, 0, 0}; // n.l alone decides, not the distance
+  }
   ref::ReferenceOptions ro;
   ro.aov = ref::Aov::diffuse;
   ref::FloatImage d = ref::render_reference(s, ro);
@@ -83,6 +86,7 @@ MaskCompare compare_mask(const Scene& s, int receiver, int band) {
       ++r.floor_pixels;
       float v = got.at(x, y).r, vr = vis_ref(x, y);
       r.shadowed += vr < 0.5f;
+      r.got_shadowed += v < 0.5f;
       if (std::abs(v - vr) <= 0.5f)
         continue;
       ++r.mismatches;
@@ -90,7 +94,10 @@ MaskCompare compare_mask(const Scene& s, int receiver, int band) {
       for (int dy = -band; dy <= band && !near_boundary; ++dy)
         for (int dx = -band; dx <= band; ++dx) {
           int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
-          near_boundary |= (vis_ref(xx, yy) < 0.5f) != (vr < 0.5f);
+          // The shadow boundary, or the receiver's silhouette (a shadow edge
+          // hidden under its caster still aliases next to it).
+          near_boundary |= (vis_ref(xx, yy) < 0.5f) != (vr < 0.5f) ||
+                           obj[std::size_t(yy) * w + xx] != receiver;
         }
       r.far_mismatches += !near_boundary;
     }
@@ -172,9 +179,33 @@ TEST(Shadows, ContactShadowHasNoVisibleGap) {
   // The box rests on the floor: the floor right next to its base must be in
   // shadow where the exact visibility says so, within one pixel.
   Scene s = box_over_plane(point_with(map_shadow(2048), {1.5, 3.0, 0.2}), 0.4);
+  // Close up on the far side of the base, where the shadow starts: ~3 mm per pixel.
+  s.image.width = 200;
+  s.image.height = 150;
+  s.camera.eye = {-0.9, 0.45, -0.25};
+  s.camera.target = {-0.4, 0.0, -0.1};
+  s.camera.fov_y_deg = 30;
   MaskCompare r = compare_mask(s, 0, 1);
   EXPECT_GT(r.shadowed, 300);
   EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(Shadows, ThinCasterJustAboveTheFloorStillCasts) {
+  // A one-sided plate 5 mm above the floor: a bias of a few texels would lift
+  // its whole shadow off (peter-panning); the map must still show it.
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0, 2.5, 2.5};
+  int mat = add_material(s, Material{});
+  add_object(s, make_plane(6, 6), mat);
+  add_object(s, make_plane(0.8, 0.8), mat, glm::translate(glm::dmat4(1.0), {0, 0.005, 0}));
+  s.objects.back().cull = Cull::none;
+  // Low light: the shadow sticks out ~3 cm beyond the plate's edge.
+  s.lights.push_back(point_with(map_shadow(2048), {3.0, 0.6, 0.3}));
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 25);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+  // The shadow is a thin band, all boundary: its area must be there too.
+  EXPECT_GE(r.got_shadowed, r.shadowed / 2) << "the shadow lifted off its caster";
 }
 
 TEST(Shadows, PcfGivesPartialVisibilityAtTheBoundaryOnly) {
