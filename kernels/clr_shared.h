@@ -132,7 +132,8 @@ typedef struct clr_ViewParams {
   clr_u32 tri_count;        /* input triangles of this view */
   clr_u32 raster_capacity;  /* setup_tris holds raster_capacity clr_RasterTri */
   clr_u32 bin_capacity;     /* bin_tri_ids holds bin_capacity clr_u32 */
-  clr_u32 pad_[3];
+  clr_u32 mask_bit;         /* CLR_RASTER_MASK: the bit set in the target where covered */
+  clr_u32 pad_[2];
 } clr_ViewParams;           /* 64 bytes */
 
 /* ---- a triangle after setup, as the rasterizer consumes it ------------ */

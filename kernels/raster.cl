@@ -6,6 +6,7 @@
  * min on the 64-bit depth|id key, so the nearest fragment wins, equal depths go
  * to the lower triangle id, and no result depends on thread timing.
  * Variants: CLR_DEPTH_ONLY (shadow maps: 32-bit depth, no ids),
+ * CLR_RASTER_MASK (planar shadows: ORs view.mask_bit into covered samples),
  * CLR_RASTER_COUNT (tests: counts how often each sample is covered).
  */
 #include "clr_shared.h"
@@ -69,7 +70,7 @@ inline void raster_merge_row(volatile __global ulong* dst, key16 best) {
 
 __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                            __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT)
+#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
                            volatile __global uint* target,
 #else
                            volatile __global ulong* target,
@@ -85,7 +86,9 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
   int16 covered = 0;
-#ifndef CLR_RASTER_COUNT
+#if defined(CLR_RASTER_MASK)
+  int16 any_cover = 0;
+#elif !defined(CLR_RASTER_COUNT)
   key16 best = KEY_CLEAR;
 #endif
   for (uint i = begin; i < end; ++i) {
@@ -97,12 +100,14 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     long16 mask = raster_row_coverage(t, xs, ys, &e0, &e1, &e2);
     if (!any(mask))
       continue;
-#ifdef CLR_RASTER_COUNT
+#if defined(CLR_RASTER_COUNT)
     int c[16];
     vstore16(convert_int16(mask), 0, c);
     for (int k = 0; k < 16; ++k)
       if (c[k])
         atomic_inc(target + (size_t)y * pitch + x0 + k);
+#elif defined(CLR_RASTER_MASK)
+    any_cover |= convert_int16(mask);
 #else
     float16 z = raster_row_depth(t, e0, e1, e2);
     mask &= depth_within_far(z, &view);
@@ -115,7 +120,15 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #endif
     covered -= convert_int16(mask);
   }
-#ifndef CLR_RASTER_COUNT
+#if defined(CLR_RASTER_MASK)
+  if (any(any_cover)) {
+    int c[16];
+    vstore16(any_cover, 0, c);
+    for (int k = 0; k < 16; ++k)
+      if (c[k])
+        atomic_or(target + (size_t)y * pitch + x0 + k, view.mask_bit);
+  }
+#elif !defined(CLR_RASTER_COUNT)
   raster_merge_row(target + (size_t)y * pitch + x0, best);
 #endif
   int total = 0;

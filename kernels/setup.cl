@@ -216,13 +216,15 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
                                 __global clr_RasterTri* setup_tris, __global clr_ShadeTri* shade_tris,
                                 const SetupColors* attr, volatile __global clr_Counters* counters) {
   uint4 t = tris[tri_id];
+  __global const clr_ObjectXform* obj = xforms + t.w;
+  if (obj->skip)
+    return; /* not drawn in this view (a non-caster in a shadow view) */
   float4 v0 = load_clip_vertex(vtx, stride, t.x), v1 = load_clip_vertex(vtx, stride, t.y),
          v2 = load_clip_vertex(vtx, stride, t.z);
   if (outside_view(v0, v1, v2, view)) {
     atomic_inc(&counters->outside);
     return;
   }
-  __global const clr_ObjectXform* obj = xforms + t.w;
   float w = (float)view->width, h = (float)view->height;
   bool inside = clip_inside_all(v0, view->near, w, h) && clip_inside_all(v1, view->near, w, h) &&
                 clip_inside_all(v2, view->near, w, h);

@@ -20,6 +20,10 @@ typedef struct ShadeInputs {
   __global const clr_ShadowView* shadow_views;
   __global const uint* shadow_maps;
 #endif
+#ifdef CLR_HAS_PLANAR_SHADOW
+  uint16 planar_bits;   /* this row's planar_mask: bit k set = covered by slot k's projected casters */
+  uint16 receiver_bits; /* bit k set = the sample's object lies in slot k's plane */
+#endif
   __global const clr_ShadeTri* tris;
   __global const clr_Material* mats;
   __global const clr_Light* lights;
@@ -105,6 +109,13 @@ inline float16 slot_visibility(uint slot, clr_v3 p, clr_v3 n, const ShadeInputs*
   if (method == CLR_SHADOW_MAP) {
     ShadowInputs si = {in->shadow_lights, in->shadow_views, in->shadow_maps};
     return shadow_map_visibility(slot, p, n, &si);
+  }
+#endif
+#ifdef CLR_HAS_PLANAR_SHADOW
+  if (method == CLR_SHADOW_PLANAR) {
+    uint bit = in->shadow_lights[slot].plane_bit;
+    int16 shadowed = ((in->planar_bits & in->receiver_bits) >> bit & 1u) != 0;
+    return select((float16)1.0f, (float16)0.0f, shadowed);
   }
 #endif
   return (float16)1.0f;
@@ -213,7 +224,9 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
                             __global const uint* shadow_maps, __global const clr_ShadeTri* shade_tris,
                             __global const clr_Material* mats, __global const clr_Light* lights,
                             __global const float* shade_colors,
-                            __global const float* shade_positions, __global float* color,
+                            __global const float* shade_positions,
+                            __global const uint* planar_mask, __global const uint4* tris,
+                            __global const uint* object_receivers, __global float* color,
                             uint plane_stride) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= pitch)
@@ -239,11 +252,21 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     float16 d = view_depth_from_z(z, view.orthographic);
     float16 sx = convert_float16((int16)x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)) + 0.5f;
     float16 sy = (float16)((float)y + 0.5f);
+    ShadeInputs in;
 #ifdef CLR_HAS_SHADOWS
-    ShadeInputs in = {shadow_lights, shadow_views, shadow_maps, shade_tris, mats, lights, shade_colors, shade_positions};
-#else
-    ShadeInputs in = {shade_tris, mats, lights, shade_colors, shade_positions};
+    in.shadow_lights = shadow_lights;
+    in.shadow_views = shadow_views;
+    in.shadow_maps = shadow_maps;
 #endif
+#ifdef CLR_HAS_PLANAR_SHADOW
+    in.planar_bits = vload16(0, planar_mask + offset);
+    in.receiver_bits = CLR_GATHER16_ARRAY_U(object_receivers, CLR_GATHER16_U(tris, tri, w));
+#endif
+    in.tris = shade_tris;
+    in.mats = mats;
+    in.lights = lights;
+    in.shade_colors = shade_colors;
+    in.shade_positions = shade_positions;
     clr_v3 lit = shade_block(tri, sx, sy, d, &view, &sp, &in);
     c = v3_select(lit, c, background);
   }

@@ -6,6 +6,7 @@ std::vector<std::string> mode_defines(RasterMode mode) {
   switch (mode) {
   case RasterMode::depth_only: return {"CLR_DEPTH_ONLY"};
   case RasterMode::coverage_count: return {"CLR_RASTER_COUNT"};
+  case RasterMode::mask: return {"CLR_RASTER_MASK"};
   default: return {};
   }
 }

@@ -9,7 +9,7 @@
 
 namespace clr {
 
-enum class RasterMode { visibility, depth_only, coverage_count };
+enum class RasterMode { visibility, depth_only, coverage_count, mask };
 
 class RasterPass {
 public:

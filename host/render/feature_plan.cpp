@@ -49,7 +49,7 @@ void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   for (const ShadowSlot& s : p.shadows.slots) {
     p.shadow_maps |= s.method == ShadowMethod::map;
     p.shadow_volumes |= s.method == ShadowMethod::volume;
-    p.planar_shadows |= s.method == ShadowMethod::planar;
+    p.planar_shadows += s.method == ShadowMethod::planar;
   }
   p.color_sets = 1 + p.shadow_slots;
 }
@@ -62,6 +62,7 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_SHADOW_SLOTS=" + std::to_string(p.shadow_slots));
   }
   if (p.shadow_maps) d.push_back("CLR_HAS_SHADOW_MAP");
+  if (p.planar_shadows) d.push_back("CLR_HAS_PLANAR_SHADOW");
   if (p.aov_code != CLR_AOV_COLOR) d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
   if (!p.perspective_correct) d.push_back("CLR_SCREEN_LINEAR");
   if (p.phong) d.push_back("CLR_HAS_PHONG");
@@ -101,6 +102,10 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                         (s.emitter.sample || scene.lights[std::size_t(s.emitter.scene_light)].area
                              ? " sample " + std::to_string(s.emitter.sample)
                              : "");
+    if (s.method == ShadowMethod::planar)
+      p.passes.push_back({"planar shadow for " + light + " on " + std::to_string(s.receivers.size()) +
+                              " receiver object(s) (project, setup, bin, mask raster)",
+                          "shadow.method planar; per frame, after the camera's vertex stage"});
     if (s.method == ShadowMethod::map) {
       std::string what = std::to_string(s.faces.size()) + " x " + std::to_string(s.resolution) + "^2";
       p.passes.push_back({"shadow map " + what + " for " + light + " (depth-only vertex, setup, bin, raster)",
@@ -117,6 +122,10 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                       "image format conversion on the device"});
   if (p.shadows.map_texels)
     p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
+  if (p.planar_shadows) {
+    p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
+    p.buffers.push_back({"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
+  }
   p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
   p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
   p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
@@ -139,8 +148,6 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
     const Light& l = scene.lights[i];
     if (l.shadow.method == ShadowMethod::volume)
       fail("lights[" + std::to_string(i) + "].shadow.method 'volume'");
-    if (l.shadow.method == ShadowMethod::planar)
-      fail("lights[" + std::to_string(i) + "].shadow.method 'planar'");
   }
   if (scene.render.transparency != Transparency::none)
     for (const Object& o : scene.objects)

@@ -61,6 +61,8 @@ struct ShadowBuffers {
   DeviceBuffer<clr_ShadowLight> lights{"shadow_lights"}; // per slot
   DeviceBuffer<clr_ShadowView> views{"shadow_views"};    // per shadow-map face
   DeviceBuffer<std::uint32_t> maps{"shadow_maps"};       // every face's depth keys
+  DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"}; // per camera sample: bit per planar slot
+  DeviceBuffer<std::uint32_t> object_receivers{"object_receivers"}; // per object: planar slots it receives
 };
 
 // The padded sample grid of a view: whole tiles, so 16-lane rows never go out of bounds.

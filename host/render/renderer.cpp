@@ -10,6 +10,7 @@
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
 #include "passes/shade_pass.hpp"
+#include "passes/shadow_planar_pass.hpp"
 #include "passes/vertex_pass.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
@@ -90,11 +91,15 @@ struct Renderer::Impl {
   ShadeBuffers shade_buffers;
   std::unique_ptr<CameraPasses> passes;
   std::unique_ptr<DepthPasses> depth_passes;
+  std::unique_ptr<ShadowPlanarPass> planar_pass;
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
-  std::size_t view_count() const { return 1 + plan.shadows.face_count(); }
+  // Views: the camera, every shadow-map face, every planar-shadow slot.
+  std::size_t view_count() const { return 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows); }
+  void prepare_planar();
+  void enqueue_planar(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
   void prepare(const Scene& s);
   RenderResult render_frame(const Camera& camera);
   clr_ViewParams camera_params(const Camera& camera) const;
@@ -102,7 +107,8 @@ struct Renderer::Impl {
   void reserve_frame_buffers(const clr_ViewParams& params);
   void upload_view_data(const glm::dmat4& camera_view, const LightSetup& lights);
   void enqueue_shadow_maps(Launcher& l);
-  void enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights);
+  void enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights,
+                     const glm::dmat4& camera_view);
   bool grow_after_overflow(const std::vector<clr_Counters>& counters);
 };
 
@@ -130,6 +136,7 @@ void Renderer::Impl::prepare(const Scene& s) {
   shadow_maps_valid = false;
   if (plan.shadows.map_texels)
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
+  prepare_planar();
   // First guesses; overflow grows them and re-renders (counted in stats.retries).
   raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
   bin_capacity = 2 * raster_capacity + 4096;
@@ -177,6 +184,8 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   if (plan.gouraud || plan.flat)
     shade_buffers.shade_colors.reserve(ctx, sets * CLR_COLOR_SET_FLOATS * b.tri_count);
   shade_buffers.vis.reserve(ctx, grid.count());
+  if (plan.planar_shadows)
+    shadow_buffers.planar_mask.reserve(ctx, grid.count());
   shade_buffers.color.reserve(ctx, 3 * grid.count());
   std::size_t pixels = std::size_t(plan.width) * plan.height;
   if (options.format == OutputFormat::rgb8)
@@ -199,7 +208,6 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
         fx[o].skip = scene->objects[o].casts_shadows ? 0 : 1;
       xforms.insert(xforms.end(), fx.begin(), fx.end());
     }
-  view_buffers.xforms.upload(ctx, q, xforms);
   scene_buffers.lights.upload(ctx, q, lights.lights);
   std::vector<clr_ShadowLight> shadow_lights;
   std::vector<clr_ShadowView> shadow_views;
@@ -208,6 +216,65 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
   shadow_buffers.views.upload(ctx, q, shadow_views);
   if (!shadow_buffers.maps.buffer()())
     shadow_buffers.maps.reserve(ctx, 16);
+  // Planar views rasterise their own triangles as object 0: no culling.
+  std::vector<clr_ObjectXform> planar(scene->objects.size(), clr_ObjectXform{});
+  for (int k = 0; k < plan.planar_shadows; ++k)
+    xforms.insert(xforms.end(), planar.begin(), planar.end());
+  view_buffers.xforms.upload(ctx, q, xforms);
+}
+
+// Planar slots: casters (every caster but the slot's receivers) and receiver bits per object.
+void Renderer::Impl::prepare_planar() {
+  cl::Context& ctx = device.context();
+  cl::CommandQueue& q = device.queue();
+  std::vector<std::uint32_t> receivers(scene->objects.size(), 0);
+  planar_pass.reset();
+  if (!plan.planar_shadows) {
+    shadow_buffers.object_receivers.upload(ctx, q, receivers);
+    shadow_buffers.planar_mask.reserve(ctx, 16);
+    return;
+  }
+  std::vector<std::vector<std::uint32_t>> casters;
+  for (const ShadowSlot& s : plan.shadows.slots) {
+    if (s.method != ShadowMethod::planar)
+      continue;
+    std::vector<std::uint32_t> c(scene->objects.size());
+    for (std::size_t o = 0; o < c.size(); ++o)
+      c[o] = scene->objects[o].casts_shadows ? 1 : 0;
+    for (int r : s.receivers) {
+      c[std::size_t(r)] = 0; // a receiver lies in the plane: it cannot shadow it
+      receivers[std::size_t(r)] |= 1u << s.planar_bit;
+    }
+    casters.push_back(c);
+  }
+  shadow_buffers.object_receivers.upload(ctx, q, receivers);
+  planar_pass = std::make_unique<ShadowPlanarPass>(cache, plan);
+  planar_pass->prepare(ctx, q, casters, scene_buffers.tri_count);
+}
+
+// After the camera's vertex stage: each planar slot's projected casters into planar_mask.
+void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera,
+                                    const glm::dmat4& camera_view) {
+  CameraPasses& p = *passes;
+  SampleGrid grid = sample_grid(camera);
+  p.clear.u32(l, shadow_buffers.planar_mask.buffer(), grid.count(), 0);
+  std::size_t view = 1 + plan.shadows.face_count(), index = 0;
+  for (const ShadowSlot& s : plan.shadows.slots) {
+    if (s.method != ShadowMethod::planar)
+      continue;
+    view_buffers.select_view(view++, scene->objects.size());
+    PlanarSlotInputs in;
+    glm::dvec3 n = glm::normalize(glm::dmat3(camera_view) * glm::dvec3(s.plane));
+    glm::dvec3 on_plane = glm::dvec3(camera_view * glm::dvec4(-s.plane.w * glm::dvec3(s.plane), 1.0));
+    in.plane_view = glm::dvec4(n, -glm::dot(n, on_plane));
+    in.light_view = s.emitter.type == LightType::directional
+                        ? glm::dvec4(glm::normalize(glm::dmat3(camera_view) * s.emitter.direction), 0.0)
+                        : camera_view * glm::dvec4(s.emitter.position, 1.0);
+    in.bit = 1u << s.planar_bit;
+    Launcher::Scope scope(l, "planar shadow: light " + std::to_string(s.emitter.scene_light));
+    planar_pass->enqueue(l, p.clear, p.bin, index++, in, scene_buffers, view_buffers, camera,
+                         shadow_buffers.planar_mask.buffer(), grid.pitch);
+  }
 }
 
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
@@ -233,7 +300,7 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
 }
 
 void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
-                                   const LightSetup& lights) {
+                                   const LightSetup& lights, const glm::dmat4& camera_view) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
   if (depth_passes && !shadow_maps_valid)
@@ -246,6 +313,8 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
   p.bin.enqueue(l, p.clear, view_buffers, params);
   p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
+  if (planar_pass)
+    enqueue_planar(l, params, camera_view);
   p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
   p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
@@ -288,7 +357,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     clr_ViewParams params = camera_params(camera);
     reserve_frame_buffers(params);
     Launcher launcher(q);
-    enqueue_frame(launcher, params, lights);
+    enqueue_frame(launcher, params, lights, view);
     std::vector<clr_Counters> counters = view_buffers.counters.download(q, kCounterStride * view_count());
     std::size_t pixels = std::size_t(plan.width) * plan.height;
     if (options.format == OutputFormat::rgb8) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace clr {
 namespace {
@@ -75,6 +76,26 @@ std::vector<ShadowFace> map_faces(const Emitter& e, const Light& l, int res, con
 
 } // namespace
 
+std::vector<int> objects_in_plane(const Scene& scene, const glm::dvec4& plane) {
+  Bounds b = scene_bounds(scene, false);
+  double eps = 1e-5 * std::max(glm::length(b.hi - b.lo), 1e-9);
+  glm::dvec3 n(plane);
+  std::vector<int> out;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    bool on = !o.mesh->positions.empty();
+    for (const glm::vec3& p : o.mesh->positions) {
+      glm::dvec3 w = glm::dvec3(o.model * glm::dvec4(glm::dvec3(p), 1.0));
+      on &= std::abs(glm::dot(n, w) + plane.w) <= eps;
+      if (!on)
+        break;
+    }
+    if (on)
+      out.push_back(int(i));
+  }
+  return out;
+}
+
 std::size_t ShadowPlan::face_count() const {
   std::size_t n = 0;
   for (const ShadowSlot& s : slots)
@@ -85,7 +106,7 @@ std::size_t ShadowPlan::face_count() const {
 ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters) {
   ShadowPlan plan;
   Bounds bounds = scene_bounds(scene, false);
-  int slot_count = 0;
+  int slot_count = 0, planar_bits = 0;
   for (const Emitter& e : emitters)
     slot_count = std::max(slot_count, e.slot + 1);
   plan.slots.resize(std::size_t(slot_count));
@@ -97,6 +118,13 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
     s.emitter = e;
     s.method = l.shadow.method;
     s.plane = l.shadow.plane;
+    if (s.method == ShadowMethod::planar) {
+      s.planar_bit = planar_bits++;
+      if (s.planar_bit >= 32)
+        throw std::runtime_error(scene.path + ": lights[" + std::to_string(e.scene_light) +
+                                 "].shadow: more than 32 planar-shadow lights (and area samples)");
+      s.receivers = objects_in_plane(scene, s.plane);
+    }
     if (s.method != ShadowMethod::map)
       continue;
     s.resolution = (l.shadow.resolution + CLR_TILE_W - 1) / CLR_TILE_W * CLR_TILE_W;
@@ -137,7 +165,7 @@ void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view,
     r.resolution = std::uint32_t(s.resolution);
     r.pcf = s.pcf;
     r.bias = float(s.bias);
-    r.plane_bit = std::uint32_t(k % 32);
+    r.plane_bit = std::uint32_t(std::max(s.planar_bit, 0));
     for (const ShadowFace& f : s.faces) {
       glm::dmat4 m = f.light_view * view_to_world; // camera view -> light view, in double
       clr_ShadowView v{};

@@ -28,7 +28,9 @@ struct ShadowSlot {
   ShadowMethod method = ShadowMethod::none;
   int resolution = 0, pcf = 1; // map
   double bias = -1;            // map: world units; < 0: default
-  glm::dvec4 plane{0, 1, 0, 0}; // planar
+  glm::dvec4 plane{0, 1, 0, 0}; // planar (unit normal)
+  int planar_bit = -1;           // planar: bit in planar_mask (< 32)
+  std::vector<int> receivers;    // planar: objects lying in the plane (only they show the shadow)
   std::vector<ShadowFace> faces; // map: 1 or 6
 };
 
@@ -39,6 +41,9 @@ struct ShadowPlan {
 };
 
 ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters);
+
+// Objects all of whose vertices lie within 1e-5 scene diagonals of `plane`.
+std::vector<int> objects_in_plane(const Scene& scene, const glm::dvec4& plane);
 
 // Device records of every slot for a camera whose world -> view matrix is `camera_view`.
 void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view,

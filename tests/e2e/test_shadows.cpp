@@ -223,6 +223,85 @@ TEST(Shadows, PcfGivesPartialVisibilityAtTheBoundaryOnly) {
   EXPECT_EQ(r.far_mismatches, 0);
 }
 
+Shadow planar_shadow(glm::dvec4 plane = {0, 1, 0, 0}) {
+  Shadow s;
+  s.method = ShadowMethod::planar;
+  s.plane = plane;
+  return s;
+}
+
+TEST(PlanarShadows, ExactOnThePlaneAbsentElsewhere) {
+  for (Light l : {point_with(planar_shadow()), directional_light({-0.4, -1.0, -0.3}, 0.8f)}) {
+    l.shadow = planar_shadow();
+    Scene s = box_over_plane(l);
+    MaskCompare r = compare_mask(s, 0, 1);
+    EXPECT_GT(r.shadowed, 200);
+    EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+    // Off the plane (the box itself) nothing is ever shadowed by this method.
+    Image vis = render(s, "shadow");
+    std::vector<int> obj = reference_objects(s);
+    for (std::size_t i = 0; i < obj.size(); ++i)
+      if (obj[i] == 1)
+        ASSERT_EQ(vis.rgb[3 * i], 1.0f) << "pixel " << i;
+  }
+}
+
+TEST(PlanarShadows, OverlappingCastersDarkenOnce) {
+  // Two boxes whose shadows overlap: the overlap has exactly the colour of a
+  // single shadow (a mask, not repeated blending).
+  Scene s = box_over_plane(point_with(planar_shadow(), {0.0, 4.0, 0.0}));
+  int mat = s.objects[1].material_override;
+  add_object(s, make_cube({0.8, 0.8, 0.8}), mat, glm::translate(glm::dmat4(1.0), {0.3, 1.8, 0.2}));
+  Image color = render(s), vis = render(s, "shadow");
+  glm::vec3 shadow_colour(-1.0f);
+  int shadowed = 0;
+  std::vector<int> obj = reference_objects(s);
+  for (int y = 0; y < color.h; ++y)
+    for (int x = 0; x < color.w; ++x)
+      if (obj[std::size_t(y) * color.w + x] == 0 && vis.at(x, y).r == 0.0f) {
+        glm::vec3 c = color.at(x, y);
+        // The floor is unlit (ambient only) in shadow: one value everywhere.
+        if (shadow_colour.r < 0)
+          shadow_colour = c;
+        ASSERT_NEAR(c.r, shadow_colour.r, 1e-6f) << x << "," << y;
+        ++shadowed;
+      }
+  EXPECT_GT(shadowed, 300);
+}
+
+TEST(PlanarShadows, CastersBehindTheLightCastNothing) {
+  // The light sits between the floor and the box: the box is "behind" it.
+  Scene s = box_over_plane(point_with(planar_shadow(), {0.0, 0.6, 0.0}), 1.5);
+  Image vis = render(s, "shadow");
+  std::vector<int> obj = reference_objects(s);
+  int surface = 0;
+  for (std::size_t i = 0; i < obj.size(); ++i)
+    if (obj[i] >= 0) { // background pixels hold 0 in every AOV
+      ++surface;
+      ASSERT_EQ(vis.rgb[3 * i], 1.0f) << "pixel " << i;
+    }
+  EXPECT_GT(surface, 5000);
+}
+
+TEST(PlanarShadows, ClippedToTheReceiversExtent) {
+  // A small floor: the projected shadow reaches beyond it, but only the floor
+  // is darkened; the background stays background.
+  Scene s = empty_scene(120, 90);
+  s.camera.eye = {0, 5, 3};
+  int mat = add_material(s, Material{});
+  add_object(s, make_plane(1.5, 1.5), mat);
+  add_object(s, make_cube({0.6, 0.6, 0.6}), mat, glm::translate(glm::dmat4(1.0), {0.2, 1.0, 0.1}));
+  s.lights.push_back(point_with(planar_shadow(), {1.2, 2.0, 0.6}));
+  Image color = render(s);
+  std::vector<int> obj = reference_objects(s);
+  for (std::size_t i = 0; i < obj.size(); ++i)
+    if (obj[i] < 0)
+      ASSERT_EQ(glm::vec3(color.rgb[3 * i], color.rgb[3 * i + 1], color.rgb[3 * i + 2]), s.image.background);
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 50);
+  EXPECT_EQ(r.far_mismatches, 0);
+}
+
 bool has_stage(const RenderStats& st, const std::string& prefix) {
   for (const StageTime& t : st.stages)
     if (t.stage.rfind(prefix, 0) == 0)
