@@ -81,6 +81,8 @@ typedef float clr_f32;
 #endif
 #define CLR_COLOR_SET_FLOATS 9
 
+#define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
+
 /* clr_ShadeTri.flags */
 #define CLR_TRI_BACK_FACE 1u    /* seen from behind: lit with the flipped normal */
 #define CLR_TRI_PERSPECTIVE 8u  /* screen-linear mode: this triangle's planes are
@@ -151,7 +153,8 @@ typedef struct clr_RasterTri {
   clr_f32 inv_area;          /* 1 / sum(E_i), constant over the triangle */
   clr_i32 min_x, min_y, max_x, max_y; /* sample bounding box, clamped to the target */
   clr_u32 tri_id;            /* input triangle index (key low bits, shading record) */
-  clr_u32 bias;              /* bit i set: edge i is not top-left (needs E_i >= 1) */
+  clr_u32 bias;              /* bit i set: edge i is not top-left (needs E_i >= 1);
+                                CLR_RASTER_BACK: a back face (shadow-volume counting) */
   clr_u32 pad_[2];
 } clr_RasterTri;             /* 96 bytes */
 
@@ -220,7 +223,7 @@ typedef struct clr_ShadowLight {
   clr_u32 resolution;    /* texels per side of each face (a multiple of 16) */
   clr_i32 pcf;           /* PCF kernel width in texels (odd) */
   clr_f32 bias;          /* world units along the ray to the light; < 0: renderer default */
-  clr_u32 plane_bit;     /* planar: bit of this slot in planar_mask */
+  clr_u32 method_index;  /* planar: bit in planar_mask; volume: plane of volume_stencil */
   clr_u32 pad_;
 } clr_ShadowLight;       /* 96 bytes */
 

@@ -7,6 +7,7 @@
  * to the lower triangle id, and no result depends on thread timing.
  * Variants: CLR_DEPTH_ONLY (shadow maps: 32-bit depth, no ids),
  * CLR_RASTER_MASK (planar shadows: ORs view.mask_bit into covered samples),
+ * CLR_RASTER_STENCIL (shadow volumes: z-fail count against the scene's keys),
  * CLR_RASTER_COUNT (tests: counts how often each sample is covered).
  */
 #include "clr_shared.h"
@@ -72,10 +73,13 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
                            __global const uint* tile_offsets, __global const uint* bin_tri_ids,
 #if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
                            volatile __global uint* target,
+#elif defined(CLR_RASTER_STENCIL)
+                           volatile __global int* target,
 #else
                            volatile __global ulong* target,
 #endif
-                           uint pitch, volatile __global clr_Counters* counters) {
+                           uint pitch, volatile __global clr_Counters* counters,
+                           __global const ulong* scene_vis) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
@@ -88,6 +92,10 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
   int16 covered = 0;
 #if defined(CLR_RASTER_MASK)
   int16 any_cover = 0;
+#elif defined(CLR_RASTER_STENCIL)
+  int16 count = 0;
+  /* The visible surface's distance key per lane; volume faces at or behind it count. */
+  uint16 scene_hi = convert_uint16(vload16(0, scene_vis + (size_t)y * pitch + x0) >> 32);
 #elif !defined(CLR_RASTER_COUNT)
   key16 best = KEY_CLEAR;
 #endif
@@ -108,6 +116,11 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
         atomic_inc(target + (size_t)y * pitch + x0 + k);
 #elif defined(CLR_RASTER_MASK)
     any_cover |= convert_int16(mask);
+#elif defined(CLR_RASTER_STENCIL)
+    /* No far plane here: back caps lie beyond everything by construction. */
+    uint16 hi = depth_key_hi(raster_row_depth(t, e0, e1, e2), view.orthographic);
+    int16 counted = convert_int16(mask) & (hi >= scene_hi);
+    count += select((int16)0, (t->bias & CLR_RASTER_BACK) ? (int16)1 : (int16)-1, counted);
 #else
     float16 z = raster_row_depth(t, e0, e1, e2);
     mask &= depth_within_far(z, &view);
@@ -120,7 +133,15 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #endif
     covered -= convert_int16(mask);
   }
-#if defined(CLR_RASTER_MASK)
+#if defined(CLR_RASTER_STENCIL)
+  if (any(count != 0)) {
+    int c[16];
+    vstore16(count, 0, c);
+    for (int k = 0; k < 16; ++k)
+      if (c[k])
+        atomic_add(target + (size_t)y * pitch + x0 + k, c[k]);
+  }
+#elif defined(CLR_RASTER_MASK)
   if (any(any_cover)) {
     int c[16];
     vstore16(any_cover, 0, c);

@@ -88,6 +88,8 @@ inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int fr
   set_edge(t, 0, s1, s2);
   set_edge(t, 1, s2, s0);
   set_edge(t, 2, s0, s1);
+  if (front_sign > 0)
+    t->bias |= CLR_RASTER_BACK;
   t->z[0] = z0;
   t->z[1] = z1;
   t->z[2] = z2;

@@ -20,6 +20,10 @@ typedef struct ShadeInputs {
   __global const clr_ShadowView* shadow_views;
   __global const uint* shadow_maps;
 #endif
+#ifdef CLR_HAS_SHADOW_VOLUME
+  __global const int* volume_stencil; /* per volume slot, per sample: z-fail count */
+  size_t sample_offset, stencil_stride;
+#endif
 #ifdef CLR_HAS_PLANAR_SHADOW
   uint16 planar_bits;   /* this row's planar_mask: bit k set = covered by slot k's projected casters */
   uint16 receiver_bits; /* bit k set = the sample's object lies in slot k's plane */
@@ -111,9 +115,15 @@ inline float16 slot_visibility(uint slot, clr_v3 p, clr_v3 n, const ShadeInputs*
     return shadow_map_visibility(slot, p, n, &si);
   }
 #endif
+#ifdef CLR_HAS_SHADOW_VOLUME
+  if (method == CLR_SHADOW_VOLUME) {
+    __global const int* plane = in->volume_stencil + in->shadow_lights[slot].method_index * in->stencil_stride;
+    return select((float16)1.0f, (float16)0.0f, vload16(0, plane + in->sample_offset) != 0);
+  }
+#endif
 #ifdef CLR_HAS_PLANAR_SHADOW
   if (method == CLR_SHADOW_PLANAR) {
-    uint bit = in->shadow_lights[slot].plane_bit;
+    uint bit = in->shadow_lights[slot].method_index;
     int16 shadowed = ((in->planar_bits & in->receiver_bits) >> bit & 1u) != 0;
     return select((float16)1.0f, (float16)0.0f, shadowed);
   }
@@ -226,7 +236,8 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
                             __global const float* shade_colors,
                             __global const float* shade_positions,
                             __global const uint* planar_mask, __global const uint4* tris,
-                            __global const uint* object_receivers, __global float* color,
+                            __global const uint* object_receivers,
+                            __global const int* volume_stencil, __global float* color,
                             uint plane_stride) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= pitch)
@@ -257,6 +268,11 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     in.shadow_lights = shadow_lights;
     in.shadow_views = shadow_views;
     in.shadow_maps = shadow_maps;
+#endif
+#ifdef CLR_HAS_SHADOW_VOLUME
+    in.volume_stencil = volume_stencil;
+    in.sample_offset = offset;
+    in.stencil_stride = plane_stride;
 #endif
 #ifdef CLR_HAS_PLANAR_SHADOW
     in.planar_bits = vload16(0, planar_mask + offset);

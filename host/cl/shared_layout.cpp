@@ -35,6 +35,6 @@ static_assert(sizeof(clr_ShadowView) == 64);
 static_assert(offsetof(clr_ShadowView, map_offset) == 60);
 static_assert(sizeof(clr_ShadowLight) == 96);
 static_assert(offsetof(clr_ShadowLight, method) == 64);
-static_assert(offsetof(clr_ShadowLight, plane_bit) == 88);
+static_assert(offsetof(clr_ShadowLight, method_index) == 88);
 static_assert(offsetof(clr_ShadeParams, point_count) == 32);
 static_assert(sizeof(clr_Counters) == 32);

@@ -9,13 +9,14 @@
 
 namespace clr {
 
-enum class RasterMode { visibility, depth_only, coverage_count, mask };
+enum class RasterMode { visibility, depth_only, coverage_count, mask, stencil };
 
 class RasterPass {
 public:
   RasterPass(ProgramCache& cache, RasterMode mode);
+  // `scene_vis`: the camera's visibility buffer (stencil mode only).
   void enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params,
-               const cl::Buffer& target, std::uint32_t pitch);
+               const cl::Buffer& target, std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr);
 
 private:
   cl::Kernel raster_;

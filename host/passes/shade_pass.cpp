@@ -12,7 +12,8 @@ void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, ShadeBuffers& sh
            shadows.views.buffer(), shadows.maps.buffer(), shade.shade_tris.buffer(),
            scene.materials.buffer(), scene.lights.buffer(), shade.shade_colors.buffer(),
            shade.shade_positions.buffer(), shadows.planar_mask.buffer(), scene.tris.buffer(),
-           shadows.object_receivers.buffer(), shade.color.buffer(), cl_uint(grid.count()));
+           shadows.object_receivers.buffer(), shadows.volume_stencil.buffer(), shade.color.buffer(),
+           cl_uint(grid.count()));
   l.launch("shade", shade_, cl::NDRange(grid.pitch / 16, grid.rows), cl::NDRange(1, 8));
 }
 

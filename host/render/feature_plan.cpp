@@ -48,7 +48,7 @@ void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   p.shadow_slots = int(p.shadows.slots.size());
   for (const ShadowSlot& s : p.shadows.slots) {
     p.shadow_maps |= s.method == ShadowMethod::map;
-    p.shadow_volumes |= s.method == ShadowMethod::volume;
+    p.shadow_volumes += s.method == ShadowMethod::volume;
     p.planar_shadows += s.method == ShadowMethod::planar;
   }
   p.color_sets = 1 + p.shadow_slots;
@@ -63,6 +63,7 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
   }
   if (p.shadow_maps) d.push_back("CLR_HAS_SHADOW_MAP");
   if (p.planar_shadows) d.push_back("CLR_HAS_PLANAR_SHADOW");
+  if (p.shadow_volumes) d.push_back("CLR_HAS_SHADOW_VOLUME");
   if (p.aov_code != CLR_AOV_COLOR) d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
   if (!p.perspective_correct) d.push_back("CLR_SCREEN_LINEAR");
   if (p.phong) d.push_back("CLR_HAS_PHONG");
@@ -102,6 +103,9 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                         (s.emitter.sample || scene.lights[std::size_t(s.emitter.scene_light)].area
                              ? " sample " + std::to_string(s.emitter.sample)
                              : "");
+    if (s.method == ShadowMethod::volume)
+      p.passes.push_back({"shadow volume for " + light + " (extrude, setup, bin, z-fail stencil raster)",
+                          "shadow.method volume; per frame, after the camera's raster"});
     if (s.method == ShadowMethod::planar)
       p.passes.push_back({"planar shadow for " + light + " on " + std::to_string(s.receivers.size()) +
                               " receiver object(s) (project, setup, bin, mask raster)",
@@ -122,6 +126,10 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                       "image format conversion on the device"});
   if (p.shadows.map_texels)
     p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
+  if (p.shadow_volumes) {
+    p.buffers.push_back({"volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes), "a z-fail count per sample and volume light"});
+    p.buffers.push_back({"volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16), "caps and quads, 8 triangles per caster triangle"});
+  }
   if (p.planar_shadows) {
     p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
     p.buffers.push_back({"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
@@ -146,8 +154,6 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
   };
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
-    if (l.shadow.method == ShadowMethod::volume)
-      fail("lights[" + std::to_string(i) + "].shadow.method 'volume'");
   }
   if (scene.render.transparency != Transparency::none)
     for (const Object& o : scene.objects)

@@ -42,7 +42,8 @@ struct FeaturePlan {
   std::uint32_t sample_width = 0, sample_height = 0;   // sample grid
   int color_sets = 1;   // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)
   int shadow_slots = 0;  // emitters with a shadow method
-  bool shadow_maps = false, shadow_volumes = false;
+  bool shadow_maps = false;
+  int shadow_volumes = 0; // volume slots (one camera-view pass each)
   int planar_shadows = 0; // planar slots (one camera-view pass each)
   ShadowPlan shadows;    // slots and shadow-map faces
   std::string aov;

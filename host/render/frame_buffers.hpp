@@ -63,6 +63,7 @@ struct ShadowBuffers {
   DeviceBuffer<std::uint32_t> maps{"shadow_maps"};       // every face's depth keys
   DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"}; // per camera sample: bit per planar slot
   DeviceBuffer<std::uint32_t> object_receivers{"object_receivers"}; // per object: planar slots it receives
+  DeviceBuffer<std::int32_t> volume_stencil{"volume_stencil"};      // per volume slot, per camera sample
 };
 
 // The padded sample grid of a view: whole tiles, so 16-lane rows never go out of bounds.

@@ -11,6 +11,8 @@
 #include "passes/setup_pass.hpp"
 #include "passes/shade_pass.hpp"
 #include "passes/shadow_planar_pass.hpp"
+#include "passes/shadow_volume_pass.hpp"
+#include "render/volume_adjacency.hpp"
 #include "passes/vertex_pass.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
@@ -92,13 +94,18 @@ struct Renderer::Impl {
   std::unique_ptr<CameraPasses> passes;
   std::unique_ptr<DepthPasses> depth_passes;
   std::unique_ptr<ShadowPlanarPass> planar_pass;
+  std::unique_ptr<ShadowVolumePass> volume_pass;
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
-  // Views: the camera, every shadow-map face, every planar-shadow slot.
-  std::size_t view_count() const { return 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows); }
+  // Views: the camera, every shadow-map face, every planar slot, every volume slot.
+  std::size_t view_count() const {
+    return 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows) + std::size_t(plan.shadow_volumes);
+  }
   void prepare_planar();
+  void prepare_volumes();
+  void enqueue_volumes(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
   void enqueue_planar(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
   void prepare(const Scene& s);
   RenderResult render_frame(const Camera& camera);
@@ -137,6 +144,7 @@ void Renderer::Impl::prepare(const Scene& s) {
   if (plan.shadows.map_texels)
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
   prepare_planar();
+  prepare_volumes();
   // First guesses; overflow grows them and re-renders (counted in stats.retries).
   raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
   bin_capacity = 2 * raster_capacity + 4096;
@@ -186,6 +194,8 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   shade_buffers.vis.reserve(ctx, grid.count());
   if (plan.planar_shadows)
     shadow_buffers.planar_mask.reserve(ctx, grid.count());
+  if (plan.shadow_volumes)
+    shadow_buffers.volume_stencil.reserve(ctx, grid.count() * std::size_t(plan.shadow_volumes));
   shade_buffers.color.reserve(ctx, 3 * grid.count());
   std::size_t pixels = std::size_t(plan.width) * plan.height;
   if (options.format == OutputFormat::rgb8)
@@ -218,7 +228,7 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
     shadow_buffers.maps.reserve(ctx, 16);
   // Planar views rasterise their own triangles as object 0: no culling.
   std::vector<clr_ObjectXform> planar(scene->objects.size(), clr_ObjectXform{});
-  for (int k = 0; k < plan.planar_shadows; ++k)
+  for (int k = 0; k < plan.planar_shadows + plan.shadow_volumes; ++k)
     xforms.insert(xforms.end(), planar.begin(), planar.end());
   view_buffers.xforms.upload(ctx, q, xforms);
 }
@@ -250,6 +260,43 @@ void Renderer::Impl::prepare_planar() {
   shadow_buffers.object_receivers.upload(ctx, q, receivers);
   planar_pass = std::make_unique<ShadowPlanarPass>(cache, plan);
   planar_pass->prepare(ctx, q, casters, scene_buffers.tri_count);
+}
+
+void Renderer::Impl::prepare_volumes() {
+  volume_pass.reset();
+  if (!plan.shadow_volumes) {
+    shadow_buffers.volume_stencil.reserve(device.context(), 16);
+    return;
+  }
+  std::vector<std::uint32_t> casters(scene->objects.size());
+  for (std::size_t o = 0; o < casters.size(); ++o)
+    casters[o] = scene->objects[o].casts_shadows ? 1 : 0;
+  volume_pass = std::make_unique<ShadowVolumePass>(cache, plan);
+  volume_pass->prepare(device.context(), device.queue(), triangle_adjacency(geometry), casters,
+                       scene_buffers.tri_count);
+}
+
+// After the camera's raster: each volume slot's z-fail count into its stencil plane.
+void Renderer::Impl::enqueue_volumes(Launcher& l, const clr_ViewParams& camera,
+                                     const glm::dmat4& camera_view) {
+  CameraPasses& p = *passes;
+  SampleGrid grid = sample_grid(camera);
+  p.clear.u32(l, shadow_buffers.volume_stencil.buffer(), grid.count() * std::size_t(plan.shadow_volumes), 0);
+  std::size_t view = 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows);
+  for (const ShadowSlot& s : plan.shadows.slots) {
+    if (s.method != ShadowMethod::volume)
+      continue;
+    view_buffers.select_view(view++, scene->objects.size());
+    VolumeSlotInputs in;
+    in.light_view = s.emitter.type == LightType::directional
+                        ? glm::dvec4(glm::normalize(glm::dmat3(camera_view) * s.emitter.direction), 0.0)
+                        : camera_view * glm::dvec4(s.emitter.position, 1.0);
+    in.reach = s.volume_reach;
+    cl::Buffer plane = shadow_buffers.volume_stencil.sub(std::size_t(s.volume_plane) * grid.count(), grid.count());
+    Launcher::Scope scope(l, "shadow volume: light " + std::to_string(s.emitter.scene_light));
+    volume_pass->enqueue(l, p.clear, p.bin, in, scene_buffers, view_buffers, camera, plane,
+                         shade_buffers.vis.buffer(), grid.pitch);
+  }
 }
 
 // After the camera's vertex stage: each planar slot's projected casters into planar_mask.
@@ -303,6 +350,9 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
                                    const LightSetup& lights, const glm::dmat4& camera_view) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
+  // Every view's counters, so views that do not run this frame (reused
+  // shadow maps) read as zero.
+  p.clear.u32(l, view_buffers.counters.buffer(), view_count() * kCounterStride * sizeof(clr_Counters) / 4, 0);
   if (depth_passes && !shadow_maps_valid)
     enqueue_shadow_maps(l);
   view_buffers.select_view(0, scene->objects.size());
@@ -315,6 +365,8 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
   if (planar_pass)
     enqueue_planar(l, params, camera_view);
+  if (volume_pass)
+    enqueue_volumes(l, params, camera_view);
   p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
   p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,

@@ -106,7 +106,7 @@ std::size_t ShadowPlan::face_count() const {
 ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters) {
   ShadowPlan plan;
   Bounds bounds = scene_bounds(scene, false);
-  int slot_count = 0, planar_bits = 0;
+  int slot_count = 0, planar_bits = 0, volume_planes = 0;
   for (const Emitter& e : emitters)
     slot_count = std::max(slot_count, e.slot + 1);
   plan.slots.resize(std::size_t(slot_count));
@@ -124,6 +124,14 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
         throw std::runtime_error(scene.path + ": lights[" + std::to_string(e.scene_light) +
                                  "].shadow: more than 32 planar-shadow lights (and area samples)");
       s.receivers = objects_in_plane(scene, s.plane);
+    }
+    if (s.method == ShadowMethod::volume) {
+      s.volume_plane = volume_planes++;
+      double nearest, farthest, diag = glm::length(bounds.hi - bounds.lo);
+      box_distances(bounds, e.position, nearest, farthest);
+      // Far enough that even a large triangle's back cap (a chord, nearer to
+      // the light than its corners) lies beyond every receiver.
+      s.volume_reach = e.type == LightType::directional ? 4.0 * diag + 1.0 : 4.0 * farthest + diag + 1.0;
     }
     if (s.method != ShadowMethod::map)
       continue;
@@ -165,7 +173,7 @@ void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view,
     r.resolution = std::uint32_t(s.resolution);
     r.pcf = s.pcf;
     r.bias = float(s.bias);
-    r.plane_bit = std::uint32_t(std::max(s.planar_bit, 0));
+    r.method_index = std::uint32_t(std::max(std::max(s.planar_bit, s.volume_plane), 0));
     for (const ShadowFace& f : s.faces) {
       glm::dmat4 m = f.light_view * view_to_world; // camera view -> light view, in double
       clr_ShadowView v{};

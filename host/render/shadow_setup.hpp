@@ -30,6 +30,8 @@ struct ShadowSlot {
   double bias = -1;            // map: world units; < 0: default
   glm::dvec4 plane{0, 1, 0, 0}; // planar (unit normal)
   int planar_bit = -1;           // planar: bit in planar_mask (< 32)
+  int volume_plane = -1;         // volume: plane of volume_stencil
+  double volume_reach = 0;       // volume: extrusion distance beyond every receiver
   std::vector<int> receivers;    // planar: objects lying in the plane (only they show the shadow)
   std::vector<ShadowFace> faces; // map: 1 or 6
 };

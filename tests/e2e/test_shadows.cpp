@@ -302,6 +302,96 @@ TEST(PlanarShadows, ClippedToTheReceiversExtent) {
   EXPECT_EQ(r.far_mismatches, 0);
 }
 
+Shadow volume_shadow() {
+  Shadow s;
+  s.method = ShadowMethod::volume;
+  return s;
+}
+
+TEST(ShadowVolumes, ExactExceptOnTheShadowBoundary) {
+  // Exact hard shadows: mismatches only on pixels whose neighbours disagree.
+  Light sun = directional_light({-0.4, -1.0, -0.3}, 0.8f);
+  sun.shadow = volume_shadow();
+  for (const Light& l : {point_with(volume_shadow()), sun}) {
+    MaskCompare r = compare_mask(box_over_plane(l), 0, 1);
+    EXPECT_GT(r.shadowed, 200);
+    EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+  }
+  // A sphere over the plane, and its shadow on a curved receiver.
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0, 3.5, 4.0};
+  int mat = add_material(s, Material{});
+  add_object(s, make_sphere(1.2, 64, 32), mat);
+  add_object(s, make_sphere(0.3, 24, 12), mat, glm::translate(glm::dmat4(1.0), {0.2, 1.9, 0.3}));
+  s.lights.push_back(point_with(volume_shadow(), {0.4, 4.0, 0.8}));
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 100);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(ShadowVolumes, CameraInsideAShadowVolume) {
+  // The eye sits in the box's shadow, under it: z-fail must still count right.
+  Scene s = box_over_plane(point_with(volume_shadow(), {0.0, 4.0, 0.0}), 1.6);
+  s.camera.eye = {0.05, 0.5, 0.1};
+  s.camera.target = {1.5, 0.0, 1.0};
+  s.camera.fov_y_deg = 70;
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 500);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(ShadowVolumes, OpenMeshCastsAsTwoSidedSheet) {
+  // Documented behaviour for meshes with boundary edges: every caster triangle
+  // shadows as a two-sided sheet, whichever side faces the light: a one-sided
+  // plate and an open bowl cast exactly the shadow the reference casts.
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0, 4.0, 3.5};
+  int mat = add_material(s, Material{});
+  add_object(s, make_plane(8, 8), mat);
+  // The plate faces down (away from the light): it still casts.
+  add_object(s, make_plane(1.0, 1.0), mat,
+             glm::rotate(glm::translate(glm::dmat4(1.0), {-1.0, 1.0, 0.0}), glm::radians(180.0), glm::dvec3(1, 0, 0)));
+  s.objects.back().cull = Cull::none;
+  Mesh bowl = make_sphere(0.5, 32, 16);
+  bowl.triangles.resize(bowl.triangles.size() / 2); // the upper half: open at the equator
+  add_object(s, bowl, mat, glm::translate(glm::dmat4(1.0), {1.0, 1.0, 0.0}));
+  s.objects.back().cull = Cull::none;
+  s.lights.push_back(point_with(volume_shadow(), {0.0, 4.0, 0.5}));
+  MaskCompare r = compare_mask(s, 0, 1);
+  EXPECT_GT(r.shadowed, 300);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+TEST(SoftShadows, AreaLightHasUmbraAndPenumbraLikeTheReference) {
+  // A 1 x 1 area light of 16 samples: each sample its own volume (or map);
+  // the mean visibility must match the reference's (same sample pattern).
+  for (ShadowMethod method : {ShadowMethod::volume, ShadowMethod::map}) {
+    Light l = point_with(method == ShadowMethod::volume ? volume_shadow() : map_shadow(1024),
+                         {0.3, 3.0, 0.2});
+    l.direction = {0, -1, 0};
+    l.area = AreaLight{{1.0, 1.0}, 16};
+    Scene s = box_over_plane(l);
+    Image got = render(s, "shadow");
+    ref::ReferenceOptions ro;
+    ro.aov = ref::Aov::shadow;
+    ref::FloatImage want = ref::render_reference(s, ro);
+    std::vector<int> obj = reference_objects(s);
+    int umbra = 0, penumbra = 0, off = 0;
+    for (std::size_t i = 0; i < obj.size(); ++i) {
+      if (obj[i] != 0)
+        continue;
+      float v = got.rgb[3 * i], vr = want.pixels[3 * i];
+      umbra += vr == 0.0f;
+      penumbra += vr > 0.0f && vr < 1.0f;
+      // One sample's boundary may fall either way per pixel: 1/16 (two for maps).
+      off += std::abs(v - vr) > (method == ShadowMethod::volume ? 1.0f : 2.0f) / 16.0f + 1e-4f;
+    }
+    EXPECT_GT(umbra, 100);
+    EXPECT_GT(penumbra, 300);
+    EXPECT_LT(off, penumbra / 20) << "pixels off by more than one sample's share";
+  }
+}
+
 bool has_stage(const RenderStats& st, const std::string& prefix) {
   for (const StageTime& t : st.stages)
     if (t.stage.rfind(prefix, 0) == 0)

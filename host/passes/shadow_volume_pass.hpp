@@ -1,0 +1,43 @@
+// ShadowVolumePass (kernels/shadow_volume.cl): per volume-shadow slot, the
+// casters' volumes (caps and silhouette quads) extruded on the device and
+// counted per sample into that slot's stencil plane by the z-fail raster.
+// Runs after the camera view is rasterised (it needs the visibility buffer).
+#pragma once
+
+#include "cl/launcher.hpp"
+#include "cl/program_cache.hpp"
+#include "passes/bin_pass.hpp"
+#include "passes/clear_pass.hpp"
+#include "passes/raster_pass.hpp"
+#include "passes/setup_pass.hpp"
+#include "render/feature_plan.hpp"
+#include "render/frame_buffers.hpp"
+
+namespace clr {
+
+struct VolumeSlotInputs {
+  glm::dvec4 light_view; // view-space position (w = 1) or travel direction (w = 0)
+  double reach = 1;      // extrusion distance beyond every receiver (world units)
+};
+
+class ShadowVolumePass {
+public:
+  ShadowVolumePass(ProgramCache& cache, const FeaturePlan& plan);
+  void prepare(cl::Context& ctx, cl::CommandQueue& q, const std::vector<cl_int4>& adjacency,
+               const std::vector<std::uint32_t>& casters, std::uint32_t tri_count);
+  void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, const VolumeSlotInputs& in,
+               const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params,
+               const cl::Buffer& stencil, const cl::Buffer& scene_vis, std::uint32_t pitch);
+
+private:
+  cl::Kernel extrude_;
+  SetupPass setup_;
+  RasterPass raster_;
+  DeviceBuffer<cl_int4> adjacency_{"volume_adjacency"};
+  DeviceBuffer<std::uint32_t> casters_{"volume_casters"};
+  DeviceBuffer<cl_uint4> tris_{"volume_tris"}; // fixed: 8 per scene triangle
+  DeviceBuffer<float> vtx_{"volume_vtx"};      // 24 vertices per scene triangle
+  std::uint32_t tri_count_ = 0, stride_ = 0;
+};
+
+} // namespace clr

@@ -1,0 +1,119 @@
+/* shadow_volume.cl - stencil shadow volumes (Heidmann 1991), z-fail.
+ * volume_extrude: for each caster triangle (camera view space, from
+ * vertex.cl), oriented to face the light: a front cap (the triangle itself,
+ * bit-identical to the camera's own copy so its depth ties exactly), a back
+ * cap (extruded beyond every receiver, reversed), and a side quad for each
+ * edge unless the neighbour across it has the opposite traversal after its
+ * own orientation (the two quads would cancel: interior edges of a closed
+ * mesh). Boundary edges of open meshes always get their quad, so every
+ * triangle's prism is closed: the documented behaviour for open meshes is
+ * that each triangle shadows as a two-sided sheet. 8 output triangles per
+ * input triangle at fixed slots; unused slots are degenerate (culled by setup).
+ * raster.cl (CLR_RASTER_STENCIL) then counts, per sample, volume faces at or
+ * behind the visible surface: back faces +1, front faces -1 (Carmack's
+ * reverse); a non-zero count is shadow, also with the camera inside a volume.
+ */
+#include "clr_shared.h"
+
+#define VOL_TRIS 8 /* per input triangle: 2 caps + 3 quads x 2 */
+
+inline float3 view_pos(__global const float* vtx, uint stride, uint v) {
+  return (float3)(vtx[CLR_VTX_PX * stride + v], vtx[CLR_VTX_PY * stride + v], vtx[CLR_VTX_PZ * stride + v]);
+}
+inline float4 clip_vertex(__global const float* vtx, uint stride, uint v) {
+  return (float4)(vtx[CLR_VTX_X * stride + v], vtx[CLR_VTX_Y * stride + v], vtx[CLR_VTX_W * stride + v],
+                  vtx[CLR_VTX_D * stride + v]);
+}
+
+/* Camera view space -> homogeneous sample space (as vertex_transform). */
+inline float4 to_sample_space(float3 p, const clr_ViewParams* view) {
+  float d = -p.z, w = view->orthographic ? 1.0f : d;
+  return (float4)((p.x * view->proj_x + w) * (0.5f * (float)view->width),
+                  (w - p.y * view->proj_y) * (0.5f * (float)view->height), w, d);
+}
+
+/* Does the triangle face away from the light (so it is flipped to face it)? */
+inline bool faces_away(float3 p0, float3 p1, float3 p2, float4 light) {
+  float3 n = cross(p1 - p0, p2 - p0);
+  float3 to_light = light.w != 0.0f ? light.xyz - p0 : -light.xyz;
+  return dot(n, to_light) < 0.0f;
+}
+
+/* The point beyond every receiver on the light's ray through p. */
+inline float3 extrude(float3 p, float4 light, float reach) {
+  if (light.w == 0.0f)
+    return p + light.xyz * reach;
+  float3 d = p - light.xyz;
+  return light.xyz + d * (reach / fmax(length(d), 1e-30f));
+}
+
+inline void store_tri(__global float* out, uint stride, uint slot, float4 a, float4 b, float4 c) {
+  float4 v[3] = {a, b, c};
+  for (int j = 0; j < 3; ++j) {
+    uint i = 3 * slot + j;
+    out[CLR_VTX_X * stride + i] = v[j].x;
+    out[CLR_VTX_Y * stride + i] = v[j].y;
+    out[CLR_VTX_W * stride + i] = v[j].z;
+    out[CLR_VTX_D * stride + i] = v[j].w;
+  }
+}
+
+/* adjacency[t] = (neighbour across edge 0, 1, 2 (edge k = v_k -> v_k+1), flags):
+ * neighbour -1 = boundary or non-manifold edge; flags bit k = the neighbour
+ * runs edge k in the same direction as t (inconsistent winding). */
+__kernel void volume_extrude(__global const uint4* tris, __global const int4* adjacency,
+                             __global const uint* caster, __global const float* vtx, uint stride,
+                             float4 light, float reach, clr_ViewParams view, __global float* out,
+                             uint out_stride, uint tri_count) {
+  uint tri = get_global_id(0);
+  if (tri >= tri_count)
+    return;
+  uint4 t = tris[tri];
+  float4 none = (float4)(0.0f, 0.0f, 1.0f, 1.0f); /* degenerate: culled by setup */
+  uint base = VOL_TRIS * tri;
+  if (!caster[t.w]) {
+    for (int k = 0; k < VOL_TRIS; ++k)
+      store_tri(out, out_stride, base + k, none, none, none);
+    return;
+  }
+  uint vi[3] = {t.x, t.y, t.z};
+  float3 p[3];
+  float4 near_v[3], far_v[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = view_pos(vtx, stride, vi[k]);
+    near_v[k] = clip_vertex(vtx, stride, vi[k]); /* the camera's own copy: exact depth ties */
+    far_v[k] = to_sample_space(extrude(p[k], light, reach), &view);
+  }
+  bool flip = faces_away(p[0], p[1], p[2], light);
+  /* Caps: v0 first in both orders, so setup orients them like the camera's triangle. */
+  if (flip) {
+    store_tri(out, out_stride, base + 0, near_v[0], near_v[2], near_v[1]);
+    store_tri(out, out_stride, base + 1, far_v[0], far_v[1], far_v[2]);
+  } else {
+    store_tri(out, out_stride, base + 0, near_v[0], near_v[1], near_v[2]);
+    store_tri(out, out_stride, base + 1, far_v[0], far_v[2], far_v[1]);
+  }
+  int4 adj = adjacency[tri];
+  int nb[3] = {adj.x, adj.y, adj.z};
+  for (int k = 0; k < 3; ++k) {
+    uint slot = base + 2 + 2 * k;
+    int n = nb[k];
+    if (n >= 0) {
+      uint4 tn = tris[n];
+      bool flip_n = caster[tn.w] && faces_away(view_pos(vtx, stride, tn.x), view_pos(vtx, stride, tn.y),
+                                               view_pos(vtx, stride, tn.z), light);
+      bool same_dir = (adj.w >> k) & 1;
+      /* The oriented edges run opposite ways: the two quads cancel exactly. */
+      bool cancel = caster[tn.w] && ((flip != flip_n) == same_dir);
+      if (cancel) {
+        store_tri(out, out_stride, slot, none, none, none);
+        store_tri(out, out_stride, slot + 1, none, none, none);
+        continue;
+      }
+    }
+    int a = flip ? (k + 1) % 3 : k, b = flip ? k : (k + 1) % 3; /* oriented edge a -> b */
+    /* Outward-facing quad (a, b, b_far, a_far): triangles (a, b_far, b), (a, a_far, b_far). */
+    store_tri(out, out_stride, slot, near_v[a], far_v[b], near_v[b]);
+    store_tri(out, out_stride, slot + 1, near_v[a], far_v[a], far_v[b]);
+  }
+}
