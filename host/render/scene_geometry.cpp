@@ -5,6 +5,7 @@
 #include "render/scene_geometry.hpp"
 
 #include <map>
+#include <tuple>
 #include <utility>
 
 namespace clr {
@@ -30,14 +31,22 @@ clr_Material device_material(const Material& m) {
 // One object's vertex list: mesh vertex index and material per emitted vertex.
 struct ObjectVertices {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> source; // (mesh vertex, material)
+  std::vector<std::int64_t> face_of; // Gouraud: the face whose normal replaces a zero normal, or -1
   std::vector<std::array<std::uint32_t, 3>> tris;               // indices into `source`
 };
+
+bool zero_normal(const Mesh& mesh, std::uint32_t v) {
+  return v >= mesh.normals.size() || !(glm::dot(mesh.normals[v], mesh.normals[v]) > 0.0f);
+}
 
 ObjectVertices object_vertices(const Object& obj) {
   const Mesh& mesh = *obj.mesh;
   ObjectVertices out;
   bool split = obj.shading == Shading::gouraud;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> index;
+  // Gouraud lights vertices, so a vertex without a usable normal gets one
+  // copy per face, carrying that face's normal (the fallback Phong applies
+  // per sample). Key: (vertex, material, face or -1).
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::int64_t>, std::uint32_t> index;
   if (!split)
     for (std::uint32_t v = 0; v < mesh.positions.size(); ++v)
       out.source.emplace_back(v, 0);
@@ -51,9 +60,12 @@ ObjectVertices object_vertices(const Object& obj) {
         out.source[v].second = mat; // last writer wins; unused for non-Gouraud
         continue;
       }
-      auto [it, inserted] = index.try_emplace({v, mat}, std::uint32_t(out.source.size()));
-      if (inserted)
+      std::int64_t face = zero_normal(mesh, v) ? std::int64_t(t) : -1;
+      auto [it, inserted] = index.try_emplace({v, mat, face}, std::uint32_t(out.source.size()));
+      if (inserted) {
         out.source.emplace_back(v, mat);
+        out.face_of.push_back(face);
+      }
       tri[k] = it->second;
     }
     out.tris.push_back(tri);
@@ -71,9 +83,17 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
   range.tri_count = std::uint32_t(ov.tris.size());
   range.transparent = obj.transparent;
   bool mirrored = glm::determinant(glm::dmat3(obj.model)) < 0;
-  for (auto [v, mat] : ov.source) {
-    pos.push_back(obj.mesh->positions[v]);
-    nrm.push_back(v < obj.mesh->normals.size() ? obj.mesh->normals[v] : glm::vec3(0.0f));
+  const Mesh& mesh = *obj.mesh;
+  for (std::size_t i = 0; i < ov.source.size(); ++i) {
+    auto [v, mat] = ov.source[i];
+    pos.push_back(mesh.positions[v]);
+    glm::vec3 n = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0f);
+    if (i < ov.face_of.size() && ov.face_of[i] >= 0) {
+      glm::uvec3 f = mesh.triangles[std::size_t(ov.face_of[i])];
+      glm::vec3 c = glm::cross(mesh.positions[f[1]] - mesh.positions[f[0]], mesh.positions[f[2]] - mesh.positions[f[0]]);
+      n = glm::dot(c, c) > 0.0f ? glm::normalize(c) : glm::vec3(0.0f);
+    }
+    nrm.push_back(n);
     g.vertex_material.push_back(mat);
   }
   pos.resize(range.first_vertex + range.vertex_count, glm::vec3(0.0f));
