@@ -12,27 +12,9 @@
  */
 #include "clr_shared.h"
 #include "lib/depth.clh"
-#include "lib/fixed_point.clh"
+#include "lib/raster_row.clh"
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
-
-/* Coverage of one triangle over 16 samples of row y: lanes with all E_i >= bias_i. */
-inline long16 raster_row_coverage(__global const clr_RasterTri* t, long16 xs, long ys, long16* e0,
-                                  long16* e1, long16* e2) {
-  *e0 = (long16)t->a[0] * xs + ((long)t->b[0] * ys + raster_edge_c(t, 0));
-  *e1 = (long16)t->a[1] * xs + ((long)t->b[1] * ys + raster_edge_c(t, 1));
-  *e2 = (long16)t->a[2] * xs + ((long)t->b[2] * ys + raster_edge_c(t, 2));
-  return (*e0 >= (long16)(t->bias & 1u)) & (*e1 >= (long16)((t->bias >> 1) & 1u)) &
-         (*e2 >= (long16)((t->bias >> 2) & 1u));
-}
-
-/* z at the samples: sum(E_i z_i) / sum(E_i), all terms >= 0 where covered. */
-inline float16 raster_row_depth(__global const clr_RasterTri* t, long16 e0, long16 e1, long16 e2) {
-  float16 z = convert_float16(e0) * t->z[0];
-  z = mad(convert_float16(e1), (float16)t->z[1], z);
-  z = mad(convert_float16(e2), (float16)t->z[2], z);
-  return z * t->inv_area;
-}
 
 #if defined(CLR_DEPTH_ONLY)
 typedef uint16 key16;
@@ -85,8 +67,7 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
   int x0 = tx << CLR_TILE_W_LOG2;
   long ys = sample_subpixel(y);
-  long16 lane = (long16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  long16 xs = (long16)sample_subpixel(x0) + lane * CLR_SUBPIXEL_SIZE;
+  long16 xs = row_sample_x(x0);
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
   int16 covered = 0;

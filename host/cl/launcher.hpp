@@ -49,13 +49,18 @@ private:
   std::vector<std::pair<std::string, cl::Event>> events_;
 };
 
-// Sets kernel arguments 0..n-1 in order, naming the kernel in errors.
-template <class... Args> void set_args(cl::Kernel& kernel, const Args&... args) {
-  cl_uint index = 0;
+// Sets kernel arguments first..first+n-1 in order, naming the kernel in errors.
+template <class... Args> void set_args_from(cl::Kernel& kernel, cl_uint first, const Args&... args) {
+  cl_uint index = first;
   std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
   (cl_call("clSetKernelArg(" + name + ", " + std::to_string(index) + ")",
            [&] { kernel.setArg(index++, args); }),
    ...);
+}
+
+// Sets kernel arguments 0..n-1 in order.
+template <class... Args> void set_args(cl::Kernel& kernel, const Args&... args) {
+  set_args_from(kernel, 0, args...);
 }
 
 } // namespace clr
