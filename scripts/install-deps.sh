@@ -6,7 +6,7 @@ set -eu
 pkgs=(
   cmake make g++ clang git python3 python3-numpy
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
-  libglm-dev libopenimageio-dev openimageio-tools
+  libglm-dev libopenimageio-dev openimageio-tools fonts-dejavu-core
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev assimp-testmodels libclang-rt-14-dev

@@ -1,0 +1,184 @@
+// The lecture gallery end to end: scripts/gallery.sh --small renders every
+// scene of scenes/lecture/ and assembles the labelled contact sheet (checked
+// for its layout, one render per scene and a non-blank tile and label each);
+// a broken scene fails the script by name; and, in float (EXR), the five
+// "terms" scenes are free of NaN/Inf and the four single-term images add up
+// to the full model.
+#include "clraster/clraster.hpp"
+#include "support/test_paths.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+namespace clr::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The --small layout documented in scripts/gallery.sh.
+constexpr int kColumns = 4, kTileW = 160, kTileH = 100, kLabelH = 16, kPad = 2;
+
+struct Pixels {
+  int w = 0, h = 0, channels = 0;
+  std::vector<float> v;
+  float at(int x, int y, int c) const { return v[(std::size_t(y) * w + x) * channels + c]; }
+};
+
+Pixels read_pixels(const fs::path& path) {
+  Pixels p;
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in)
+    return p;
+  const OIIO::ImageSpec& spec = in->spec();
+  p.w = spec.width;
+  p.h = spec.height;
+  p.channels = spec.nchannels;
+  p.v.resize(std::size_t(p.w) * p.h * p.channels);
+  if (!in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::FLOAT, p.v.data()))
+    p = Pixels{};
+  in->close();
+  return p;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// Runs a shell command, returns its exit status (-1 if it did not exit normally).
+int run(const std::string& command) {
+  int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<fs::path> lecture_scenes() {
+  std::vector<fs::path> scenes;
+  for (const auto& e : fs::directory_iterator(source_dir() / "scenes" / "lecture"))
+    if (e.is_regular_file() && e.path().extension() == ".json")
+      scenes.push_back(e.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+TEST(Gallery, SmallGalleryRendersEverySceneIntoTheContactSheet) {
+  const std::vector<fs::path> scenes = lecture_scenes();
+  ASSERT_GE(scenes.size(), 19u) << "scenes/lecture/ lost figures";
+  const fs::path out = scratch_dir("gallery");
+  const fs::path log = out / "gallery.log";
+  const std::string command = "bash " + quoted(source_dir() / "scripts" / "gallery.sh") + " " +
+                              quoted(clraster_binary()) + " " + quoted(out / "sheet") + " --small > " +
+                              quoted(log) + " 2>&1";
+  ASSERT_EQ(run(command), 0) << command << "\n" << read_text(log);
+
+  // One render per scene, at a quarter of the scene's size (rounded up).
+  for (const fs::path& scene : scenes) {
+    SCOPED_TRACE(scene.filename().string());
+    const Scene s = load_scene_file(scene);
+    const Pixels img = read_pixels(out / "sheet" / "renders" / (scene.stem().string() + ".png"));
+    ASSERT_GT(img.w, 0) << "no render";
+    EXPECT_EQ(img.w, (s.image.width + 3) / 4);
+    EXPECT_EQ(img.h, (s.image.height + 3) / 4);
+    EXPECT_TRUE(fs::exists(out / "sheet" / "tiles" / (scene.stem().string() + ".png")));
+  }
+  std::size_t renders = 0;
+  for (const auto& e : fs::directory_iterator(out / "sheet" / "renders"))
+    renders += e.path().extension() == ".png";
+  EXPECT_EQ(renders, scenes.size()) << "renders/ holds other files than one per scene";
+
+  const Pixels sheet = read_pixels(out / "sheet" / "contact-sheet.png");
+  ASSERT_GT(sheet.w, 0) << "no readable contact sheet";
+  const int n = int(scenes.size()), rows = (n + kColumns - 1) / kColumns;
+  EXPECT_EQ(sheet.w, kColumns * kTileW + (kColumns - 1) * kPad);
+  ASSERT_EQ(sheet.h, rows * (kTileH + kLabelH) + (rows - 1) * kPad);
+  ASSERT_EQ(sheet.channels, 3);
+  for (float v : sheet.v)
+    ASSERT_TRUE(std::isfinite(v));
+  // Every tile shows a picture (not one flat colour) and a label (light text).
+  for (int i = 0; i < n; ++i) {
+    SCOPED_TRACE(scenes[std::size_t(i)].filename().string());
+    const int x0 = (i % kColumns) * (kTileW + kPad), y0 = (i / kColumns) * (kTileH + kLabelH + kPad);
+    float lo = 1, hi = 0, label = 0;
+    for (int y = y0; y < y0 + kTileH; ++y)
+      for (int x = x0; x < x0 + kTileW; ++x)
+        for (int c = 0; c < 3; ++c) {
+          lo = std::min(lo, sheet.at(x, y, c));
+          hi = std::max(hi, sheet.at(x, y, c));
+        }
+    for (int y = y0 + kTileH; y < y0 + kTileH + kLabelH; ++y)
+      for (int x = x0; x < x0 + kTileW; ++x)
+        label = std::max(label, sheet.at(x, y, 0));
+    EXPECT_GT(hi - lo, 0.1f) << "tile " << i << " is blank";
+    EXPECT_GT(label, 0.5f) << "tile " << i << " has no label text";
+  }
+}
+
+TEST(Gallery, BrokenSceneFailsTheScriptByName) {
+  const fs::path out = scratch_dir("gallery_broken");
+  fs::create_directories(out / "scenes");
+  std::ofstream(out / "scenes" / "01-broken.json")
+      << R"({"format": "clraster-scene/1", "image": {"width": 64, "height": 40},
+             "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+             "objects": [{"primitive": "sphere", "material": "missing"}]})";
+  const fs::path log = out / "gallery.log";
+  const std::string command = "bash " + quoted(source_dir() / "scripts" / "gallery.sh") + " " +
+                              quoted(clraster_binary()) + " " + quoted(out / "sheet") + " --small --scenes " +
+                              quoted(out / "scenes") + " > " + quoted(log) + " 2>&1";
+  EXPECT_NE(run(command), 0);
+  const std::string text = read_text(log);
+  EXPECT_NE(text.find("scene 01-broken"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out / "sheet" / "contact-sheet.png"));
+}
+
+// The terms figures in linear float: no NaN or Inf anywhere, and (with a black
+// background, which the sum would otherwise count four times)
+// ambient + diffuse + specular + emissive == all summed.
+TEST(Gallery, TermScenesAreFiniteAndAddUpToTheFullModel) {
+  const fs::path out = scratch_dir("gallery_terms");
+  const char* names[] = {"01-terms-ambient", "02-terms-diffuse", "03-terms-specular", "04-terms-emissive",
+                         "05-terms-sum"};
+  std::vector<Pixels> img;
+  for (const char* name : names) {
+    const fs::path exr = out / (std::string(name) + ".exr");
+    const std::string command = quoted(clraster_binary()) + " render " +
+                                quoted(source_dir() / "scenes" / "lecture" / (std::string(name) + ".json")) +
+                                " -o " + quoted(exr) + " --width 160 --height 100 --set image.background=0 > " +
+                                quoted(out / "render.log") + " 2>&1";
+    ASSERT_EQ(run(command), 0) << command << "\n" << read_text(out / "render.log");
+    img.push_back(read_pixels(exr));
+    ASSERT_EQ(img.back().w, 160) << name;
+    ASSERT_EQ(img.back().h, 100) << name;
+    ASSERT_GE(img.back().channels, 3) << name;
+    for (float v : img.back().v)
+      ASSERT_TRUE(std::isfinite(v)) << name << " holds NaN or Inf";
+  }
+  double max_err = 0, total = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 160; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0;
+        for (int t = 0; t < 4; ++t)
+          sum += img[std::size_t(t)].at(x, y, c);
+        const double full = img[4].at(x, y, c);
+        max_err = std::max(max_err, std::abs(sum - full) / std::max(1.0, full));
+        total += full;
+      }
+  EXPECT_LT(max_err, 1e-4);
+  EXPECT_GT(total / (160.0 * 100 * 3), 0.05) << "the full-model image is nearly black";
+}
+
+} // namespace
+} // namespace clr::test
