@@ -119,7 +119,8 @@ typedef struct clr_ObjectXform {
   clr_u32 shading;    /* CLR_SHADING_* of the object */
   clr_u32 two_sided;  /* 1: cull none (back faces drawn and lit flipped) */
   clr_u32 cull_back;  /* 1: back faces are culled in this view */
-  clr_u32 skip;       /* 1: not drawn in this view (a non-caster in a shadow view) */
+  clr_u32 skip;       /* 1: not drawn in this view (a non-caster in a shadow view, a
+                         transparent object in the opaque pass, an opaque one in the transparent pass) */
   clr_u32 pad_[2];
 } clr_ObjectXform;    /* 128 bytes */
 
@@ -227,6 +228,19 @@ typedef struct clr_ShadowLight {
   clr_u32 pad_;
 } clr_ShadowLight;       /* 96 bytes */
 
+/* ---- transparency ------------------------------------------------------- */
+/* A stored transparent fragment of the per-pixel linked lists (oit_insert.cl),
+ * linked through `next` from oit_heads[sample]; CLR_OIT_END ends a list. */
+#define CLR_OIT_END 0xFFFFFFFFu
+typedef struct clr_OitNode {
+  clr_f32 rgb[3];     /* shaded colour (linear) */
+  clr_f32 alpha;
+  clr_u32 depth_key;  /* depth_key_hi of the fragment: smaller = nearer */
+  clr_u32 tri_id;     /* tie-break of equal depths */
+  clr_u32 next;       /* next node of the sample's list */
+  clr_u32 pad_;
+} clr_OitNode;        /* 32 bytes */
+
 /* ---- counters, cleared by clear_counters, read back once per frame ----- */
 typedef struct clr_Counters {
   clr_u32 raster_tris;     /* 0: triangles emitted by setup (may exceed capacity) */
@@ -235,7 +249,8 @@ typedef struct clr_Counters {
   clr_u32 outside;         /* 0: triangles entirely outside the view */
   clr_u32 bin_entries;     /* 0: (triangle, tile) pairs (may exceed capacity) */
   clr_u32 fragments;       /* 0: covered samples tested against depth */
-  clr_u32 pad_[2];
+  clr_u32 oit_nodes;       /* 0: transparent fragments to store (may exceed the pool) */
+  clr_u32 pad_;
 } clr_Counters;            /* 32 bytes */
 
 #endif /* CLR_SHARED_H */

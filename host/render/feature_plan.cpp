@@ -43,6 +43,14 @@ std::vector<std::string> lighting_defines(const FeaturePlan& p) {
   return d;
 }
 
+void analyse_transparency(const Scene& scene, FeaturePlan& p) {
+  bool any = false;
+  for (const Object& o : scene.objects)
+    any |= o.transparent;
+  p.transparency = any && p.aov_code == CLR_AOV_COLOR ? scene.render.transparency : Transparency::none;
+  p.max_layers = scene.render.max_layers;
+}
+
 void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   p.shadows = plan_shadows(scene, scene_emitters(scene));
   p.shadow_slots = int(p.shadows.slots.size());
@@ -89,6 +97,12 @@ void plan_programs(FeaturePlan& p) {
   p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
   p.programs.push_back({"shade.cl", concat(light, shade), "the shading equation for the lights and models present"});
   p.programs.push_back({"output.cl", {}, "box filter + pixel format"});
+  if (p.transparency == Transparency::linked_list) {
+    p.programs.push_back({"oit_insert.cl", concat(concat(light, shade), {"CLR_HAS_TRANSPARENCY"}),
+                          "transparent fragments shaded into per-pixel lists"});
+    p.programs.push_back({"resolve.cl", {"CLR_MAX_LAYERS=" + std::to_string(p.max_layers)},
+                          "sort the nearest max_layers per sample and blend"});
+  }
 }
 
 void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
@@ -121,7 +135,13 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
     p.passes.push_back({"vertex_light", "Gouraud objects present"});
   if (p.flat)
     p.passes.push_back({"face_light", "flat objects present"});
+  if (p.transparency == Transparency::linked_list)
+    p.passes.push_back({"transparent view: setup, bin, insert into per-pixel lists",
+                        "objects with alpha < 1, transparency.method linked-list"});
   p.passes.push_back({"shade", "colour of every visible sample"});
+  if (p.transparency == Transparency::linked_list)
+    p.passes.push_back({"resolve (max_layers " + std::to_string(p.max_layers) + ")",
+                        "blend the sorted lists over the opaque colour"});
   p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
                       "image format conversion on the device"});
   if (p.shadows.map_texels)
@@ -133,6 +153,10 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   if (p.planar_shadows) {
     p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
     p.buffers.push_back({"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
+  }
+  if (p.transparency == Transparency::linked_list) {
+    p.buffers.push_back({"oit_heads", samples * 4, "list head per sample"});
+    p.buffers.push_back({"oit_nodes", samples * 2 * 32, "node pool, first estimate 2 per sample (grown on overflow, capped)"});
   }
   p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
   p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
@@ -155,10 +179,9 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
   }
-  if (scene.render.transparency != Transparency::none)
-    for (const Object& o : scene.objects)
-      if (o.transparent)
-        fail("transparency (objects with alpha < 1)");
+  if (p.transparency == Transparency::sorted || p.transparency == Transparency::weighted)
+    fail(std::string("render.transparency.method '") +
+         (p.transparency == Transparency::sorted ? "sorted" : "weighted") + "'");
 }
 
 } // namespace
@@ -199,6 +222,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   p.sample_height = p.height << p.samples_log2;
   analyse_lights(scene, p);
   analyse_objects(scene, p);
+  analyse_transparency(scene, p);
   reject_unimplemented(scene, p);
   analyse_shadows(scene, p);
   plan_programs(p);

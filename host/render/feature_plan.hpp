@@ -46,6 +46,10 @@ struct FeaturePlan {
   int shadow_volumes = 0; // volume slots (one camera-view pass each)
   int planar_shadows = 0; // planar slots (one camera-view pass each)
   ShadowPlan shadows;    // slots and shadow-map faces
+  // Transparency as rendered: none when no object is transparent, for AOVs
+  // (they show the nearest surface, unblended) or with method "none".
+  Transparency transparency = Transparency::none;
+  int max_layers = 16;
   std::string aov;
   int aov_code = 0; // CLR_AOV_*
 

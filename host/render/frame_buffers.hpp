@@ -52,6 +52,8 @@ struct ShadeBuffers {
   DeviceBuffer<float> shade_colors{"shade_colors"};      // colour-set planes per triangle
   DeviceBuffer<float> shade_positions{"shade_positions"}; // screen-linear position planes
   DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
+  DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"};    // linked-list head per sample
+  DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};      // the node pool (grown on overflow)
   DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};

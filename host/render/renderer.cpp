@@ -6,6 +6,7 @@
 #include "cl/device.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
+#include "passes/oit_pass.hpp"
 #include "passes/output_pass.hpp"
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
@@ -95,14 +96,23 @@ struct Renderer::Impl {
   std::unique_ptr<DepthPasses> depth_passes;
   std::unique_ptr<ShadowPlanarPass> planar_pass;
   std::unique_ptr<ShadowVolumePass> volume_pass;
+  std::unique_ptr<OitPass> oit_pass;
+  std::uint32_t oit_capacity = 0; // nodes in the pool
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
-  // Views: the camera, every shadow-map face, every planar slot, every volume slot.
-  std::size_t view_count() const {
+  // Views: the camera (opaque objects), every shadow-map face, every planar
+  // slot, every volume slot, then the camera again for the transparent objects.
+  bool transparent_view() const { return plan.transparency != Transparency::none; }
+  std::size_t transparent_view_index() const {
     return 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows) + std::size_t(plan.shadow_volumes);
   }
+  std::size_t view_count() const { return transparent_view_index() + (transparent_view() ? 1 : 0); }
+  std::uint32_t max_oit_nodes() const {
+    return std::uint32_t(std::min<std::size_t>(options.oit_memory_cap / sizeof(clr_OitNode), 0xFFFFFFF0u));
+  }
+  void enqueue_transparent(Launcher& l, const clr_ViewParams& params, const LightSetup& lights);
   void prepare_planar();
   void prepare_volumes();
   void enqueue_volumes(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
@@ -145,6 +155,11 @@ void Renderer::Impl::prepare(const Scene& s) {
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
   prepare_planar();
   prepare_volumes();
+  oit_pass = plan.transparency == Transparency::linked_list ? std::make_unique<OitPass>(cache, plan) : nullptr;
+  oit_capacity = oit_pass ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
+                                2ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
+                            max_oit_nodes())
+                          : 0;
   // First guesses; overflow grows them and re-renders (counted in stats.retries).
   raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
   bin_capacity = 2 * raster_capacity + 4096;
@@ -196,6 +211,10 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     shadow_buffers.planar_mask.reserve(ctx, grid.count());
   if (plan.shadow_volumes)
     shadow_buffers.volume_stencil.reserve(ctx, grid.count() * std::size_t(plan.shadow_volumes));
+  if (oit_pass) {
+    shade_buffers.oit_heads.reserve(ctx, grid.count());
+    shade_buffers.oit_nodes.reserve(ctx, oit_capacity);
+  }
   shade_buffers.color.reserve(ctx, 3 * grid.count());
   std::size_t pixels = std::size_t(plan.width) * plan.height;
   if (options.format == OutputFormat::rgb8)
@@ -210,6 +229,12 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
   cl::Context& ctx = device.context();
   cl::CommandQueue& q = device.queue();
   std::vector<clr_ObjectXform> xforms = object_xforms(*scene, geometry, camera_view, true);
+  std::vector<clr_ObjectXform> transparent = xforms;
+  if (transparent_view())
+    for (std::size_t o = 0; o < xforms.size(); ++o) {
+      xforms[o].skip = scene->objects[o].transparent ? 1 : 0;      // the opaque pass
+      transparent[o].skip = scene->objects[o].transparent ? 0 : 1; // the transparent pass
+    }
   for (const ShadowSlot& s : plan.shadows.slots)
     for (const ShadowFace& f : s.faces) {
       // Shadow views: no culling (open meshes and back faces cast), casters only.
@@ -230,6 +255,8 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
   std::vector<clr_ObjectXform> planar(scene->objects.size(), clr_ObjectXform{});
   for (int k = 0; k < plan.planar_shadows + plan.shadow_volumes; ++k)
     xforms.insert(xforms.end(), planar.begin(), planar.end());
+  if (transparent_view())
+    xforms.insert(xforms.end(), transparent.begin(), transparent.end());
   view_buffers.xforms.upload(ctx, q, xforms);
 }
 
@@ -324,6 +351,23 @@ void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera,
   }
 }
 
+// The transparent objects through setup and binning again, their fragments
+// shaded into the per-pixel lists (after the opaque raster: lists keep only
+// fragments in front of the opaque surface).
+void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& params,
+                                         const LightSetup& lights) {
+  CameraPasses& p = *passes;
+  SampleGrid grid = sample_grid(params);
+  view_buffers.select_view(transparent_view_index(), scene->objects.size());
+  Launcher::Scope scope(l, "transparency insert");
+  p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
+  p.clear.u32(l, shade_buffers.oit_heads.buffer(), grid.count(), CLR_OIT_END);
+  p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
+  p.bin.enqueue(l, p.clear, view_buffers, params);
+  oit_pass->insert(l, scene_buffers, shade_buffers, shadow_buffers, view_buffers, params, lights.params,
+                   grid, oit_capacity);
+}
+
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
 void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
   CameraPasses& p = *passes;
@@ -367,7 +411,11 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
     enqueue_planar(l, params, camera_view);
   if (volume_pass)
     enqueue_volumes(l, params, camera_view);
+  if (oit_pass)
+    enqueue_transparent(l, params, lights);
   p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
+  if (oit_pass)
+    oit_pass->resolve(l, shade_buffers, grid, oit_capacity);
   p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
                    options.srgb);
@@ -389,6 +437,16 @@ bool Renderer::Impl::grow_after_overflow(const std::vector<clr_Counters>& counte
   if (need_bin > bin_capacity) {
     bin_capacity = need_bin + need_bin / 4;
     return true;
+  }
+  if (transparent_view()) {
+    std::uint32_t need = counters[transparent_view_index() * kCounterStride].oit_nodes;
+    std::uint32_t cap = max_oit_nodes();
+    if (need > oit_capacity && oit_capacity < cap) { // grow up to the memory cap, then drop (counted)
+      oit_capacity = std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
+                                                 std::uint64_t(need) + need / 8 + 1024, 0xFFFFFFF0u)),
+                                             cap);
+      return true;
+    }
   }
   return false;
 }
@@ -432,6 +490,12 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
       stats.frame_device_ms += s.ms;
     stats.counters = {scene_buffers.tri_count, c.culled, c.outside, c.clipped, c.raster_tris,
                       c.bin_entries, c.fragments};
+    if (transparent_view()) {
+      const clr_Counters& t = counters[transparent_view_index() * kCounterStride];
+      stats.counters.oit_stored = std::min(t.oit_nodes, oit_capacity);
+      stats.counters.oit_dropped = t.oit_nodes - stats.counters.oit_stored;
+      stats.counters.oit_pool_bytes = std::uint64_t(oit_capacity) * sizeof(clr_OitNode);
+    }
     stats.compile = cache.stats();
     shadow_maps_valid = true;
     return result;
@@ -479,6 +543,9 @@ std::string RenderStats::describe() const {
     << counters.outside << " outside, " << counters.clipped << " clipped, "
     << counters.raster_triangles << " rasterised\n";
   s << "bin entries: " << counters.bin_entries << ", fragments tested: " << counters.fragments << "\n";
+  if (counters.oit_pool_bytes)
+    s << "transparency: " << counters.oit_stored << " fragments stored, " << counters.oit_dropped
+      << " dropped (memory cap), pool " << counters.oit_pool_bytes / (1024 * 1024) << " MiB\n";
   return s.str();
 }
 

@@ -31,6 +31,7 @@ struct RenderOptions {
   OutputFormat format = OutputFormat::float_rgb;
   bool srgb = false;          // rgb8 only: sRGB-encode
   bool disk_cache = true;     // program binaries under ProgramCache::default_disk_dir()
+  std::size_t oit_memory_cap = std::size_t(2) << 30; // transparency node pool limit, bytes
   std::filesystem::path cache_dir; // overrides the default cache directory
 };
 
@@ -43,6 +44,8 @@ struct RenderResult {
 struct FrameCounters {
   std::uint64_t triangles_in = 0, culled = 0, outside = 0, clipped = 0;
   std::uint64_t raster_triangles = 0, bin_entries = 0, fragments = 0;
+  std::uint64_t oit_stored = 0, oit_dropped = 0; // transparent fragments kept / lost to the memory cap
+  std::uint64_t oit_pool_bytes = 0;
 };
 
 struct RenderStats {
