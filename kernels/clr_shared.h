@@ -156,7 +156,9 @@ typedef struct clr_RasterTri {
   clr_u32 tri_id;            /* input triangle index (key low bits, shading record) */
   clr_u32 bias;              /* bit i set: edge i is not top-left (needs E_i >= 1);
                                 CLR_RASTER_BACK: a back face (shadow-volume counting) */
-  clr_u32 pad_[2];
+  clr_u32 sort_key;          /* float bits of the original triangle's centroid view depth
+                                (transparency `sorted`: back-to-front order) */
+  clr_u32 pad_;
 } clr_RasterTri;             /* 96 bytes */
 
 /* ---- a visible triangle's shading record (indexed by tri_id) ---------- */

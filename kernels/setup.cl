@@ -57,8 +57,8 @@ inline void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
  * expected sign of the snapped area (a piece whose snapped area has the other
  * sign or is zero is a sliver that vanished in snapping). */
 inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int front_sign,
-                            const clr_ViewParams* view, __global clr_RasterTri* setup_tris,
-                            volatile __global clr_Counters* counters) {
+                            float sort_depth, const clr_ViewParams* view,
+                            __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
   int2 s0 = snap_vertex(p0), s1 = snap_vertex(p1), s2 = snap_vertex(p2);
   long area2 = (long)(s1.x - s0.x) * (s2.y - s0.y) - (long)(s2.x - s0.x) * (s1.y - s0.y);
   if (area2 == 0 || (area2 > 0) != (front_sign > 0))
@@ -99,6 +99,7 @@ inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int fr
   t->max_x = max_x;
   t->max_y = max_y;
   t->tri_id = tri_id;
+  t->sort_key = as_uint(fmax(sort_depth, 0.0f));
 }
 
 #ifndef CLR_DEPTH_ONLY
@@ -244,10 +245,11 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
     return;
   }
   int front_sign = back_face ? 1 : -1; /* sign of the snapped area for this facing */
+  float sort_depth = (v0.w + v1.w + v2.w) * (1.0f / 3.0f); /* centroid view depth */
   float2 ref;
   if (inside) {
     ref = ((float2)(v0.x, v0.y) / v0.z + (float2)(v1.x, v1.y) / v1.z + (float2)(v2.x, v2.y) / v2.z) / 3.0f;
-    emit_raster_tri(v0, v1, v2, tri_id, front_sign, view, setup_tris, counters);
+    emit_raster_tri(v0, v1, v2, tri_id, front_sign, sort_depth, view, setup_tris, counters);
   } else {
     /* Clipping computes new vertices from these float coordinates; a triangle
        whose homogeneous determinant is below their rounding (e.g. exactly
@@ -270,7 +272,8 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
       ref += (float2)(poly[i].x, poly[i].y) / poly[i].z;
     ref /= (float)n;
     for (int i = 1; i + 1 < n; ++i)
-      emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, view, setup_tris, counters);
+      emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, sort_depth, view, setup_tris,
+                      counters);
   }
 #ifndef CLR_DEPTH_ONLY
   uint flags = back_face;

@@ -1,7 +1,11 @@
-// OitPass (kernels/oit_insert.cl, kernels/resolve.cl): transparency by
-// per-pixel linked lists. insert: the transparent triangles' fragments in
-// front of the opaque surface, shaded, into the node pool; resolve: per
-// sample, the max_layers nearest sorted and blended over the opaque colour.
+// OitPass: transparency, by the scene's method.
+//   linked-list (oit_insert.cl, resolve.cl): fragments in front of the opaque
+//     surface shaded into per-pixel lists; after shading, the max_layers
+//     nearest per sample sorted and blended over the opaque colour.
+//   sorted (oit_sorted.cl): tile lists sorted back to front, blended in order.
+//   weighted (oit_weighted.cl): weighted blended OIT, accumulate + composite.
+// before_shade runs once the transparent triangles are binned; after_shade
+// blends into the shaded opaque colour.
 #pragma once
 
 #include "cl/launcher.hpp"
@@ -11,16 +15,27 @@
 
 namespace clr {
 
+struct OitFrame {
+  const SceneBuffers& scene;
+  ShadeBuffers& shade;
+  const ShadowBuffers& shadows;
+  ViewBuffers& view;
+  const clr_ViewParams& params;
+  const clr_ShadeParams& sp;
+  const SampleGrid& grid;
+  std::uint32_t node_capacity; // linked-list pool size
+};
+
 class OitPass {
 public:
   OitPass(ProgramCache& cache, const FeaturePlan& plan);
-  void insert(Launcher& l, const SceneBuffers& scene, ShadeBuffers& shade, const ShadowBuffers& shadows,
-              ViewBuffers& view, const clr_ViewParams& params, const clr_ShadeParams& sp,
-              const SampleGrid& grid, std::uint32_t node_capacity);
-  void resolve(Launcher& l, ShadeBuffers& shade, const SampleGrid& grid, std::uint32_t node_capacity);
+  void before_shade(Launcher& l, const OitFrame& f);
+  void after_shade(Launcher& l, const OitFrame& f);
 
 private:
-  cl::Kernel insert_, resolve_;
+  void set_tile_args(cl::Kernel& k, const OitFrame& f, cl_uint& next);
+  Transparency method_;
+  cl::Kernel insert_, resolve_, sort_, blend_, accumulate_, composite_;
 };
 
 } // namespace clr

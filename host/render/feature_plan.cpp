@@ -97,6 +97,11 @@ void plan_programs(FeaturePlan& p) {
   p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
   p.programs.push_back({"shade.cl", concat(light, shade), "the shading equation for the lights and models present"});
   p.programs.push_back({"output.cl", {}, "box filter + pixel format"});
+  std::vector<std::string> oit_defines = concat(concat(light, shade), {"CLR_HAS_TRANSPARENCY"});
+  if (p.transparency == Transparency::sorted)
+    p.programs.push_back({"oit_sorted.cl", oit_defines, "per-tile back-to-front sort and ordered blend"});
+  if (p.transparency == Transparency::weighted)
+    p.programs.push_back({"oit_weighted.cl", oit_defines, "weighted blended OIT: accumulate and composite"});
   if (p.transparency == Transparency::linked_list) {
     p.programs.push_back({"oit_insert.cl", concat(concat(light, shade), {"CLR_HAS_TRANSPARENCY"}),
                           "transparent fragments shaded into per-pixel lists"});
@@ -138,6 +143,12 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   if (p.transparency == Transparency::linked_list)
     p.passes.push_back({"transparent view: setup, bin, insert into per-pixel lists",
                         "objects with alpha < 1, transparency.method linked-list"});
+  if (p.transparency == Transparency::sorted)
+    p.passes.push_back({"transparent view: setup, bin, per-tile sort; blend after shading",
+                        "objects with alpha < 1, transparency.method sorted"});
+  if (p.transparency == Transparency::weighted)
+    p.passes.push_back({"transparent view: setup, bin, weighted accumulate; composite after shading",
+                        "objects with alpha < 1, transparency.method weighted"});
   p.passes.push_back({"shade", "colour of every visible sample"});
   if (p.transparency == Transparency::linked_list)
     p.passes.push_back({"resolve (max_layers " + std::to_string(p.max_layers) + ")",
@@ -154,6 +165,8 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
     p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
     p.buffers.push_back({"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
   }
+  if (p.transparency == Transparency::weighted)
+    p.buffers.push_back({"oit_accum", samples * 5 * 8, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))"});
   if (p.transparency == Transparency::linked_list) {
     p.buffers.push_back({"oit_heads", samples * 4, "list head per sample"});
     p.buffers.push_back({"oit_nodes", samples * 2 * 32, "node pool, first estimate 2 per sample (grown on overflow, capped)"});
@@ -179,9 +192,7 @@ void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
   }
-  if (p.transparency == Transparency::sorted || p.transparency == Transparency::weighted)
-    fail(std::string("render.transparency.method '") +
-         (p.transparency == Transparency::sorted ? "sorted" : "weighted") + "'");
+
 }
 
 } // namespace

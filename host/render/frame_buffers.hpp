@@ -54,6 +54,7 @@ struct ShadeBuffers {
   DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
   DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"};    // linked-list head per sample
   DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};      // the node pool (grown on overflow)
+  DeviceBuffer<cl_long> oit_accum{"oit_accum"};          // weighted: 5 fixed-point planes
   DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};

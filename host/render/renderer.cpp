@@ -155,8 +155,8 @@ void Renderer::Impl::prepare(const Scene& s) {
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
   prepare_planar();
   prepare_volumes();
-  oit_pass = plan.transparency == Transparency::linked_list ? std::make_unique<OitPass>(cache, plan) : nullptr;
-  oit_capacity = oit_pass ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
+  oit_pass = plan.transparency != Transparency::none ? std::make_unique<OitPass>(cache, plan) : nullptr;
+  oit_capacity = plan.transparency == Transparency::linked_list ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
                                 2ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
                             max_oit_nodes())
                           : 0;
@@ -211,10 +211,12 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     shadow_buffers.planar_mask.reserve(ctx, grid.count());
   if (plan.shadow_volumes)
     shadow_buffers.volume_stencil.reserve(ctx, grid.count() * std::size_t(plan.shadow_volumes));
-  if (oit_pass) {
+  if (plan.transparency == Transparency::linked_list) {
     shade_buffers.oit_heads.reserve(ctx, grid.count());
     shade_buffers.oit_nodes.reserve(ctx, oit_capacity);
   }
+  if (plan.transparency == Transparency::weighted)
+    shade_buffers.oit_accum.reserve(ctx, 5 * grid.count());
   shade_buffers.color.reserve(ctx, 3 * grid.count());
   std::size_t pixels = std::size_t(plan.width) * plan.height;
   if (options.format == OutputFormat::rgb8)
@@ -359,13 +361,16 @@ void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& para
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
   view_buffers.select_view(transparent_view_index(), scene->objects.size());
-  Launcher::Scope scope(l, "transparency insert");
-  p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
-  p.clear.u32(l, shade_buffers.oit_heads.buffer(), grid.count(), CLR_OIT_END);
-  p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
-  p.bin.enqueue(l, p.clear, view_buffers, params);
-  oit_pass->insert(l, scene_buffers, shade_buffers, shadow_buffers, view_buffers, params, lights.params,
-                   grid, oit_capacity);
+  {
+    Launcher::Scope scope(l, "transparency setup");
+    p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
+    if (plan.transparency == Transparency::linked_list)
+      p.clear.u32(l, shade_buffers.oit_heads.buffer(), grid.count(), CLR_OIT_END);
+    p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
+    p.bin.enqueue(l, p.clear, view_buffers, params);
+  }
+  oit_pass->before_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
+                                     lights.params, grid, oit_capacity});
 }
 
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
@@ -414,8 +419,10 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   if (oit_pass)
     enqueue_transparent(l, params, lights);
   p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
-  if (oit_pass)
-    oit_pass->resolve(l, shade_buffers, grid, oit_capacity);
+  if (oit_pass) {
+    oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
+                                      lights.params, grid, oit_capacity});
+  }
   p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
                    options.srgb);
@@ -438,7 +445,7 @@ bool Renderer::Impl::grow_after_overflow(const std::vector<clr_Counters>& counte
     bin_capacity = need_bin + need_bin / 4;
     return true;
   }
-  if (transparent_view()) {
+  if (plan.transparency == Transparency::linked_list) {
     std::uint32_t need = counters[transparent_view_index() * kCounterStride].oit_nodes;
     std::uint32_t cap = max_oit_nodes();
     if (need > oit_capacity && oit_capacity < cap) { // grow up to the memory cap, then drop (counted)
@@ -490,7 +497,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
       stats.frame_device_ms += s.ms;
     stats.counters = {scene_buffers.tri_count, c.culled, c.outside, c.clipped, c.raster_tris,
                       c.bin_entries, c.fragments};
-    if (transparent_view()) {
+    if (plan.transparency == Transparency::linked_list) {
       const clr_Counters& t = counters[transparent_view_index() * kCounterStride];
       stats.counters.oit_stored = std::min(t.oit_nodes, oit_capacity);
       stats.counters.oit_dropped = t.oit_nodes - stats.counters.oit_stored;
