@@ -251,17 +251,6 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
     ref = ((float2)(v0.x, v0.y) / v0.z + (float2)(v1.x, v1.y) / v1.z + (float2)(v2.x, v2.y) / v2.z) / 3.0f;
     emit_raster_tri(v0, v1, v2, tri_id, front_sign, sort_depth, view, setup_tris, counters);
   } else {
-    /* Clipping computes new vertices from these float coordinates; a triangle
-       whose homogeneous determinant is below their rounding (e.g. exactly
-       collinear vertices 1e5 units away) would come out as a visible sliver.
-       It is degenerate within the precision of its data: culled. (Only big or
-       near-plane-crossing triangles take this path, whose relative
-       determinant is far above this bound.) */
-    real3 c0 = (real3)(v0.x, v0.y, v0.z), c1 = (real3)(v1.x, v1.y, v1.z), c2 = (real3)(v2.x, v2.y, v2.z);
-    if (fabs(det) <= 2.5e-7 * length(c0) * length(c1) * length(c2)) {
-      atomic_inc(&counters->culled);
-      return;
-    }
     atomic_inc(&counters->clipped);
     float4 poly[CLR_MAX_CLIP_VERTS];
     int n = clip_triangle(v0, v1, v2, view->near, w, h, poly);

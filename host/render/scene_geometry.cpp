@@ -105,6 +105,14 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     auto [a, b, c] = ov.tris[t];
     if (mirrored)
       std::swap(b, c);
+    // A triangle with exactly zero area in object space (repeated or collinear
+    // vertices) has zero area in every view; collapsed to one vertex it is
+    // culled by setup at once, instead of being clipped in float into a
+    // visible sliver when it crosses the near plane. Its id is kept.
+    glm::vec3 e1 = mesh.positions[ov.source[b].first] - mesh.positions[ov.source[a].first];
+    glm::vec3 e2 = mesh.positions[ov.source[c].first] - mesh.positions[ov.source[a].first];
+    if (glm::cross(e1, e2) == glm::vec3(0.0f))
+      b = c = a;
     g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c,
                       object_index});
     g.tri_material.push_back(obj.material_of(t));
