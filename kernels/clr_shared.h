@@ -75,11 +75,14 @@ typedef float clr_f32;
  * Per vertex (vertex_light) and per triangle (face_light): component c of set
  * s for side f (0 front, 1 back) at colors[((f*sets + s)*3 + c) * stride + i].
  * Per visible triangle (setup -> shade_colors): sets * 9 floats, the r, g, b
- * planes of each set (see clr_ShadeTri). */
+ * planes of each set (see clr_ShadeTri), then the plane of 1/w of the same
+ * basis (3 floats): colour = colour/w plane / 1/w plane, exact for a constant
+ * colour and independent of the projection (flat: 0, 0, 1). */
 #ifndef CLR_COLOR_SETS
 #define CLR_COLOR_SETS 1
 #endif
 #define CLR_COLOR_SET_FLOATS 9
+#define CLR_COLOR_RECORD_FLOATS (CLR_COLOR_SETS * CLR_COLOR_SET_FLOATS + 3)
 
 #define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
 

@@ -147,14 +147,19 @@ inline real3 load_view_pos(__global const float* vtx, uint stride, uint v) {
 
 inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flags, uint tri_id,
                             uint material, uint shading, __global const float* vtx, uint stride,
+                            __global const float4* tri_normal, __global const clr_ObjectXform* obj,
                             __global clr_ShadeTri* shade_tris) {
   __global clr_ShadeTri* s = shade_tris + tri_id;
   for (int k = 0; k < 3; ++k) {
     __global const float* n = vtx + (CLR_VTX_NX + k) * stride;
     store_plane(b, n[vi.x], n[vi.y], n[vi.z], s->n_plane + 3 * k);
   }
-  real3 p0 = load_view_pos(vtx, stride, vi.x);
-  real3 fn = cross(load_view_pos(vtx, stride, vi.y) - p0, load_view_pos(vtx, stride, vi.z) - p0);
+  /* The object-space face normal through the normal matrix: exact for
+     axis-aligned faces, no cancellation for small triangles far away. */
+  float4 on = tri_normal[tri_id];
+  __global const float* nm = obj->normal;
+  real3 fn = (real3)(nm[0] * on.x + nm[1] * on.y + nm[2] * on.z, nm[4] * on.x + nm[5] * on.y + nm[6] * on.z,
+                     nm[8] * on.x + nm[9] * on.y + nm[10] * on.z);
   real len = length(fn);
   fn = len > 0 ? fn / len : (real3)(0, 0, 1);
   s->face_n[0] = (float)fn.x;
@@ -184,7 +189,15 @@ inline void write_shade_colors(const PlaneBasis* b, uint3 vi, uint back_face, ui
                                uint shading, __global const float* vtx_colors, uint stride,
                                __global const float* tri_colors, uint tri_stride,
                                __global float* shade_colors) {
-  __global float* dst = shade_colors + (size_t)tri_id * CLR_COLOR_SETS * CLR_COLOR_SET_FLOATS;
+  __global float* dst = shade_colors + (size_t)tri_id * CLR_COLOR_RECORD_FLOATS;
+  __global float* w_plane = dst + CLR_COLOR_SETS * CLR_COLOR_SET_FLOATS;
+  if (shading == CLR_SHADING_GOURAUD) {
+    store_plane(b, 1.0, 1.0, 1.0, w_plane); /* sum of lambda_i / w = 1 / w */
+  } else {
+    w_plane[0] = 0.0f;
+    w_plane[1] = 0.0f;
+    w_plane[2] = 1.0f;
+  }
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
     for (int c = 0; c < 3; ++c) {
       __global float* plane = dst + s * CLR_COLOR_SET_FLOATS + 3 * c;
@@ -210,6 +223,7 @@ typedef struct SetupColors {
   uint tri_stride;
   __global float* shade_colors;     /* per visible triangle colour-set planes */
   __global float* shade_positions;  /* screen-linear mode: position planes */
+  __global const float4* tri_normal; /* object-space face normals */
 } SetupColors;
 
 inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
@@ -276,7 +290,7 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
   PlaneBasis basis = plane_basis(v0, v1, v2, ref, det);
 #endif
   write_shade_tri(&basis, ref, t.xyz, flags, tri_id, tri_material[tri_id], obj->shading, vtx,
-                  stride, shade_tris);
+                  stride, attr->tri_normal, obj, shade_tris);
 #if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
   if (obj->shading != CLR_SHADING_PHONG)
     write_shade_colors(&basis, t.xyz, back_face, tri_id, obj->shading, attr->vtx_colors, stride,
@@ -291,9 +305,9 @@ __kernel void setup_triangles(__global const uint4* tris, __global const uint* t
                               __global clr_ShadeTri* shade_tris, __global const float* vtx_colors,
                               __global const float* tri_colors, uint tri_stride,
                               __global float* shade_colors, __global float* shade_positions,
-                              volatile __global clr_Counters* counters) {
+                              __global const float4* tri_normal, volatile __global clr_Counters* counters) {
   uint tri_id = get_global_id(0);
-  SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors, shade_positions};
+  SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors, shade_positions, tri_normal};
   if (tri_id < view.tri_count)
     setup_triangle_impl(tri_id, tris, tri_material, xforms, vtx, stride, &view, setup_tris,
                         shade_tris, &attr, counters);

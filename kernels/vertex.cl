@@ -108,7 +108,8 @@ __kernel void vertex_light(__global const float* vtx, uint stride, __global cons
 
 /* Flat: the equation once per triangle at its centroid with the face normal. */
 __kernel void face_light(__global const float* vtx, uint stride, __global const uint4* tris,
-                         __global const uint* tri_material, __global const clr_ObjectXform* xforms,
+                         __global const float4* tri_normal, __global const uint* tri_material,
+                         __global const clr_ObjectXform* xforms,
                          __global const clr_Material* mats, __global const clr_Light* lights,
                          clr_ShadeParams sp, uint orthographic, __global float* tri_colors,
                          uint tri_stride, uint tri_count) {
@@ -128,9 +129,14 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
   clr_v3 p1 = v3(CLR_GATHER16_ARRAY(px, i1), CLR_GATHER16_ARRAY(py, i1), CLR_GATHER16_ARRAY(pz, i1));
   clr_v3 p2 = v3(CLR_GATHER16_ARRAY(px, i2), CLR_GATHER16_ARRAY(py, i2), CLR_GATHER16_ARRAY(pz, i2));
   clr_v3 c = v3_scale(v3_add(v3_add(p0, p1), p2), (float16)(1.0f / 3.0f));
-  clr_v3 e1 = v3_sub(p1, p0), e2 = v3_sub(p2, p0);
-  clr_v3 n = v3_safe_normalize(v3(e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z,
-                                  e1.x * e2.y - e1.y * e2.x));
+  /* The object-space face normal through each lane's normal matrix (as setup
+     does): exact for axis-aligned faces, where a view-space cross product
+     would leave n.l = 1e-8 instead of 0 for a light in the tangent plane. */
+  clr_v3 on = v3(CLR_GATHER16(tri_normal, ti, x), CLR_GATHER16(tri_normal, ti, y), CLR_GATHER16(tri_normal, ti, z));
+  clr_v3 n = v3_safe_normalize(v3(
+      mad(CLR_GATHER16(xforms, obj, normal[0]), on.x, mad(CLR_GATHER16(xforms, obj, normal[1]), on.y, CLR_GATHER16(xforms, obj, normal[2]) * on.z)),
+      mad(CLR_GATHER16(xforms, obj, normal[4]), on.x, mad(CLR_GATHER16(xforms, obj, normal[5]), on.y, CLR_GATHER16(xforms, obj, normal[6]) * on.z)),
+      mad(CLR_GATHER16(xforms, obj, normal[8]), on.x, mad(CLR_GATHER16(xforms, obj, normal[9]), on.y, CLR_GATHER16(xforms, obj, normal[10]) * on.z))));
   clr_v3 v = clr_view_vector(c, orthographic);
   clr_Mat16 m = clr_material_gather(mats, CLR_GATHER16_ARRAY_U(tri_material, ti));
   /* Both sides: which one is seen is decided in setup from the snapped area. */

@@ -20,7 +20,7 @@ void SetupPass::enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl:
                                   const clr_ViewParams& params) {
   const cl::Buffer& none = unused(l);
   set_args(setup_, tris, none, view.view_xforms, vtx, cl_uint(stride), params,
-           view.setup_tris.buffer(), none, none, none, cl_uint(0), none, none, view.view_counters);
+           view.setup_tris.buffer(), none, none, none, cl_uint(0), none, none, none, view.view_counters);
   l.launch("setup", setup_, cl::NDRange(params.tri_count), cl::NDRange(64));
 }
 
@@ -32,7 +32,7 @@ void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& vie
            shade ? shade->shade_tris.buffer() : none, shade ? shade->vtx_colors.buffer() : none,
            shade ? shade->tri_colors.buffer() : none, cl_uint(scene.tri_stride),
            shade ? shade->shade_colors.buffer() : none, shade ? shade->shade_positions.buffer() : none,
-           view.view_counters);
+           scene.tri_normal.buffer(), view.view_counters);
   l.launch("setup", setup_, cl::NDRange(scene.tri_count), cl::NDRange(64));
 }
 

@@ -35,7 +35,7 @@ void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers
   if (plan_.flat) {
     cl_uint blocks = scene.tri_stride / CLR_VERTEX_BLOCK;
     set_args(face_light_, view.vtx.buffer(), cl_uint(scene.vertex_stride), scene.tris.buffer(),
-             scene.tri_material.buffer(), view.view_xforms, scene.materials.buffer(),
+             scene.tri_normal.buffer(), scene.tri_material.buffer(), view.view_xforms, scene.materials.buffer(),
              scene.lights.buffer(), sp, params.orthographic, shade.tri_colors.buffer(),
              cl_uint(scene.tri_stride), cl_uint(scene.tri_count));
     l.launch("face_light", face_light_, cl::NDRange(blocks), cl::NDRange(8));

@@ -179,7 +179,7 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   if (!p.perspective_correct)
     p.buffers.push_back({"shade_positions", tris * 9 * 4, "screen-linear position planes"});
   if (p.gouraud || p.flat)
-    p.buffers.push_back({"shade_colors", tris * 9 * 4 * std::uint64_t(p.color_sets),
+    p.buffers.push_back({"shade_colors", tris * (9 * std::uint64_t(p.color_sets) + 3) * 4,
                          "Gouraud/flat colour-set planes"});
 }
 

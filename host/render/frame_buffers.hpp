@@ -20,6 +20,7 @@ struct SceneBuffers {
   DeviceBuffer<std::uint32_t> vertex_material{"vertex_material"};
   DeviceBuffer<cl_uint4> tris{"tris"};                   // v0, v1, v2, object
   DeviceBuffer<std::uint32_t> tri_material{"tri_material"};
+  DeviceBuffer<cl_float4> tri_normal{"tri_normal"};      // object-space face normals
   DeviceBuffer<clr_Material> materials{"materials"};
   DeviceBuffer<clr_Light> lights{"lights"};
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;

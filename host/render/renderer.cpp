@@ -21,6 +21,7 @@
 #include "render/view_setup.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -147,6 +148,9 @@ void Renderer::Impl::prepare(const Scene& s) {
   b.vertex_material.upload(ctx, q, geometry.vertex_material);
   b.tris.upload(ctx, q, to_uint4(geometry.tris));
   b.tri_material.upload(ctx, q, geometry.tri_material);
+  std::vector<cl_float4> normals(geometry.tris.size());
+  std::memcpy(normals.data(), geometry.tri_normal.data(), normals.size() * sizeof(cl_float4));
+  b.tri_normal.upload(ctx, q, normals);
   b.materials.upload(ctx, q, geometry.materials);
   passes = std::make_unique<CameraPasses>(cache, plan);
   depth_passes = plan.shadow_maps ? std::make_unique<DepthPasses>(cache, plan) : nullptr;
@@ -205,7 +209,7 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   if (!plan.perspective_correct)
     shade_buffers.shade_positions.reserve(ctx, 9 * std::size_t(b.tri_count));
   if (plan.gouraud || plan.flat)
-    shade_buffers.shade_colors.reserve(ctx, sets * CLR_COLOR_SET_FLOATS * b.tri_count);
+    shade_buffers.shade_colors.reserve(ctx, (sets * CLR_COLOR_SET_FLOATS + 3) * b.tri_count);
   shade_buffers.vis.reserve(ctx, grid.count());
   if (plan.planar_shadows)
     shadow_buffers.planar_mask.reserve(ctx, grid.count());

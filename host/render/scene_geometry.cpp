@@ -111,8 +111,13 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     // visible sliver when it crosses the near plane. Its id is kept.
     glm::vec3 e1 = mesh.positions[ov.source[b].first] - mesh.positions[ov.source[a].first];
     glm::vec3 e2 = mesh.positions[ov.source[c].first] - mesh.positions[ov.source[a].first];
+    glm::dvec3 n = glm::cross(glm::dvec3(e1), glm::dvec3(e2));
+    if (mirrored)
+      n = -n; // the swapped winding; the normal matrix of a mirror turns it back outward
     if (glm::cross(e1, e2) == glm::vec3(0.0f))
       b = c = a;
+    n = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0.0);
+    g.tri_normal.insert(g.tri_normal.end(), {float(n.x), float(n.y), float(n.z), 0.0f});
     g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c,
                       object_index});
     g.tri_material.push_back(obj.material_of(t));

@@ -28,6 +28,10 @@ struct SceneGeometry {
   std::vector<std::uint32_t> vertex_material; // per vertex (Gouraud lighting)
   std::vector<std::array<std::uint32_t, 4>> tris; // v0, v1, v2, object
   std::vector<std::uint32_t> tri_material;
+  // Unit face normal per triangle in object space (from the original winding,
+  // in double; 0 for zero-area faces). The kernels transform it with the
+  // normal matrix, so an axis-aligned face stays exactly axis-aligned.
+  std::vector<float> tri_normal; // 4 floats per triangle (x, y, z, 0)
   std::vector<ObjectRange> objects;
   std::vector<clr_Material> materials;
   std::uint32_t tri_stride = 0; // triangle count padded to CLR_VERTEX_BLOCK

@@ -27,6 +27,10 @@ constexpr double cylinder_radius = 1.0;
 constexpr double cylinder_height = 2.0; // centred: y in [-height/2, height/2]
 constexpr int cylinder_segments = 32;
 constexpr int max_segments = 4096; // upper bound for segments and rings
+// Upper bound for the triangles of all distinct primitive meshes of one scene:
+// any single primitive fits (a 4096 x 4096 torus has exactly 2^25), several
+// maximal ones do not (each needs ~1.5 GB while loading).
+constexpr unsigned long long max_scene_triangles = 1ull << 25;
 } // namespace primitive_defaults
 
 // y = 0 plane, normal +y, x in [-sx/2, sx/2], z in [-sz/2, sz/2]: 4 vertices, 2 triangles.

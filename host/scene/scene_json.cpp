@@ -577,7 +577,7 @@ private:
     key += std::string(" normals=") + normals_name(normals);
     if (!geometry_.count(key)) {
       Geometry g;
-      g.primitive = generate(o, kind);
+      g.primitive = generate(o, kind, primitive_triangles_);
       if (normals != NormalSource::file_or_area && normals != NormalSource::mesh)
         weld_and_recompute_normals(*g.primitive, weighting_of(normals));
       std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(),
@@ -587,7 +587,11 @@ private:
     return key;
   }
 
-  static Mesh generate(const jr::Object &o, const std::string &kind) {
+  // Generates a primitive's mesh; `budget_used` counts the triangles of every
+  // distinct primitive mesh of the scene so far, which may not exceed
+  // primitive_defaults::max_scene_triangles (checked before any allocation: a
+  // few maximal tessellations would otherwise need tens of GB).
+  static Mesh generate(const jr::Object &o, const std::string &kind, std::uint64_t &budget_used) {
     namespace d = primitive_defaults;
     auto positive = [&](std::string_view key, double fallback) {
       const auto v = o.get(key);
@@ -597,6 +601,24 @@ private:
       const auto v = o.get(key);
       return v ? static_cast<int>(v->integer(min, d::max_segments)) : fallback;
     };
+    auto spend = [&](std::uint64_t triangles) {
+      if (budget_used + triangles > d::max_scene_triangles)
+        o.node().fail(std::to_string(triangles) + " triangles would bring the scene's primitives to " +
+                      std::to_string(budget_used + triangles) + ", over the limit of " +
+                      std::to_string(d::max_scene_triangles));
+      budget_used += triangles;
+    };
+    if (kind == "sphere" || kind == "torus" || kind == "cylinder") {
+      const std::uint64_t seg = static_cast<std::uint64_t>(count("segments", 3, kind == "sphere" ? d::sphere_segments
+                                                                           : kind == "torus" ? d::torus_segments
+                                                                                             : d::cylinder_segments));
+      const std::uint64_t rings =
+          kind == "cylinder" ? 0 : static_cast<std::uint64_t>(count("rings", kind == "sphere" ? 2 : 3,
+                                                                    kind == "sphere" ? d::sphere_rings : d::torus_rings));
+      spend(kind == "sphere" ? 2 * seg * (rings - 1) : kind == "torus" ? 2 * seg * rings : 4 * seg);
+    } else {
+      spend(kind == "plane" ? 2 : 12);
+    }
     if (kind == "plane") {
       const auto size = o.get("size");
       if (size && size->is_number()) {
@@ -678,6 +700,7 @@ private:
   std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
   std::set<std::string> warned_;
   std::vector<PendingObject> pending_;
+  std::uint64_t primitive_triangles_ = 0; // of every distinct primitive mesh (see generate)
   std::uint32_t default_material_ = 0;
 };
 

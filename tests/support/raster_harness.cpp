@@ -32,6 +32,7 @@ void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers
   view.vtx.upload(ctx, q, vtx);
   scene.tris.upload(ctx, q, t);
   scene.tri_material.upload(ctx, q, std::vector<std::uint32_t>(tris.size(), 0));
+  scene.tri_normal.upload(ctx, q, std::vector<cl_float4>(tris.size(), cl_float4{{0, 0, 1, 0}}));
   clr_ObjectXform x{};
   x.shading = CLR_SHADING_PHONG;
   x.cull_back = o.cull_back ? 1 : 0;
