@@ -2,7 +2,8 @@
  * Consumes the three colour planes (padded sample grid, `pitch` samples per
  * row); averages each pixel's s x s samples (box filter, s = 1, 2 or 4 per
  * axis) and writes either RGB8 (PNG: round(255 * clamp(c, 0, 1)), optional
- * sRGB curve) or float RGB (EXR). One work-item per output pixel.
+ * sRGB curve) or float RGB (EXR). One work-item per output pixel, or, with
+ * one sample per pixel (no filter), 16 pixels per work-item in vector lanes.
  */
 #include "clr_shared.h"
 
@@ -48,4 +49,56 @@ __kernel void output_float(__global const float* color, uint plane_stride, uint 
     return;
   float3 c = box_filter(color, plane_stride, pitch, x, y, samples_log2);
   vstore3(c, (size_t)y * width + x, out);
+}
+
+inline float16 srgb_encode16(float16 c) {
+  return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c,
+                c <= (float16)0.0031308f);
+}
+
+/* One sample per pixel: 16 pixels of a row per work-item (x0 = 16 * id). */
+__kernel void output_rgb8_row(__global const float* color, uint plane_stride, uint pitch,
+                              uint width, uint height, uint srgb, __global uchar* out) {
+  uint x0 = get_global_id(0) * 16, y = get_global_id(1);
+  if (x0 >= width || y >= height)
+    return;
+  size_t in = (size_t)y * pitch + x0;
+  float16 c[3];
+  for (int k = 0; k < 3; ++k) {
+    c[k] = clamp(vload16(0, color + k * (size_t)plane_stride + in), 0.0f, 1.0f);
+    if (srgb)
+      c[k] = srgb_encode16(c[k]);
+  }
+  uchar16 r = convert_uchar16_sat_rte(c[0] * 255.0f), g = convert_uchar16_sat_rte(c[1] * 255.0f),
+          b = convert_uchar16_sat_rte(c[2] * 255.0f);
+  uchar rr[16], gg[16], bb[16];
+  vstore16(r, 0, rr);
+  vstore16(g, 0, gg);
+  vstore16(b, 0, bb);
+  uint n = min(16u, width - x0);
+  __global uchar* dst = out + 3 * ((size_t)y * width + x0);
+  for (uint i = 0; i < n; ++i) {
+    dst[3 * i] = rr[i];
+    dst[3 * i + 1] = gg[i];
+    dst[3 * i + 2] = bb[i];
+  }
+}
+
+__kernel void output_float_row(__global const float* color, uint plane_stride, uint pitch,
+                               uint width, uint height, __global float* out) {
+  uint x0 = get_global_id(0) * 16, y = get_global_id(1);
+  if (x0 >= width || y >= height)
+    return;
+  size_t in = (size_t)y * pitch + x0;
+  float r[16], g[16], b[16];
+  vstore16(vload16(0, color + in), 0, r);
+  vstore16(vload16(0, color + plane_stride + in), 0, g);
+  vstore16(vload16(0, color + 2 * (size_t)plane_stride + in), 0, b);
+  uint n = min(16u, width - x0);
+  __global float* dst = out + 3 * ((size_t)y * width + x0);
+  for (uint i = 0; i < n; ++i) {
+    dst[3 * i] = r[i];
+    dst[3 * i + 1] = g[i];
+    dst[3 * i + 2] = b[i];
+  }
 }

@@ -1,10 +1,15 @@
 /* raster.cl - coverage and depth per tile.
  * One work-group per tile, one work-item per tile row, 16 samples of the row
  * in vector lanes (pocl-notes: 22x over one sample per work-item). Each
- * work-item walks the tile's triangle list (bin.cl) keeping the nearest key
- * per lane, then merges into the visibility buffer with a test and an atomic
- * min on the 64-bit depth|id key, so the nearest fragment wins, equal depths go
- * to the lower triangle id, and no result depends on thread timing.
+ * work-item walks the tile's triangle list (bin.cl) keeping the minimum 64-bit
+ * depth|id key per lane, so the nearest fragment wins, equal depths go to the
+ * lower triangle id, and no result depends on thread timing or list order.
+ * The row is then merged into the visibility buffer. A tile belongs to one
+ * work-group, so by default its rows are stored whole (every sample written:
+ * no clear needed, no lock: measured faster, see docs/performance.md);
+ * -DCLR_RASTER_SHARED_TILES instead merges with a test and an atomic min on
+ * the key (the path for tiles whose list is split across work-groups; tested
+ * to give the same image).
  * Variants: CLR_DEPTH_ONLY (shadow maps: 32-bit depth, no ids),
  * CLR_RASTER_MASK (planar shadows: ORs view.mask_bit into covered samples),
  * CLR_RASTER_STENCIL (shadow volumes: z-fail count against the scene's keys),
@@ -26,7 +31,17 @@ typedef ulong16 key16;
 #define KEY_TAKE(m) (m)
 #endif
 
-/* Merges one row's nearest keys into the target: test first, atomic only when nearer. */
+/* Merges one row's nearest keys into the target: test first, atomic only
+ * when nearer; or, for tiles owned by one work-group, a plain store. */
+#ifndef CLR_RASTER_SHARED_TILES
+inline void raster_store_row(__global void* dst, key16 best) {
+#ifdef CLR_DEPTH_ONLY
+  vstore16(best, 0, (__global uint*)dst);
+#else
+  vstore16(best, 0, (__global ulong*)dst);
+#endif
+}
+#endif
 #ifdef CLR_DEPTH_ONLY
 inline void raster_merge_row(volatile __global uint* dst, key16 best) {
   uint16 cur = vload16(0, (__global uint*)dst);
@@ -115,29 +130,36 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     covered -= convert_int16(mask);
   }
 #if defined(CLR_RASTER_STENCIL)
+  /* The tile's rows belong to this work-group: a plain add (integer, so the
+     count is the same in any order). */
   if (any(count != 0)) {
-    int c[16];
-    vstore16(count, 0, c);
-    for (int k = 0; k < 16; ++k)
-      if (c[k])
-        atomic_add(target + (size_t)y * pitch + x0 + k, c[k]);
+    __global int* row = (__global int*)(target + (size_t)y * pitch + x0);
+    vstore16(vload16(0, row) + count, 0, row);
   }
 #elif defined(CLR_RASTER_MASK)
   if (any(any_cover)) {
-    int c[16];
-    vstore16(any_cover, 0, c);
-    for (int k = 0; k < 16; ++k)
-      if (c[k])
-        atomic_or(target + (size_t)y * pitch + x0 + k, view.mask_bit);
+    __global uint* row = (__global uint*)(target + (size_t)y * pitch + x0);
+    vstore16(vload16(0, row) | (as_uint16(any_cover) & (uint16)view.mask_bit), 0, row);
   }
-#elif !defined(CLR_RASTER_COUNT)
+#elif defined(CLR_RASTER_SHARED_TILES)
   raster_merge_row(target + (size_t)y * pitch + x0, best);
+#elif !defined(CLR_RASTER_COUNT)
+  raster_store_row((__global void*)(target + (size_t)y * pitch + x0), best);
 #endif
-  int total = 0;
+  /* Fragments tested: one atomic per work-group, not per work-item. */
+  __local uint row_counts[CLR_TILE_H];
   int c[16];
   vstore16(covered, 0, c);
+  uint total = 0;
   for (int k = 0; k < 16; ++k)
-    total += c[k];
-  if (total)
-    atomic_add(&counters->fragments, (uint)total);
+    total += (uint)c[k];
+  row_counts[get_local_id(0)] = total;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (get_local_id(0) == 0) {
+    uint sum = 0;
+    for (int r = 0; r < CLR_TILE_H; ++r)
+      sum += row_counts[r];
+    if (sum)
+      atomic_add(&counters->fragments, sum);
+  }
 }

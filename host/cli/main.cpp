@@ -7,6 +7,7 @@
 #include "compare/compare_command.hpp"
 #include "reference/reference_command.hpp"
 #include "render/feature_plan.hpp"
+#include "render/quality_preset.hpp"
 #include "scene/scene_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -20,7 +21,7 @@
 namespace {
 
 struct RenderArgs {
-  std::string scene, out, device, aov;
+  std::string scene, out, device, aov, quality;
   int width = 0, height = 0;
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
@@ -33,6 +34,8 @@ int run_render(const RenderArgs& a) {
   if (a.height > 0)
     overrides.push_back("image.height=" + std::to_string(a.height));
   clr::Scene scene = clr::load_scene_file(a.scene, overrides);
+  if (!a.quality.empty())
+    clr::apply_quality_preset(scene, a.quality); // after --set: the preset's knobs win
   for (const std::string& w : scene.warnings)
     std::cerr << "clraster: warning: " << w << "\n";
   clr::ImageKind kind = clr::image_kind_for(a.out); // checks the extension before any work
@@ -51,7 +54,7 @@ int run_render(const RenderArgs& a) {
 }
 
 struct BenchArgs {
-  std::string scene, device;
+  std::string scene, device, quality;
   int frames = 10, warmup = 2;
   bool orbit = false;
   std::vector<std::string> overrides;
@@ -74,6 +77,8 @@ clr::Camera orbit_camera(const clr::Camera& base, int i, int frames) {
 
 int run_bench(const BenchArgs& a) {
   clr::Scene scene = clr::load_scene_file(a.scene, a.overrides);
+  if (!a.quality.empty())
+    clr::apply_quality_preset(scene, a.quality);
   clr::RenderOptions options;
   options.device = a.device;
   clr::Renderer renderer(options);
@@ -149,6 +154,8 @@ int main(int argc, char** argv) {
   cmd_render->add_option("--set", render.overrides, "override a scene value: json.path=value");
   cmd_render->add_option("--device", render.device, "OpenCL device: platform:device or a name substring");
   cmd_render->add_option("--aov", render.aov, "write one quantity instead of the colour");
+  cmd_render->add_option("--quality", render.quality, "accuracy preset (docs/accuracy.md), applied after --set")
+      ->check(CLI::IsMember(clr::quality_preset_names()));
   cmd_render->add_flag("--stats", render.stats, "print per-stage device times and counters");
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
@@ -185,6 +192,8 @@ int main(int argc, char** argv) {
   cmd_bench->add_flag("--orbit", bench.orbit, "orbit the camera around its target");
   cmd_bench->add_option("--set", bench.overrides, "override a scene value: json.path=value");
   cmd_bench->add_option("--device", bench.device, "OpenCL device");
+  cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")
+      ->check(CLI::IsMember(clr::quality_preset_names()));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,7 +17,7 @@ public:
                std::uint32_t width, std::uint32_t height, PixelFormat format, bool srgb);
 
 private:
-  cl::Kernel rgb8_, float_;
+  cl::Kernel rgb8_, float_, rgb8_row_, float_row_;
 };
 
 } // namespace clr

@@ -390,7 +390,6 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
       cl::Buffer face = shadow_buffers.maps.sub(f.map_offset, texels);
       Launcher::Scope scope(l, stage);
       p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
-      p.clear.u32(l, face, texels, CLR_DEPTH_CLEAR);
       depth_passes->vertex.transform(l, scene_buffers, view_buffers, params);
       depth_passes->setup.enqueue(l, scene_buffers, view_buffers, nullptr, params);
       p.bin.enqueue(l, p.clear, view_buffers, params);
@@ -410,7 +409,7 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
     enqueue_shadow_maps(l);
   view_buffers.select_view(0, scene->objects.size());
   p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
-  p.clear.u64(l, shade_buffers.vis.buffer(), grid.count(), CLR_KEY_CLEAR);
+  // No clear of vis: raster_tiles stores every sample of every tile row.
   p.vertex.transform(l, scene_buffers, view_buffers, params);
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
   p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);

@@ -1,0 +1,36 @@
+// Quality presets: one name that rewrites a loaded scene's accuracy knobs
+// (shading model, interpolation, supersampling, shadow method, transparency
+// method) to a known point on the accuracy/time curve. docs/accuracy.md says
+// what each preset sets, why, and what it costs on the study scenes.
+//
+//   draft    samples 1; every shadowed light: map 1024, PCF 1;
+//            transparency weighted; shading models and perspective_correct kept
+//   balanced samples 4; perspective_correct on; every shadowed light: map at
+//            max(its resolution, 2048), PCF 3; transparency linked-list, 16 layers;
+//            shading models kept
+//   exact    samples 16; perspective_correct on; every object phong (per
+//            sample); every shadowed light: volume (exact hard shadows);
+//            transparency linked-list, 256 layers
+//
+// Common to all: lights without a shadow stay without one, area lights keep
+// their sample count (they define the soft shadow being approximated), and a
+// scene with transparency "none" (alpha ignored, part of what the scene
+// means) keeps it. Shadow bias is left to the scene / renderer default.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clr {
+
+// The preset names, in order of increasing accuracy: draft, balanced, exact.
+const std::vector<std::string>& quality_preset_names();
+
+// Rewrites `scene`'s settings for `preset`; throws std::invalid_argument
+// ("unknown quality preset 'x' (one of draft, balanced, exact)") otherwise.
+void apply_quality_preset(Scene& scene, std::string_view preset);
+
+} // namespace clr
