@@ -1,0 +1,14 @@
+# libFuzzer targets (-DCLRASTER_FUZZ=ON, clang only). fuzz_scene compiles the
+# scene-loading sources itself (host/scene/*.cpp), instrumented, and links no
+# OpenCL. Build just that target: ninja fuzz_scene.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CLRASTER_FUZZ needs clang++: configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "(this is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER})")
+endif()
+file(GLOB scene_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/host/scene/*.cpp")
+add_executable(fuzz_scene fuzz_scene.cpp ${scene_sources})
+target_include_directories(fuzz_scene PRIVATE "${PROJECT_SOURCE_DIR}/host" "${CMAKE_CURRENT_SOURCE_DIR}")
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_compile_options(fuzz_scene PRIVATE ${fuzz_flags} -g)
+target_link_options(fuzz_scene PRIVATE ${fuzz_flags})
+target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)

@@ -1,0 +1,117 @@
+// Determinism: every project scene (scenes/*.json, scenes/lecture/*.json) and
+// every benchmark scene (../shared/bench-scenes/*.json) renders bit-identically
+//  - across repeated frames of one Renderer and a fresh Renderer (float bits),
+//  - across PoCL worker-thread counts: the clraster CLI run as a subprocess
+//    with POCL_MAX_PTHREAD_COUNT=1 and =2 (PoCL reads it at initialisation,
+//    so it needs a new process) writes byte-identical PNGs, and EXRs whose
+//    pixels are bit-identical to the in-process float render (the EXR bytes
+//    differ only in the capDate header).
+// Scenes are rendered at 160 x 90 (overrides image.width/height) to keep the
+// 1080p benchmark scenes fast. A scene that does not load (missing models) or
+// uses a feature this build rejects ("not implemented") is skipped with the
+// reason.
+//
+// Not covered, reported: the tile height CLR_TILE_H_LOG2 (kernels/clr_shared.h)
+// is a compile-time constant of host and kernels alike, and the renderer does
+// not expose it, so tile-size independence cannot be tested without renderer
+// changes.
+#include "image/image_write.hpp"
+#include "scene/scene_error.hpp"
+#include "stability_support.hpp"
+#include "support/test_paths.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <gtest/gtest.h>
+
+namespace clr::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> determinism_scenes() {
+  std::vector<fs::path> out;
+  for (const fs::path& dir : {source_dir() / "scenes", source_dir() / "scenes" / "lecture",
+                              shared_dir() / "bench-scenes"}) {
+    if (!fs::is_directory(dir))
+      continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && e.path().extension() == ".json")
+        files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    out.insert(out.end(), files.begin(), files.end());
+  }
+  return out;
+}
+
+std::string test_name(const fs::path& p) {
+  std::string dir = p.parent_path().filename().string(), name = p.stem().string();
+  std::string s = dir + "_" + name;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)))
+      c = '_';
+  return s;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+
+const std::vector<std::string> kSize = {"image.width=160", "image.height=90"};
+
+class Determinism : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(Determinism, SceneRendersBitIdentically) {
+  const fs::path& file = GetParam();
+  Scene scene;
+  try {
+    scene = load_scene_file(file, kSize);
+  } catch (const SceneError& e) {
+    GTEST_SKIP() << "does not load here: " << e.what();
+  }
+  RenderOptions o;
+  o.format = OutputFormat::float_rgb;
+  Renderer renderer(o);
+  RenderResult first;
+  try {
+    first = renderer.render(scene);
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("not implemented") != std::string::npos)
+      GTEST_SKIP() << e.what();
+    throw;
+  }
+  ASSERT_EQ(count_non_finite(first.rgb), 0u);
+  for (int frame = 0; frame < 3; ++frame)
+    ASSERT_TRUE(same_bits(renderer.render_frame().rgb, first.rgb)) << "frame " << frame + 2 << " differs";
+  {
+    Renderer fresh(o);
+    ASSERT_TRUE(same_bits(fresh.render(scene).rgb, first.rgb)) << "a fresh Renderer differs";
+  }
+
+  fs::path dir = stability_scratch();
+  std::string pngs[2];
+  for (int threads : {1, 2}) {
+    std::string png = (dir / ("t" + std::to_string(threads) + ".png")).string();
+    std::string exr = (dir / ("t" + std::to_string(threads) + ".exr")).string();
+    for (const std::string& out : {png, exr}) {
+      std::string cmd = "POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads) + " \"" + clraster_binary().string() +
+                        "\" render \"" + file.string() + "\" -o \"" + out + "\" --width 160 --height 90 > \"" +
+                        (dir / "log.txt").string() + "\" 2>&1";
+      ASSERT_EQ(run_command(cmd), 0) << cmd << "\n" << read_bytes(dir / "log.txt");
+    }
+    pngs[threads - 1] = read_bytes(png);
+    // EXR files carry a capDate header (the write time): compare their pixels.
+    FloatImage img = read_image(exr);
+    EXPECT_TRUE(same_bits(img.pixels, first.rgb)) << threads << " PoCL thread(s): EXR pixels differ from the in-process render";
+  }
+  EXPECT_FALSE(pngs[0].empty());
+  EXPECT_TRUE(pngs[0] == pngs[1]) << "PNG bytes differ between 1 and 2 PoCL threads";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Determinism, ::testing::ValuesIn(determinism_scenes()),
+                         [](const ::testing::TestParamInfo<fs::path>& info) { return test_name(info.param); });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Determinism);
+
+} // namespace
+} // namespace clr::test
