@@ -9,6 +9,7 @@
 #include "clip.clh"
 #include "lib/fixed_point.clh"
 #include "lib/precise.clh"
+#include "lib/vec16.clh"
 
 inline float4 load_clip_vertex(__global const float* vtx, uint stride, uint v) {
   return (float4)(vtx[CLR_VTX_X * stride + v], vtx[CLR_VTX_Y * stride + v],
@@ -299,6 +300,157 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
 #endif
 }
 
+#ifndef CLR_DEPTH_ONLY
+/* The shading records (shade tri, colour sets, screen-linear planes) of an
+ * unclipped, drawn triangle, one triangle at a time (the vector path's
+ * fallback for Gouraud/flat colour records and screen-linear mode). */
+inline void setup_shading_only(uint tri_id, __global const uint4* tris, __global const uint* tri_material,
+                               __global const clr_ObjectXform* xforms, __global const float* vtx,
+                               uint stride, const clr_ViewParams* view, __global clr_ShadeTri* shade_tris,
+                               const SetupColors* attr) {
+  uint4 t = tris[tri_id];
+  __global const clr_ObjectXform* obj = xforms + t.w;
+  float4 v0 = load_clip_vertex(vtx, stride, t.x), v1 = load_clip_vertex(vtx, stride, t.y),
+         v2 = load_clip_vertex(vtx, stride, t.z);
+  int2 s0 = snap_vertex(v0), s1 = snap_vertex(v1), s2 = snap_vertex(v2);
+  long area2 = (long)(s1.x - s0.x) * (s2.y - s0.y) - (long)(s2.x - s0.x) * (s1.y - s0.y);
+  real det = homogeneous_det(v0, v1, v2);
+  det = area2 > 0 ? fabs(det) : -fabs(det);
+  uint back_face = area2 > 0 ? 1u : 0u;
+  float2 ref = ((float2)(v0.x, v0.y) / v0.z + (float2)(v1.x, v1.y) / v1.z + (float2)(v2.x, v2.y) / v2.z) / 3.0f;
+#ifdef CLR_SCREEN_LINEAR
+  PlaneBasis basis = screen_linear_basis(v0, v1, v2, ref);
+  write_shade_positions(&basis, t.xyz, tri_id, vtx, stride, attr->shade_positions);
+#else
+  PlaneBasis basis = plane_basis(v0, v1, v2, ref, det);
+#endif
+  write_shade_tri(&basis, ref, t.xyz, back_face, tri_id, tri_material[tri_id], obj->shading, vtx,
+                  stride, attr->tri_normal, obj, shade_tris);
+#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
+  if (obj->shading != CLR_SHADING_PHONG)
+    write_shade_colors(&basis, t.xyz, back_face, tri_id, obj->shading, attr->vtx_colors, stride,
+                       attr->tri_colors, attr->tri_stride, attr->shade_colors);
+#endif
+}
+#endif
+
+/* ---- 16 triangles per work-item ------------------------------------------
+ * The common case (triangle fully inside the guard band and in front of the
+ * near plane) is culled, snapped, set up and written in float16/double16
+ * lanes; lanes that need clipping fall back to setup_triangle_impl. */
+
+#define LANE16 ((uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+
+inline float16 gather_component(__global const float* vtx, uint stride, int comp, uint16 v) {
+  __global const float* a = vtx + comp * stride;
+  return CLR_GATHER16_ARRAY(a, v);
+}
+
+typedef struct Verts16 {
+  float16 X[3], Y[3], W[3], D[3];
+} Verts16;
+
+inline int16 inside_guard(const Verts16* v, int k, const clr_ViewParams* view) {
+  float w = (float)view->width, h = (float)view->height;
+  return v->D[k] >= view->near && v->X[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
+         (w + CLR_GUARD_PIXELS) * v->W[k] - v->X[k] >= 0.0f && v->Y[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
+         (h + CLR_GUARD_PIXELS) * v->W[k] - v->Y[k] >= 0.0f;
+}
+
+inline int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
+  float w = (float)view->width, h = (float)view->height;
+  int16 o = v->D[0] < view->near && v->D[1] < view->near && v->D[2] < view->near;
+  o |= v->D[0] > view->far && v->D[1] > view->far && v->D[2] > view->far;
+  o |= v->X[0] < 0.0f && v->X[1] < 0.0f && v->X[2] < 0.0f;
+  o |= v->X[0] > w * v->W[0] && v->X[1] > w * v->W[1] && v->X[2] > w * v->W[2];
+  o |= v->Y[0] < 0.0f && v->Y[1] < 0.0f && v->Y[2] < 0.0f;
+  o |= v->Y[0] > h * v->W[0] && v->Y[1] > h * v->W[1] && v->Y[2] > h * v->W[2];
+  return o;
+}
+
+inline uint popcount16(int16 m) {
+  int c[16];
+  vstore16(m & 1, 0, c);
+  uint n = 0;
+  for (int k = 0; k < 16; ++k)
+    n += (uint)c[k];
+  return n;
+}
+
+/* Edge i from vertex `from` to `to`: a = -dy, b = dx, c = dy*from.x - dx*from.y. */
+inline void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c, int16* not_top_left) {
+  int16 dx = tx - fx, dy = ty - fy;
+  *a = -dy;
+  *b = dx;
+  *c = convert_long16(dy) * convert_long16(fx) - convert_long16(dx) * convert_long16(fy);
+  *not_top_left = !(*a > 0 || (*a == 0 && *b > 0));
+}
+
+#ifndef CLR_DEPTH_ONLY
+/* Shading records of the 16 consecutive triangles: the attribute-plane basis
+ * in double (as plane_basis), normal planes, face normal, reference point;
+ * stored as 16 contiguous records through a transpose (drawn lanes only). */
+inline void store_shade_records16(const Verts16* v, uint first, uint16 i0, uint16 i1, uint16 i2,
+                                  uint16 flags, uint16 material, float16 ref_x, float16 ref_y,
+                                  double16 det, __global const float* vtx, uint stride,
+                                  __global const float4* tri_normal, __global const clr_ObjectXform* xforms,
+                                  uint16 obj, int16 drawn, __global clr_ShadeTri* shade_tris) {
+  double16 cx[3], cy[3], cw[3];
+  for (int k = 0; k < 3; ++k) {
+    cx[k] = convert_double16(v->X[k]) - convert_double16(ref_x) * convert_double16(v->W[k]);
+    cy[k] = convert_double16(v->Y[k]) - convert_double16(ref_y) * convert_double16(v->W[k]);
+    cw[k] = convert_double16(v->W[k]);
+  }
+  double16 inv_det = 1.0 / det;
+  double16 rx[3], ry[3], rw[3]; /* rows of the inverse: cross products of the other two columns */
+  for (int k = 0; k < 3; ++k) {
+    int a = (k + 1) % 3, b = (k + 2) % 3;
+    rx[k] = (cy[a] * cw[b] - cw[a] * cy[b]) * inv_det;
+    ry[k] = (cw[a] * cx[b] - cx[a] * cw[b]) * inv_det;
+    rw[k] = (cx[a] * cy[b] - cy[a] * cx[b]) * inv_det;
+  }
+  float16 f[16];
+  uint16 vi[3] = {i0, i1, i2};
+  for (int c = 0; c < 3; ++c) {
+    double16 px = 0, py = 0, pw = 0;
+    for (int k = 0; k < 3; ++k) {
+      double16 n = convert_double16(gather_component(vtx, stride, CLR_VTX_NX + c, vi[k]));
+      px += rx[k] * n;
+      py += ry[k] * n;
+      pw += rw[k] * n;
+    }
+    f[3 * c] = convert_float16(px);
+    f[3 * c + 1] = convert_float16(py);
+    f[3 * c + 2] = convert_float16(pw);
+  }
+  uint16 t = first + LANE16;
+  float16 onx = CLR_GATHER16(tri_normal, t, x), ony = CLR_GATHER16(tri_normal, t, y),
+          onz = CLR_GATHER16(tri_normal, t, z);
+  float16 fn[3];
+  for (int r = 0; r < 3; ++r)
+    fn[r] = mad(CLR_GATHER16(xforms, obj, normal[4 * r]), onx,
+                mad(CLR_GATHER16(xforms, obj, normal[4 * r + 1]), ony, CLR_GATHER16(xforms, obj, normal[4 * r + 2]) * onz));
+  float16 len2 = fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2];
+  float16 inv = select(rsqrt(len2), (float16)0.0f, !(len2 > (float16)0.0f));
+  f[9] = select(fn[0] * inv, (float16)0.0f, !(len2 > (float16)0.0f));
+  f[10] = select(fn[1] * inv, (float16)0.0f, !(len2 > (float16)0.0f));
+  f[11] = select(fn[2] * inv, (float16)1.0f, !(len2 > (float16)0.0f));
+  f[12] = ref_x;
+  f[13] = ref_y;
+  f[14] = as_float16(material);
+  f[15] = as_float16(flags);
+  clr_transpose16(f);
+  /* Only drawn lanes: a skipped triangle's record may belong to another pass
+     (the opaque pass's records survive the transparent pass). */
+  int d[16];
+  vstore16(drawn, 0, d);
+  __global float* dst = (__global float*)(shade_tris + first);
+  for (int k = 0; k < 16; ++k)
+    if (d[k])
+      vstore16(f[k], k, dst);
+}
+#endif
+
 __kernel void setup_triangles(__global const uint4* tris, __global const uint* tri_material,
                               __global const clr_ObjectXform* xforms, __global const float* vtx,
                               uint stride, clr_ViewParams view, __global clr_RasterTri* setup_tris,
@@ -306,9 +458,149 @@ __kernel void setup_triangles(__global const uint4* tris, __global const uint* t
                               __global const float* tri_colors, uint tri_stride,
                               __global float* shade_colors, __global float* shade_positions,
                               __global const float4* tri_normal, volatile __global clr_Counters* counters) {
-  uint tri_id = get_global_id(0);
+  uint first = get_global_id(0) * 16;
+  if (first >= view.tri_count)
+    return;
   SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors, shade_positions, tri_normal};
-  if (tri_id < view.tri_count)
-    setup_triangle_impl(tri_id, tris, tri_material, xforms, vtx, stride, &view, setup_tris,
-                        shade_tris, &attr, counters);
+  uint16 tid = first + LANE16;
+  int16 valid = tid < (uint16)view.tri_count;
+  uint16 tc = min(tid, (uint16)(view.tri_count - 1));
+  uint16 i0 = CLR_GATHER16_U(tris, tc, x), i1 = CLR_GATHER16_U(tris, tc, y), i2 = CLR_GATHER16_U(tris, tc, z);
+  uint16 obj = CLR_GATHER16_U(tris, tc, w);
+  int16 skip = CLR_GATHER16_U(xforms, obj, skip) != 0u;
+  int16 cull_back = CLR_GATHER16_U(xforms, obj, cull_back) != 0u;
+  uint16 vi[3] = {i0, i1, i2};
+  Verts16 v;
+  for (int k = 0; k < 3; ++k) {
+    v.X[k] = gather_component(vtx, stride, CLR_VTX_X, vi[k]);
+    v.Y[k] = gather_component(vtx, stride, CLR_VTX_Y, vi[k]);
+    v.W[k] = gather_component(vtx, stride, CLR_VTX_W, vi[k]);
+    v.D[k] = gather_component(vtx, stride, CLR_VTX_D, vi[k]);
+  }
+  int16 active = valid & !skip;
+  int16 outside = active & outside_view16(&v, &view);
+  active &= !outside;
+  int16 inside = inside_guard(&v, 0, &view) & inside_guard(&v, 1, &view) & inside_guard(&v, 2, &view);
+  int16 to_clip = active & !inside;
+  int16 fast = active & inside;
+  /* Snap (as snap_vertex) and the exact doubled area. */
+  int16 sx[3], sy[3];
+  for (int k = 0; k < 3; ++k) {
+    sx[k] = convert_int16_rte(v.X[k] / v.W[k] * (float)CLR_SUBPIXEL_SIZE);
+    sy[k] = convert_int16_rte(v.Y[k] / v.W[k] * (float)CLR_SUBPIXEL_SIZE);
+  }
+  long16 area2 = convert_long16(sx[1] - sx[0]) * convert_long16(sy[2] - sy[0]) -
+                 convert_long16(sx[2] - sx[0]) * convert_long16(sy[1] - sy[0]);
+  int16 back = convert_int16(area2 > 0);
+  int16 culled = fast & (convert_int16(area2 == 0) | (back & cull_back));
+  int16 drawn = fast & !culled;
+  /* Orient: interior has E_i > 0 (swap v1, v2 where the area is negative). */
+  int16 neg = convert_int16(area2 < 0);
+  int16 ox1 = select(sx[1], sx[2], neg), oy1 = select(sy[1], sy[2], neg);
+  int16 ox2 = select(sx[2], sx[1], neg), oy2 = select(sy[2], sy[1], neg);
+  long16 area = select(area2, -area2, convert_long16(neg));
+  float16 z[3];
+  for (int k = 0; k < 3; ++k)
+    z[k] = view.orthographic ? v.D[k] : 1.0f / v.W[k];
+  float16 oz1 = select(z[1], z[2], neg), oz2 = select(z[2], z[1], neg);
+  int16 min_x = (min(min(sx[0], sx[1]), sx[2]) - CLR_SAMPLE_CENTER + CLR_SUBPIXEL_SIZE - 1) >> CLR_SUBPIXEL_LOG2;
+  int16 min_y = (min(min(sy[0], sy[1]), sy[2]) - CLR_SAMPLE_CENTER + CLR_SUBPIXEL_SIZE - 1) >> CLR_SUBPIXEL_LOG2;
+  int16 max_x = (max(max(sx[0], sx[1]), sx[2]) - CLR_SAMPLE_CENTER) >> CLR_SUBPIXEL_LOG2;
+  int16 max_y = (max(max(sy[0], sy[1]), sy[2]) - CLR_SAMPLE_CENTER) >> CLR_SUBPIXEL_LOG2;
+  min_x = max(min_x, 0);
+  min_y = max(min_y, 0);
+  max_x = min(max_x, (int)view.width - 1);
+  max_y = min(max_y, (int)view.height - 1);
+  int16 emit = drawn & min_x <= max_x & min_y <= max_y;
+  int16 ea[3], eb[3], ntl[3];
+  long16 ec[3];
+  edge16(ox1, oy1, ox2, oy2, &ea[0], &eb[0], &ec[0], &ntl[0]);
+  edge16(ox2, oy2, sx[0], sy[0], &ea[1], &eb[1], &ec[1], &ntl[1]);
+  edge16(sx[0], sy[0], ox1, oy1, &ea[2], &eb[2], &ec[2], &ntl[2]);
+  uint16 bias = (as_uint16(ntl[0]) & 1u) | ((as_uint16(ntl[1]) & 1u) << 1) | ((as_uint16(ntl[2]) & 1u) << 2) |
+                (as_uint16(back) & CLR_RASTER_BACK);
+  float16 inv_area = 1.0f / convert_float16(area);
+  float16 sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
+  /* Counters: one atomic per kind per work-item. */
+  uint n_out = popcount16(outside), n_cull = popcount16(culled), n_emit = popcount16(emit);
+  if (n_out)
+    atomic_add(&counters->outside, n_out);
+  if (n_cull)
+    atomic_add(&counters->culled, n_cull);
+  if (n_emit) {
+    uint slot = atomic_add(&counters->raster_tris, n_emit);
+    int m[16];
+    vstore16(emit, 0, m);
+    uint w[24][16];
+#define LANES_TO(ROW, VEC) vstore16(as_uint16(VEC), 0, w[ROW])
+    LANES_TO(0, ea[0]); LANES_TO(1, ea[1]); LANES_TO(2, ea[2]);
+    LANES_TO(3, eb[0]); LANES_TO(4, eb[1]); LANES_TO(5, eb[2]);
+    for (int e = 0; e < 3; ++e) {
+      LANES_TO(6 + e, convert_uint16(as_ulong16(ec[e]) & 0xffffffffUL));
+      LANES_TO(9 + e, convert_uint16(as_ulong16(ec[e]) >> 32));
+    }
+    LANES_TO(12, z[0]); LANES_TO(13, oz1); LANES_TO(14, oz2); LANES_TO(15, inv_area);
+    LANES_TO(16, min_x); LANES_TO(17, min_y); LANES_TO(18, max_x); LANES_TO(19, max_y);
+    LANES_TO(20, tid); LANES_TO(21, bias); LANES_TO(22, sort_depth);
+#undef LANES_TO
+    for (int k = 0; k < 16; ++k) {
+      if (!m[k])
+        continue;
+      uint dst = slot++;
+      if (dst >= view.raster_capacity)
+        continue; /* counted: the host grows setup_tris and renders again */
+      __global uint* r = (__global uint*)(setup_tris + dst);
+      for (int f = 0; f < 23; ++f)
+        r[f] = w[f][k];
+      r[23] = 0u;
+    }
+  }
+#ifndef CLR_DEPTH_ONLY
+  if (any(drawn)) {
+    uint16 shading = CLR_GATHER16_U(xforms, obj, shading);
+    float16 ref_x = (v.X[0] / v.W[0] + v.X[1] / v.W[1] + v.X[2] / v.W[2]) * (1.0f / 3.0f);
+    float16 ref_y = (v.Y[0] / v.W[0] + v.Y[1] / v.W[1] + v.Y[2] / v.W[2]) * (1.0f / 3.0f);
+    /* The homogeneous determinant, signed by the snapped facing (as the scalar path). */
+    double16 det = 0;
+    {
+      double16 X0 = convert_double16(v.X[0]), X1 = convert_double16(v.X[1]), X2 = convert_double16(v.X[2]);
+      double16 Y0 = convert_double16(v.Y[0]), Y1 = convert_double16(v.Y[1]), Y2 = convert_double16(v.Y[2]);
+      double16 W0 = convert_double16(v.W[0]), W1 = convert_double16(v.W[1]), W2 = convert_double16(v.W[2]);
+      det = X0 * (Y1 * W2 - W1 * Y2) + X1 * (W0 * Y2 - Y0 * W2) + X2 * (Y0 * W1 - W0 * Y1);
+      det = select(-fabs(det), fabs(det), convert_long16(back));
+      det = select((double16)1.0, det, convert_long16(drawn) & convert_long16(det != 0.0));
+    }
+    uint16 material = CLR_GATHER16_ARRAY_U(tri_material, tc);
+    uint16 flags = (as_uint16(back) & 1u) | (shading << CLR_TRI_SHADING_SHIFT);
+#ifdef CLR_SCREEN_LINEAR
+    /* Screen-linear mode keeps the per-triangle path (a teaching mode). */
+    int16 per_lane = drawn;
+#else
+    store_shade_records16(&v, first, i0, i1, i2, flags, material, ref_x, ref_y, det, vtx, stride,
+                          tri_normal, xforms, obj, drawn, shade_tris);
+#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
+    int16 per_lane = drawn & (shading != (uint16)CLR_SHADING_PHONG);
+#else
+    int16 per_lane = 0;
+#endif
+#endif
+    if (any(per_lane)) {
+      /* Lanes whose colour records (or screen-linear planes) are written one
+         triangle at a time: through the scalar path on an unclipped triangle. */
+      int pl[16];
+      vstore16(per_lane, 0, pl);
+      for (int k = 0; k < 16; ++k)
+        if (pl[k])
+          setup_shading_only(first + k, tris, tri_material, xforms, vtx, stride, &view, shade_tris, &attr);
+    }
+  }
+#endif
+  if (any(to_clip)) {
+    int c[16];
+    vstore16(to_clip, 0, c);
+    for (int k = 0; k < 16; ++k)
+      if (c[k])
+        setup_triangle_impl(first + k, tris, tri_material, xforms, vtx, stride, &view, setup_tris,
+                            shade_tris, &attr, counters);
+  }
 }

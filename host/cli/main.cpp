@@ -128,8 +128,10 @@ int run_bench(const BenchArgs& a) {
 }
 
 int run_plan(const std::string& scene_path, const std::vector<std::string>& overrides,
-             const std::string& aov) {
+             const std::string& aov, const std::string& quality) {
   clr::Scene scene = clr::load_scene_file(scene_path, overrides);
+  if (!quality.empty())
+    clr::apply_quality_preset(scene, quality);
   std::cout << clr::make_feature_plan(scene, clr::PlanOptions{aov}).describe();
   return 0;
 }
@@ -160,12 +162,14 @@ int main(int argc, char** argv) {
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
-  std::string plan_scene, plan_aov;
+  std::string plan_scene, plan_aov, plan_quality;
   std::vector<std::string> plan_overrides;
   CLI::App* cmd_plan = app.add_subcommand("plan", "print the feature plan: passes, buffers, kernel variants");
   cmd_plan->add_option("scene", plan_scene, "scene file")->required();
   cmd_plan->add_option("--set", plan_overrides, "override a scene value: json.path=value");
   cmd_plan->add_option("--aov", plan_aov, "plan for an AOV instead of the colour");
+  cmd_plan->add_option("--quality", plan_quality, "accuracy preset (docs/accuracy.md), applied after --set")
+      ->check(CLI::IsMember(clr::quality_preset_names()));
   std::string cmp_a, cmp_b;
   clr::CompareCliOptions cmp;
   std::string cmp_diff;
@@ -207,7 +211,7 @@ int main(int argc, char** argv) {
     if (*cmd_bench)
       return run_bench(bench);
     if (*cmd_plan)
-      return run_plan(plan_scene, plan_overrides, plan_aov);
+      return run_plan(plan_scene, plan_overrides, plan_aov, plan_quality);
     if (*cmd_compare) {
       if (!cmp_diff.empty())
         cmp.diff = cmp_diff;

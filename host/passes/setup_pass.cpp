@@ -21,7 +21,7 @@ void SetupPass::enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl:
   const cl::Buffer& none = unused(l);
   set_args(setup_, tris, none, view.view_xforms, vtx, cl_uint(stride), params,
            view.setup_tris.buffer(), none, none, none, cl_uint(0), none, none, none, view.view_counters);
-  l.launch("setup", setup_, cl::NDRange(params.tri_count), cl::NDRange(64));
+  l.launch("setup", setup_, cl::NDRange((params.tri_count + 15) / 16), cl::NDRange(8));
 }
 
 void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view,
@@ -33,7 +33,7 @@ void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& vie
            shade ? shade->tri_colors.buffer() : none, cl_uint(scene.tri_stride),
            shade ? shade->shade_colors.buffer() : none, shade ? shade->shade_positions.buffer() : none,
            scene.tri_normal.buffer(), view.view_counters);
-  l.launch("setup", setup_, cl::NDRange(scene.tri_count), cl::NDRange(64));
+  l.launch("setup", setup_, cl::NDRange((scene.tri_count + 15) / 16), cl::NDRange(8)); // 16 per work-item
 }
 
 } // namespace clr

@@ -201,7 +201,7 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);
   view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
   view_buffers.counters.reserve(ctx, kCounterStride * view_count());
-  shade_buffers.shade_tris.reserve(ctx, b.tri_count);
+  shade_buffers.shade_tris.reserve(ctx, b.tri_stride); // written 16 at a time
   if (plan.gouraud)
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
   if (plan.flat)

@@ -86,7 +86,7 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
     view.bin_offsets.reserve(ctx, tiles + 1);
     view.bin_tri_ids.reserve(ctx, params.bin_capacity);
     view.counters.reserve(ctx, 1);
-    shade.shade_tris.reserve(ctx, scene.tri_count);
+    shade.shade_tris.reserve(ctx, scene.tri_stride);
     DeviceBuffer<std::uint64_t> target("target");
     target.reserve(ctx, grid.count());
     Launcher l(q);
