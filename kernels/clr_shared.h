@@ -53,13 +53,16 @@ typedef float clr_f32;
 #define CLR_DEPTH_CLEAR 0xFFFFFFFFu
 #define CLR_NO_TRIANGLE 0xFFFFFFFFu
 
-/* Vertex stage output: one float array per component, component k of vertex
- * v at vtx[k * vertex_stride + v] (structure of arrays, 16-lane loads). */
+/* Vertex stage output: three 4-float records per vertex, each record array
+ * `stride` vertices long: the clip record (X, Y, W, D) first, then the
+ * view-space position (px, py, pz, -) and normal (nx, ny, nz, -). Component k
+ * of vertex v is at vtx[CLR_VTX_AT(k, v, stride)]. Records, not one array per
+ * component: setup gathers the vertices of random triangles, and one record
+ * is one cache line access instead of four. */
 #define CLR_VTX_X 0  /* homogeneous sample-space x: x_sample * w */
 #define CLR_VTX_Y 1  /* homogeneous sample-space y: y_sample * w (row 0 at the top) */
 #define CLR_VTX_W 2  /* clip w: d (perspective) or 1 (orthographic) */
 #define CLR_VTX_D 3  /* view depth d = -z_view */
-#define CLR_VTX_CLIP_COMPONENTS 4 /* all a depth-only view needs */
 #define CLR_VTX_PX 4 /* view-space position */
 #define CLR_VTX_PY 5
 #define CLR_VTX_PZ 6
@@ -67,6 +70,11 @@ typedef float clr_f32;
 #define CLR_VTX_NY 8
 #define CLR_VTX_NZ 9
 #define CLR_VTX_COMPONENTS 10
+#define CLR_VTX_FLOATS 12      /* per vertex: 3 records of 4 */
+#define CLR_VTX_CLIP_FLOATS 4  /* per vertex in a depth-only view */
+#define CLR_VTX_REC(k) ((k) < 4 ? 0 : (k) < 7 ? 1 : 2)
+#define CLR_VTX_SUB(k) ((k) < 4 ? (k) : (k) < 7 ? (k) - 4 : (k) - 7)
+#define CLR_VTX_AT(k, v, stride) ((size_t)CLR_VTX_REC(k) * 4 * (stride) + 4 * (size_t)(v) + CLR_VTX_SUB(k))
 #define CLR_VERTEX_BLOCK 16 /* vertices per work-item; object ranges are padded to it */
 
 /* Gouraud and flat colours are carried as colour sets: set 0 holds

@@ -12,8 +12,8 @@
 #include "lib/vec16.clh"
 
 inline float4 load_clip_vertex(__global const float* vtx, uint stride, uint v) {
-  return (float4)(vtx[CLR_VTX_X * stride + v], vtx[CLR_VTX_Y * stride + v],
-                  vtx[CLR_VTX_W * stride + v], vtx[CLR_VTX_D * stride + v]);
+  return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)],
+                  vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
 }
 
 /* True when all three vertices are outside one of the view's planes. */
@@ -143,7 +143,7 @@ inline void store_plane(const PlaneBasis* b, real a0, real a1, real a2, __global
 }
 
 inline real3 load_view_pos(__global const float* vtx, uint stride, uint v) {
-  return (real3)(vtx[CLR_VTX_PX * stride + v], vtx[CLR_VTX_PY * stride + v], vtx[CLR_VTX_PZ * stride + v]);
+  return (real3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 
 inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flags, uint tri_id,
@@ -151,10 +151,9 @@ inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flag
                             __global const float4* tri_normal, __global const clr_ObjectXform* obj,
                             __global clr_ShadeTri* shade_tris) {
   __global clr_ShadeTri* s = shade_tris + tri_id;
-  for (int k = 0; k < 3; ++k) {
-    __global const float* n = vtx + (CLR_VTX_NX + k) * stride;
-    store_plane(b, n[vi.x], n[vi.y], n[vi.z], s->n_plane + 3 * k);
-  }
+  for (int k = 0; k < 3; ++k)
+    store_plane(b, vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.x, stride)], vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.y, stride)],
+                vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.z, stride)], s->n_plane + 3 * k);
   /* The object-space face normal through the normal matrix: exact for
      axis-aligned faces, no cancellation for small triangles far away. */
   float4 on = tri_normal[tri_id];
@@ -176,10 +175,9 @@ inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flag
 /* Screen-linear view-position planes (the positions themselves, not over w). */
 inline void write_shade_positions(const PlaneBasis* b, uint3 vi, uint tri_id, __global const float* vtx,
                                   uint stride, __global float* shade_positions) {
-  for (int k = 0; k < 3; ++k) {
-    __global const float* p = vtx + (CLR_VTX_PX + k) * stride;
-    store_plane(b, p[vi.x], p[vi.y], p[vi.z], shade_positions + (size_t)tri_id * 9 + 3 * k);
-  }
+  for (int k = 0; k < 3; ++k)
+    store_plane(b, vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.x, stride)], vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.y, stride)],
+                vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.z, stride)], shade_positions + (size_t)tri_id * 9 + 3 * k);
 }
 #endif
 
@@ -342,8 +340,9 @@ inline void setup_shading_only(uint tri_id, __global const uint4* tris, __global
 #define LANE16 ((uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 
 inline float16 gather_component(__global const float* vtx, uint stride, int comp, uint16 v) {
-  __global const float* a = vtx + comp * stride;
-  return CLR_GATHER16_ARRAY(a, v);
+  __global const float* a = vtx + CLR_VTX_AT(comp, 0, stride);
+  uint16 idx = v * 4u;
+  return CLR_GATHER16_ARRAY(a, idx);
 }
 
 typedef struct Verts16 {

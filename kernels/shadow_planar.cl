@@ -16,7 +16,7 @@
 #define PLANAR_MAX_VERTS 5 /* a triangle clipped by two planes */
 
 inline float3 view_pos(__global const float* vtx, uint stride, uint v) {
-  return (float3)(vtx[CLR_VTX_PX * stride + v], vtx[CLR_VTX_PY * stride + v], vtx[CLR_VTX_PZ * stride + v]);
+  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 
 /* Keeps the part of polygon poly[0..n) where f(p) = dot(q.xyz, p) + q.w >= 0. */
@@ -47,10 +47,10 @@ inline float4 to_sample_space(float3 p, const clr_ViewParams* view) {
 }
 
 inline void store_vertex(__global float* out, uint stride, uint v, float4 c) {
-  out[CLR_VTX_X * stride + v] = c.x;
-  out[CLR_VTX_Y * stride + v] = c.y;
-  out[CLR_VTX_W * stride + v] = c.z;
-  out[CLR_VTX_D * stride + v] = c.w;
+  out[CLR_VTX_AT(CLR_VTX_X, v, stride)] = c.x;
+  out[CLR_VTX_AT(CLR_VTX_Y, v, stride)] = c.y;
+  out[CLR_VTX_AT(CLR_VTX_W, v, stride)] = c.z;
+  out[CLR_VTX_AT(CLR_VTX_D, v, stride)] = c.w;
 }
 
 /* plane: view-space receiver plane (unit normal, offset); light: view-space

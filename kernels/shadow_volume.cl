@@ -18,11 +18,11 @@
 #define VOL_TRIS 8 /* per input triangle: 2 caps + 3 quads x 2 */
 
 inline float3 view_pos(__global const float* vtx, uint stride, uint v) {
-  return (float3)(vtx[CLR_VTX_PX * stride + v], vtx[CLR_VTX_PY * stride + v], vtx[CLR_VTX_PZ * stride + v]);
+  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 inline float4 clip_vertex(__global const float* vtx, uint stride, uint v) {
-  return (float4)(vtx[CLR_VTX_X * stride + v], vtx[CLR_VTX_Y * stride + v], vtx[CLR_VTX_W * stride + v],
-                  vtx[CLR_VTX_D * stride + v]);
+  return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)],
+                  vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
 }
 
 /* Camera view space -> homogeneous sample space (as vertex_transform). */
@@ -51,10 +51,10 @@ inline void store_tri(__global float* out, uint stride, uint slot, float4 a, flo
   float4 v[3] = {a, b, c};
   for (int j = 0; j < 3; ++j) {
     uint i = 3 * slot + j;
-    out[CLR_VTX_X * stride + i] = v[j].x;
-    out[CLR_VTX_Y * stride + i] = v[j].y;
-    out[CLR_VTX_W * stride + i] = v[j].z;
-    out[CLR_VTX_D * stride + i] = v[j].w;
+    out[CLR_VTX_AT(CLR_VTX_X, i, stride)] = v[j].x;
+    out[CLR_VTX_AT(CLR_VTX_Y, i, stride)] = v[j].y;
+    out[CLR_VTX_AT(CLR_VTX_W, i, stride)] = v[j].z;
+    out[CLR_VTX_AT(CLR_VTX_D, i, stride)] = v[j].w;
   }
 }
 

@@ -2,7 +2,7 @@
  * view space and homogeneous sample space for one view (camera or light).
  * Consumes mesh_pos/mesh_nrm (SoA, 3 arrays each), block_object (the object of
  * each 16-vertex block) and one clr_ObjectXform per object; produces vtx
- * (CLR_VTX_* components). 16 vertices per work-item in float16 lanes.
+ * (CLR_VTX_* records). 16 vertices per work-item in float16 lanes.
  */
 #include "clr_shared.h"
 #include "lib/vec16.clh"
@@ -16,6 +16,32 @@ inline clr_v3 xform_point(__global const float* m, clr_v3 p) {
 inline clr_v3 xform_dir(__global const float* m, clr_v3 d) {
   return v3(mad(m[0], d.x, mad(m[1], d.y, m[2] * d.z)), mad(m[4], d.x, mad(m[5], d.y, m[6] * d.z)),
             mad(m[8], d.x, mad(m[9], d.y, m[10] * d.z)));
+}
+
+/* 16 records of 4 floats (lanes a, b, c, d) for block `block`: the 64 floats
+ * are contiguous, so four 16-float stores after a 4-way interleave. */
+inline void store_records(__global float* dst, uint block, float16 a, float16 b, float16 c, float16 d) {
+  float16 ab_lo = shuffle2(a, b, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  float16 ab_hi = shuffle2(a, b, (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+  float16 cd_lo = shuffle2(c, d, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  float16 cd_hi = shuffle2(c, d, (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+  /* (a0 b0 a1 b1 ...) and (c0 d0 c1 d1 ...) -> (a0 b0 c0 d0 a1 b1 c1 d1 ...) */
+  uint16 m_lo = (uint16)(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+  uint16 m_hi = (uint16)(8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
+  __global float* out = dst + (size_t)block * 64;
+  vstore16(shuffle2(ab_lo, cd_lo, m_lo), 0, out);
+  vstore16(shuffle2(ab_lo, cd_lo, m_hi), 1, out);
+  vstore16(shuffle2(ab_hi, cd_hi, m_lo), 2, out);
+  vstore16(shuffle2(ab_hi, cd_hi, m_hi), 3, out);
+}
+
+/* Lanes of 16 consecutive records (component `k` of each). */
+inline float16 load_record_lane(__global const float* src, uint block, int k) {
+  float16 r0 = vload16(0, src + (size_t)block * 64), r1 = vload16(1, src + (size_t)block * 64);
+  float16 r2 = vload16(2, src + (size_t)block * 64), r3 = vload16(3, src + (size_t)block * 64);
+  uint16 m = (uint16)(0, 4, 8, 12, 16, 20, 24, 28, 0, 4, 8, 12, 16, 20, 24, 28) + (uint)k;
+  float16 lo = shuffle2(r0, r1, m), hi = shuffle2(r2, r3, m);
+  return shuffle2(lo, hi, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
 }
 
 inline void vertex_transform_impl(uint block, __global const float* mesh_pos,
@@ -34,20 +60,13 @@ inline void vertex_transform_impl(uint block, __global const float* mesh_pos,
   float16 xc = vp.x * view.proj_x, yc = vp.y * view.proj_y;
   float16 X = (xc + w) * (0.5f * (float)view.width);
   float16 Y = (w - yc) * (0.5f * (float)view.height);
-  vstore16(X, block, vtx + CLR_VTX_X * vtx_stride);
-  vstore16(Y, block, vtx + CLR_VTX_Y * vtx_stride);
-  vstore16(w, block, vtx + CLR_VTX_W * vtx_stride);
-  vstore16(d, block, vtx + CLR_VTX_D * vtx_stride);
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_X, 0, vtx_stride), block, X, Y, w, d);
 #ifndef CLR_DEPTH_ONLY
-  vstore16(vp.x, block, vtx + CLR_VTX_PX * vtx_stride);
-  vstore16(vp.y, block, vtx + CLR_VTX_PY * vtx_stride);
-  vstore16(vp.z, block, vtx + CLR_VTX_PZ * vtx_stride);
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, vtx_stride), block, vp.x, vp.y, vp.z, (float16)0.0f);
   clr_v3 n = v3(vload16(block, mesh_nrm), vload16(block, mesh_nrm + mesh_stride),
                 vload16(block, mesh_nrm + 2 * mesh_stride));
   clr_v3 vn = v3_safe_normalize(xform_dir(x->normal, n));
-  vstore16(vn.x, block, vtx + CLR_VTX_NX * vtx_stride);
-  vstore16(vn.y, block, vtx + CLR_VTX_NY * vtx_stride);
-  vstore16(vn.z, block, vtx + CLR_VTX_NZ * vtx_stride);
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_NX, 0, vtx_stride), block, vn.x, vn.y, vn.z, (float16)0.0f);
 #endif
 }
 
@@ -80,8 +99,8 @@ inline void store_color_sets(__global const clr_Light* lights, const clr_ShadePa
 }
 
 inline clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint block) {
-  return v3(vload16(block, vtx + first * stride), vload16(block, vtx + (first + 1) * stride),
-            vload16(block, vtx + (first + 2) * stride));
+  __global const float* rec = vtx + CLR_VTX_AT(first, 0, stride);
+  return v3(load_record_lane(rec, block, 0), load_record_lane(rec, block, 1), load_record_lane(rec, block, 2));
 }
 
 /* Gouraud: the equation once per vertex with the vertex normal (both sides for
@@ -122,12 +141,10 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
   if (!any(CLR_GATHER16_U(xforms, obj, shading) == (uint16)CLR_SHADING_FLAT))
     return;
   uint16 i0 = CLR_GATHER16_U(tris, ti, x), i1 = CLR_GATHER16_U(tris, ti, y), i2 = CLR_GATHER16_U(tris, ti, z);
-  __global const float* px = vtx + CLR_VTX_PX * stride;
-  __global const float* py = vtx + CLR_VTX_PY * stride;
-  __global const float* pz = vtx + CLR_VTX_PZ * stride;
-  clr_v3 p0 = v3(CLR_GATHER16_ARRAY(px, i0), CLR_GATHER16_ARRAY(py, i0), CLR_GATHER16_ARRAY(pz, i0));
-  clr_v3 p1 = v3(CLR_GATHER16_ARRAY(px, i1), CLR_GATHER16_ARRAY(py, i1), CLR_GATHER16_ARRAY(pz, i1));
-  clr_v3 p2 = v3(CLR_GATHER16_ARRAY(px, i2), CLR_GATHER16_ARRAY(py, i2), CLR_GATHER16_ARRAY(pz, i2));
+  __global const float4* pos = (__global const float4*)(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, stride));
+  clr_v3 p0 = v3(CLR_GATHER16(pos, i0, x), CLR_GATHER16(pos, i0, y), CLR_GATHER16(pos, i0, z));
+  clr_v3 p1 = v3(CLR_GATHER16(pos, i1, x), CLR_GATHER16(pos, i1, y), CLR_GATHER16(pos, i1, z));
+  clr_v3 p2 = v3(CLR_GATHER16(pos, i2, x), CLR_GATHER16(pos, i2, y), CLR_GATHER16(pos, i2, z));
   clr_v3 c = v3_scale(v3_add(v3_add(p0, p1), p2), (float16)(1.0f / 3.0f));
   /* The object-space face normal through each lane's normal matrix (as setup
      does): exact for axis-aligned faces, where a view-space cross product

@@ -15,7 +15,7 @@ void ShadowPlanarPass::prepare(cl::Context& ctx, cl::CommandQueue& q,
   for (std::size_t i = 0; i < tris.size(); ++i)
     tris[i] = {{cl_uint(3 * i), cl_uint(3 * i + 1), cl_uint(3 * i + 2), 0}};
   tris_.upload(ctx, q, tris);
-  vtx_.reserve(ctx, std::size_t(CLR_VTX_CLIP_COMPONENTS) * stride_);
+  vtx_.reserve(ctx, std::size_t(CLR_VTX_CLIP_FLOATS) * stride_);
   casters_.clear();
   for (const std::vector<std::uint32_t>& c : casters) {
     casters_.emplace_back("planar_casters");

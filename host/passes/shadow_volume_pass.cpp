@@ -19,7 +19,7 @@ void ShadowVolumePass::prepare(cl::Context& ctx, cl::CommandQueue& q,
   for (std::size_t i = 0; i < tris.size(); ++i)
     tris[i] = {{cl_uint(3 * i), cl_uint(3 * i + 1), cl_uint(3 * i + 2), 0}};
   tris_.upload(ctx, q, tris);
-  vtx_.reserve(ctx, std::size_t(CLR_VTX_CLIP_COMPONENTS) * stride_);
+  vtx_.reserve(ctx, std::size_t(CLR_VTX_CLIP_FLOATS) * stride_);
   adjacency_.upload(ctx, q, adjacency);
   casters_.upload(ctx, q, casters);
 }

@@ -195,7 +195,7 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     for (const ShadowFace& f : s.faces)
       tiles = std::max(tiles, std::size_t(f.params.tiles_x) * f.params.tiles_y);
   std::size_t sets = std::size_t(plan.color_sets);
-  view_buffers.vtx.reserve(ctx, std::size_t(CLR_VTX_COMPONENTS) * b.vertex_stride);
+  view_buffers.vtx.reserve(ctx, std::size_t(CLR_VTX_FLOATS) * b.vertex_stride);
   view_buffers.setup_tris.reserve(ctx, raster_capacity);
   view_buffers.bin_counts.reserve(ctx, tiles);
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);

@@ -65,14 +65,14 @@ TEST_P(VertexTest, MatchesGlmInDouble) {
   upload(vb.xforms, object_xforms(scene, g, view, true));
   vb.counters.reserve(ctx(), kCounterStride);
   vb.select_view(0, scene.objects.size());
-  vb.vtx.reserve(ctx(), std::size_t(CLR_VTX_COMPONENTS) * g.vertex_stride);
+  vb.vtx.reserve(ctx(), std::size_t(CLR_VTX_FLOATS) * g.vertex_stride);
   clr_ViewParams params = camera_view_params(scene.camera, 40, 30);
   FeaturePlan plan = make_feature_plan(scene);
   VertexPass pass(cache(), plan, false);
   Launcher l(queue());
   pass.transform(l, sb, vb, params);
   l.collect();
-  std::vector<float> vtx = download(vb.vtx, std::size_t(CLR_VTX_COMPONENTS) * g.vertex_stride);
+  std::vector<float> vtx = download(vb.vtx, std::size_t(CLR_VTX_FLOATS) * g.vertex_stride);
   std::size_t stride = g.vertex_stride;
   double t = std::tan(glm::radians(scene.camera.fov_y_deg) / 2), aspect = 40.0 / 30.0;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -89,7 +89,7 @@ TEST_P(VertexTest, MatchesGlmInDouble) {
       double want[CLR_VTX_COMPONENTS] = {(xc + w) * 20, (w - yc) * 15, w, d, p.x, p.y, p.z, n.x, n.y, n.z};
       for (int k = 0; k < CLR_VTX_COMPONENTS; ++k) {
         double scale = k < 2 ? 40.0 * std::max(1.0, std::abs(w)) : std::max(1.0, std::abs(want[k]));
-        ASSERT_NEAR(vtx[k * stride + v], want[k], 2e-6 * scale * 8)
+        ASSERT_NEAR(vtx[CLR_VTX_AT(k, v, stride)], want[k], 2e-6 * scale * 8)
             << "object " << o << " vertex " << i << " component " << k;
       }
     }

@@ -13,16 +13,16 @@ void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers
                    ViewBuffers& view, const HarnessOptions& o) {
   std::uint32_t n = std::uint32_t(tris.size() * 3);
   std::uint32_t stride = (n + 15) / 16 * 16;
-  std::vector<float> vtx(std::size_t(CLR_VTX_COMPONENTS) * stride, 0.0f);
+  std::vector<float> vtx(std::size_t(CLR_VTX_FLOATS) * stride, 0.0f);
   std::vector<cl_uint4> t(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       std::size_t v = 3 * i + k;
-      vtx[CLR_VTX_X * stride + v] = tris[i].v[k].X;
-      vtx[CLR_VTX_Y * stride + v] = tris[i].v[k].Y;
-      vtx[CLR_VTX_W * stride + v] = tris[i].v[k].W;
-      vtx[CLR_VTX_D * stride + v] = tris[i].v[k].D;
-      vtx[CLR_VTX_NZ * stride + v] = 1.0f;
+      vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)] = tris[i].v[k].X;
+      vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)] = tris[i].v[k].Y;
+      vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)] = tris[i].v[k].W;
+      vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)] = tris[i].v[k].D;
+      vtx[CLR_VTX_AT(CLR_VTX_NZ, v, stride)] = 1.0f;
       t[i].s[k] = cl_uint(v);
     }
     t[i].s[3] = 0;
