@@ -9,10 +9,11 @@
  *
  * Pipeline, one triangle from scene to pixel (one file per stage in kernels/):
  *   vertex.cl  object -> view -> homogeneous pixel space  (clr_ObjectXform, clr_ViewParams)
- *   setup.cl   cull, clip (clip.clh), snap, edge setup    -> clr_RasterTri, clr_ShadeTri
+ *   setup.cl   cull, clip (clip.clh), snap, edge setup    -> clr_RasterTri
  *   bin.cl     raster triangles into screen tiles         -> bin_counts/bin_offsets/bin_tri_ids
  *   raster.cl  coverage + depth per tile                  -> visibility buffer (depth|id keys)
- *   shade.cl   shading equation per sample                -> linear float colour
+ *   shade.cl   shading equation per sample (attributes    -> linear float colour
+ *              recomputed from the triangle id)
  *   output.cl  supersample box filter + pixel format      -> the image
  */
 #ifndef CLR_SHARED_H
@@ -50,6 +51,11 @@ typedef float clr_f32;
  * The smallest key wins, so nearer fragments win and equal depths are broken
  * by the lower triangle id, whatever order the atomics run in. */
 #define CLR_KEY_CLEAR 0xFFFFFFFFFFFFFFFFUL
+/* The low word is the triangle id with its top bit set for back faces (seen
+ * from behind: lit with the flipped normal), so shading knows the facing the
+ * rasterizer used. Scenes are limited to 2^31 - 1 triangles. */
+#define CLR_KEY_BACK_BIT 0x80000000u
+#define CLR_KEY_ID_MASK 0x7FFFFFFFu
 #define CLR_DEPTH_CLEAR 0xFFFFFFFFu
 #define CLR_NO_TRIANGLE 0xFFFFFFFFu
 
@@ -81,25 +87,14 @@ typedef float clr_f32;
  * ke + ka*I_a + the lights without shadows, set 1+k the light with shadow
  * slot k (unshadowed), so every sample can apply its own visibility.
  * Per vertex (vertex_light) and per triangle (face_light): component c of set
- * s for side f (0 front, 1 back) at colors[((f*sets + s)*3 + c) * stride + i].
- * Per visible triangle (setup -> shade_colors): sets * 9 floats, the r, g, b
- * planes of each set (see clr_ShadeTri), then the plane of 1/w of the same
- * basis (3 floats): colour = colour/w plane / 1/w plane, exact for a constant
- * colour and independent of the projection (flat: 0, 0, 1). */
+ * s for side f (0 front, 1 back) at colors[((f*sets + s)*3 + c) * stride + i]. */
 #ifndef CLR_COLOR_SETS
 #define CLR_COLOR_SETS 1
 #endif
-#define CLR_COLOR_SET_FLOATS 9
-#define CLR_COLOR_RECORD_FLOATS (CLR_COLOR_SETS * CLR_COLOR_SET_FLOATS + 3)
 
 #define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
 
-/* clr_ShadeTri.flags */
-#define CLR_TRI_BACK_FACE 1u    /* seen from behind: lit with the flipped normal */
-#define CLR_TRI_PERSPECTIVE 8u  /* screen-linear mode: this triangle's planes are
-                                   perspective-correct anyway (it was clipped) */
-#define CLR_TRI_SHADING_SHIFT 1 /* bits 1-2: 0 flat, 1 gouraud, 2 phong */
-#define CLR_TRI_SHADING_MASK 3u
+/* clr_ObjectXform.shading */
 #define CLR_SHADING_FLAT 0u
 #define CLR_SHADING_GOURAUD 1u
 #define CLR_SHADING_PHONG 2u
@@ -171,19 +166,6 @@ typedef struct clr_RasterTri {
                                 (transparency `sorted`: back-to-front order) */
   clr_u32 pad_;
 } clr_RasterTri;             /* 96 bytes */
-
-/* ---- a visible triangle's shading record (indexed by tri_id) ---------- */
-/* Attributes are interpolated from planes in sample coordinates relative to
- * (ref_x, ref_y): value(x,y) = p.x*(x-ref_x) + p.y*(y-ref_y) + p.z, multiplied
- * by the sample's view depth d when perspective-correct (the planes are then
- * those of attribute/d, which is linear in screen space). */
-typedef struct clr_ShadeTri {
-  clr_f32 n_plane[9];      /* normal x, y, z planes (view space, unnormalised) */
-  clr_f32 face_n[3];       /* unit face normal in view space, facing the viewer when drawn */
-  clr_f32 ref_x, ref_y;    /* plane origin in samples */
-  clr_u32 material;        /* index into the materials buffer */
-  clr_u32 flags;           /* CLR_TRI_* */
-} clr_ShadeTri;            /* 64 bytes */
 
 /* ---- materials and lights (view space) --------------------------------- */
 typedef struct clr_Material {

@@ -41,10 +41,11 @@ __kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParam
     if (!any(keep))
       continue;
     uint16 tri = (uint16)t->tri_id;
+    int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);
     ShadeInputs in;
     CLR_SHADE_INPUTS_INIT(in, offset, tri);
     float16 alpha;
-    clr_v3 c = shade_block(tri, sx, sy, view_depth_from_z(z, view.orthographic), &view, &sp, &in, &alpha);
+    clr_v3 c = shade_block(tri, back, sx, sy, view_depth_from_z(z, view.orthographic), &view, &sp, &in, &alpha);
     int k_keep[16];
     float r[16], g[16], b[16], a[16];
     uint h[16];

@@ -82,10 +82,11 @@ __kernel void sorted_blend(__global const clr_RasterTri* setup_tris, clr_ViewPar
     if (!any(keep))
       continue;
     uint16 tri = (uint16)t->tri_id;
+    int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);
     ShadeInputs in;
     CLR_SHADE_INPUTS_INIT(in, offset, tri);
     float16 alpha;
-    clr_v3 c = shade_block(tri, sx, sy, view_depth_from_z(z, view.orthographic), &view, &sp, &in, &alpha);
+    clr_v3 c = shade_block(tri, back, sx, sy, view_depth_from_z(z, view.orthographic), &view, &sp, &in, &alpha);
     alpha = select((float16)0.0f, alpha, keep);
     dst = v3_add(v3_scale(c, alpha), v3_scale(dst, 1.0f - alpha));
     changed = true;

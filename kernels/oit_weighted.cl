@@ -49,11 +49,12 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
     if (!any(keep))
       continue;
     uint16 tri = (uint16)t->tri_id;
+    int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);
     ShadeInputs in;
     CLR_SHADE_INPUTS_INIT(in, offset, tri);
     float16 alpha;
     float16 d = view_depth_from_z(z, view.orthographic);
-    clr_v3 c = shade_block(tri, sx, sy, d, &view, &sp, &in, &alpha);
+    clr_v3 c = shade_block(tri, back, sx, sy, d, &view, &sp, &in, &alpha);
     alpha = clamp(alpha, 0.0f, 1.0f);
     float16 w = wb_weight(d, alpha);
     float16 v[WB_CHANNELS] = {c.x * w, c.y * w, c.z * w, w,

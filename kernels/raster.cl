@@ -123,7 +123,8 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #ifdef CLR_DEPTH_ONLY
     key16 key = depth_key_hi(z, view.orthographic);
 #else
-    key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)t->tri_id;
+    ulong id = (ulong)(t->tri_id | ((t->bias & CLR_RASTER_BACK) ? CLR_KEY_BACK_BIT : 0u));
+    key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)id;
 #endif
     best = select(best, key, KEY_TAKE(mask & convert_long16(key < best)));
 #endif

@@ -1,9 +1,11 @@
-/* setup.cl - triangle setup: one input triangle per work-item.
+/* setup.cl - triangle setup, 16 triangles per work-item.
  * Consumes tris (v0, v1, v2, object), vtx from vertex.cl and the objects'
- * cull/shading flags; culls back faces and triangles outside the view, clips
- * at the near plane and the guard band (clip.clh), snaps to subpixels and
- * emits clr_RasterTri records (setup_tris, allocated with an atomic counter,
- * overflow counted) plus, for shaded views, the clr_ShadeTri of the triangle.
+ * cull flags; culls back faces and triangles outside the view, clips at the
+ * near plane and the guard band (clip.clh, the rare scalar path), snaps to
+ * subpixels and emits clr_RasterTri records (setup_tris, allocated with one
+ * atomic per work-item, overflow counted). Nothing for shading: shading
+ * recomputes what it needs per sample from the triangle id (shade.cl), so
+ * the many triangles that end up hidden cost no attribute setup.
  */
 #include "clr_shared.h"
 #include "clip.clh"
@@ -103,134 +105,10 @@ inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int fr
   t->sort_key = as_uint(fmax(sort_depth, 0.0f));
 }
 
-#ifndef CLR_DEPTH_ONLY
-/* Attribute planes of the original triangle: with columns c_i = (X'_i, Y'_i, W_i)
- * (X' = X - ref_x*W), lambda_i / w = (c_{i+1} x c_{i+2}) . (x', y', 1) / det.
- * Valid for vertices behind the eye too, so clipped pieces share them. */
-typedef struct PlaneBasis {
-  real3 r[3];
-} PlaneBasis;
-
-inline PlaneBasis plane_basis(float4 v0, float4 v1, float4 v2, float2 ref, real det) {
-  real3 c0 = (real3)(v0.x - ref.x * v0.z, v0.y - ref.y * v0.z, v0.z);
-  real3 c1 = (real3)(v1.x - ref.x * v1.z, v1.y - ref.y * v1.z, v1.z);
-  real3 c2 = (real3)(v2.x - ref.x * v2.z, v2.y - ref.y * v2.z, v2.z);
-  real inv_det = 1.0 / det;
-  PlaneBasis b;
-  b.r[0] = cross(c1, c2) * inv_det;
-  b.r[1] = cross(c2, c0) * inv_det;
-  b.r[2] = cross(c0, c1) * inv_det;
-  return b;
-}
-
-/* Screen-linear planes (perspective_correct: false): the same construction on
- * the projected vertices (w = 1), giving plain 2D barycentrics. */
-inline PlaneBasis screen_linear_basis(float4 v0, float4 v1, float4 v2, float2 ref) {
-  float4 p0 = (float4)(v0.x / v0.z, v0.y / v0.z, 1.0f, 0.0f);
-  float4 p1 = (float4)(v1.x / v1.z, v1.y / v1.z, 1.0f, 0.0f);
-  float4 p2 = (float4)(v2.x / v2.z, v2.y / v2.z, 1.0f, 0.0f);
-  real3 c0 = (real3)(p0.x - ref.x, p0.y - ref.y, 1), c1 = (real3)(p1.x - ref.x, p1.y - ref.y, 1),
-        c2 = (real3)(p2.x - ref.x, p2.y - ref.y, 1);
-  return plane_basis(p0, p1, p2, ref, dot(c0, cross(c1, c2)));
-}
-
-/* The plane of attribute/w for per-vertex values a0, a1, a2, stored as 3 floats. */
-inline void store_plane(const PlaneBasis* b, real a0, real a1, real a2, __global float* dst) {
-  real3 plane = b->r[0] * a0 + b->r[1] * a1 + b->r[2] * a2;
-  dst[0] = (float)plane.x;
-  dst[1] = (float)plane.y;
-  dst[2] = (float)plane.z;
-}
-
-inline real3 load_view_pos(__global const float* vtx, uint stride, uint v) {
-  return (real3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
-}
-
-inline void write_shade_tri(const PlaneBasis* b, float2 ref, uint3 vi, uint flags, uint tri_id,
-                            uint material, uint shading, __global const float* vtx, uint stride,
-                            __global const float4* tri_normal, __global const clr_ObjectXform* obj,
-                            __global clr_ShadeTri* shade_tris) {
-  __global clr_ShadeTri* s = shade_tris + tri_id;
-  for (int k = 0; k < 3; ++k)
-    store_plane(b, vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.x, stride)], vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.y, stride)],
-                vtx[CLR_VTX_AT(CLR_VTX_NX + k, vi.z, stride)], s->n_plane + 3 * k);
-  /* The object-space face normal through the normal matrix: exact for
-     axis-aligned faces, no cancellation for small triangles far away. */
-  float4 on = tri_normal[tri_id];
-  __global const float* nm = obj->normal;
-  real3 fn = (real3)(nm[0] * on.x + nm[1] * on.y + nm[2] * on.z, nm[4] * on.x + nm[5] * on.y + nm[6] * on.z,
-                     nm[8] * on.x + nm[9] * on.y + nm[10] * on.z);
-  real len = length(fn);
-  fn = len > 0 ? fn / len : (real3)(0, 0, 1);
-  s->face_n[0] = (float)fn.x;
-  s->face_n[1] = (float)fn.y;
-  s->face_n[2] = (float)fn.z;
-  s->ref_x = ref.x;
-  s->ref_y = ref.y;
-  s->material = material;
-  s->flags = flags | (shading << CLR_TRI_SHADING_SHIFT);
-}
-
-#ifdef CLR_SCREEN_LINEAR
-/* Screen-linear view-position planes (the positions themselves, not over w). */
-inline void write_shade_positions(const PlaneBasis* b, uint3 vi, uint tri_id, __global const float* vtx,
-                                  uint stride, __global float* shade_positions) {
-  for (int k = 0; k < 3; ++k)
-    store_plane(b, vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.x, stride)], vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.y, stride)],
-                vtx[CLR_VTX_AT(CLR_VTX_PX + k, vi.z, stride)], shade_positions + (size_t)tri_id * 9 + 3 * k);
-}
-#endif
-
-#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
-/* Colour-set planes of a Gouraud triangle (colour/w planes of its vertex
- * colours) or a flat one (constant planes: 0, 0, colour). */
-inline void write_shade_colors(const PlaneBasis* b, uint3 vi, uint back_face, uint tri_id,
-                               uint shading, __global const float* vtx_colors, uint stride,
-                               __global const float* tri_colors, uint tri_stride,
-                               __global float* shade_colors) {
-  __global float* dst = shade_colors + (size_t)tri_id * CLR_COLOR_RECORD_FLOATS;
-  __global float* w_plane = dst + CLR_COLOR_SETS * CLR_COLOR_SET_FLOATS;
-  if (shading == CLR_SHADING_GOURAUD) {
-    store_plane(b, 1.0, 1.0, 1.0, w_plane); /* sum of lambda_i / w = 1 / w */
-  } else {
-    w_plane[0] = 0.0f;
-    w_plane[1] = 0.0f;
-    w_plane[2] = 1.0f;
-  }
-  for (int s = 0; s < CLR_COLOR_SETS; ++s) {
-    for (int c = 0; c < 3; ++c) {
-      __global float* plane = dst + s * CLR_COLOR_SET_FLOATS + 3 * c;
-      uint comp = (back_face * CLR_COLOR_SETS + s) * 3 + c;
-      if (shading == CLR_SHADING_GOURAUD) {
-        __global const float* col = vtx_colors + comp * stride;
-        store_plane(b, col[vi.x], col[vi.y], col[vi.z], plane);
-      } else {
-        plane[0] = 0.0f;
-        plane[1] = 0.0f;
-        plane[2] = tri_colors[comp * tri_stride + tri_id];
-      }
-    }
-  }
-}
-#endif
-#endif
-
-/* Where Gouraud/flat colour sets come from and go to (unused otherwise). */
-typedef struct SetupColors {
-  __global const float* vtx_colors; /* vertex_light output, vertex stride */
-  __global const float* tri_colors; /* face_light output, tri_stride */
-  uint tri_stride;
-  __global float* shade_colors;     /* per visible triangle colour-set planes */
-  __global float* shade_positions;  /* screen-linear mode: position planes */
-  __global const float4* tri_normal; /* object-space face normals */
-} SetupColors;
-
 inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
-                                __global const uint* tri_material,
                                 __global const clr_ObjectXform* xforms, __global const float* vtx,
                                 uint stride, const clr_ViewParams* view,
-                                __global clr_RasterTri* setup_tris, __global clr_ShadeTri* shade_tris,
-                                const SetupColors* attr, volatile __global clr_Counters* counters) {
+                                __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
   uint4 t = tris[tri_id];
   __global const clr_ObjectXform* obj = xforms + t.w;
   if (obj->skip)
@@ -259,78 +137,17 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
   }
   int front_sign = back_face ? 1 : -1; /* sign of the snapped area for this facing */
   float sort_depth = (v0.w + v1.w + v2.w) * (1.0f / 3.0f); /* centroid view depth */
-  float2 ref;
   if (inside) {
-    ref = ((float2)(v0.x, v0.y) / v0.z + (float2)(v1.x, v1.y) / v1.z + (float2)(v2.x, v2.y) / v2.z) / 3.0f;
     emit_raster_tri(v0, v1, v2, tri_id, front_sign, sort_depth, view, setup_tris, counters);
   } else {
     atomic_inc(&counters->clipped);
     float4 poly[CLR_MAX_CLIP_VERTS];
     int n = clip_triangle(v0, v1, v2, view->near, w, h, poly);
-    if (n == 0)
-      return;
-    ref = (float2)(0.0f, 0.0f);
-    for (int i = 0; i < n; ++i)
-      ref += (float2)(poly[i].x, poly[i].y) / poly[i].z;
-    ref /= (float)n;
     for (int i = 1; i + 1 < n; ++i)
       emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, sort_depth, view, setup_tris,
                       counters);
   }
-#ifndef CLR_DEPTH_ONLY
-  uint flags = back_face;
-#ifdef CLR_SCREEN_LINEAR
-  /* Clipped triangles have vertices behind the eye, whose projection means
-     nothing: they keep perspective-correct planes (flagged). */
-  PlaneBasis basis = inside ? screen_linear_basis(v0, v1, v2, ref) : plane_basis(v0, v1, v2, ref, det);
-  flags |= inside ? 0u : CLR_TRI_PERSPECTIVE;
-  write_shade_positions(&basis, t.xyz, tri_id, vtx, stride, attr->shade_positions);
-#else
-  PlaneBasis basis = plane_basis(v0, v1, v2, ref, det);
-#endif
-  write_shade_tri(&basis, ref, t.xyz, flags, tri_id, tri_material[tri_id], obj->shading, vtx,
-                  stride, attr->tri_normal, obj, shade_tris);
-#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
-  if (obj->shading != CLR_SHADING_PHONG)
-    write_shade_colors(&basis, t.xyz, back_face, tri_id, obj->shading, attr->vtx_colors, stride,
-                       attr->tri_colors, attr->tri_stride, attr->shade_colors);
-#endif
-#endif
 }
-
-#ifndef CLR_DEPTH_ONLY
-/* The shading records (shade tri, colour sets, screen-linear planes) of an
- * unclipped, drawn triangle, one triangle at a time (the vector path's
- * fallback for Gouraud/flat colour records and screen-linear mode). */
-inline void setup_shading_only(uint tri_id, __global const uint4* tris, __global const uint* tri_material,
-                               __global const clr_ObjectXform* xforms, __global const float* vtx,
-                               uint stride, const clr_ViewParams* view, __global clr_ShadeTri* shade_tris,
-                               const SetupColors* attr) {
-  uint4 t = tris[tri_id];
-  __global const clr_ObjectXform* obj = xforms + t.w;
-  float4 v0 = load_clip_vertex(vtx, stride, t.x), v1 = load_clip_vertex(vtx, stride, t.y),
-         v2 = load_clip_vertex(vtx, stride, t.z);
-  int2 s0 = snap_vertex(v0), s1 = snap_vertex(v1), s2 = snap_vertex(v2);
-  long area2 = (long)(s1.x - s0.x) * (s2.y - s0.y) - (long)(s2.x - s0.x) * (s1.y - s0.y);
-  real det = homogeneous_det(v0, v1, v2);
-  det = area2 > 0 ? fabs(det) : -fabs(det);
-  uint back_face = area2 > 0 ? 1u : 0u;
-  float2 ref = ((float2)(v0.x, v0.y) / v0.z + (float2)(v1.x, v1.y) / v1.z + (float2)(v2.x, v2.y) / v2.z) / 3.0f;
-#ifdef CLR_SCREEN_LINEAR
-  PlaneBasis basis = screen_linear_basis(v0, v1, v2, ref);
-  write_shade_positions(&basis, t.xyz, tri_id, vtx, stride, attr->shade_positions);
-#else
-  PlaneBasis basis = plane_basis(v0, v1, v2, ref, det);
-#endif
-  write_shade_tri(&basis, ref, t.xyz, back_face, tri_id, tri_material[tri_id], obj->shading, vtx,
-                  stride, attr->tri_normal, obj, shade_tris);
-#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
-  if (obj->shading != CLR_SHADING_PHONG)
-    write_shade_colors(&basis, t.xyz, back_face, tri_id, obj->shading, attr->vtx_colors, stride,
-                       attr->tri_colors, attr->tri_stride, attr->shade_colors);
-#endif
-}
-#endif
 
 /* ---- 16 triangles per work-item ------------------------------------------
  * The common case (triangle fully inside the guard band and in front of the
@@ -385,82 +202,12 @@ inline void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, l
   *not_top_left = !(*a > 0 || (*a == 0 && *b > 0));
 }
 
-#ifndef CLR_DEPTH_ONLY
-/* Shading records of the 16 consecutive triangles: the attribute-plane basis
- * in double (as plane_basis), normal planes, face normal, reference point;
- * stored as 16 contiguous records through a transpose (drawn lanes only). */
-inline void store_shade_records16(const Verts16* v, uint first, uint16 i0, uint16 i1, uint16 i2,
-                                  uint16 flags, uint16 material, float16 ref_x, float16 ref_y,
-                                  double16 det, __global const float* vtx, uint stride,
-                                  __global const float4* tri_normal, __global const clr_ObjectXform* xforms,
-                                  uint16 obj, int16 drawn, __global clr_ShadeTri* shade_tris) {
-  double16 cx[3], cy[3], cw[3];
-  for (int k = 0; k < 3; ++k) {
-    cx[k] = convert_double16(v->X[k]) - convert_double16(ref_x) * convert_double16(v->W[k]);
-    cy[k] = convert_double16(v->Y[k]) - convert_double16(ref_y) * convert_double16(v->W[k]);
-    cw[k] = convert_double16(v->W[k]);
-  }
-  double16 inv_det = 1.0 / det;
-  double16 rx[3], ry[3], rw[3]; /* rows of the inverse: cross products of the other two columns */
-  for (int k = 0; k < 3; ++k) {
-    int a = (k + 1) % 3, b = (k + 2) % 3;
-    rx[k] = (cy[a] * cw[b] - cw[a] * cy[b]) * inv_det;
-    ry[k] = (cw[a] * cx[b] - cx[a] * cw[b]) * inv_det;
-    rw[k] = (cx[a] * cy[b] - cy[a] * cx[b]) * inv_det;
-  }
-  float16 f[16];
-  uint16 vi[3] = {i0, i1, i2};
-  for (int c = 0; c < 3; ++c) {
-    double16 px = 0, py = 0, pw = 0;
-    for (int k = 0; k < 3; ++k) {
-      double16 n = convert_double16(gather_component(vtx, stride, CLR_VTX_NX + c, vi[k]));
-      px += rx[k] * n;
-      py += ry[k] * n;
-      pw += rw[k] * n;
-    }
-    f[3 * c] = convert_float16(px);
-    f[3 * c + 1] = convert_float16(py);
-    f[3 * c + 2] = convert_float16(pw);
-  }
-  uint16 t = first + LANE16;
-  float16 onx = CLR_GATHER16(tri_normal, t, x), ony = CLR_GATHER16(tri_normal, t, y),
-          onz = CLR_GATHER16(tri_normal, t, z);
-  float16 fn[3];
-  for (int r = 0; r < 3; ++r)
-    fn[r] = mad(CLR_GATHER16(xforms, obj, normal[4 * r]), onx,
-                mad(CLR_GATHER16(xforms, obj, normal[4 * r + 1]), ony, CLR_GATHER16(xforms, obj, normal[4 * r + 2]) * onz));
-  float16 len2 = fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2];
-  float16 inv = select(rsqrt(len2), (float16)0.0f, !(len2 > (float16)0.0f));
-  f[9] = select(fn[0] * inv, (float16)0.0f, !(len2 > (float16)0.0f));
-  f[10] = select(fn[1] * inv, (float16)0.0f, !(len2 > (float16)0.0f));
-  f[11] = select(fn[2] * inv, (float16)1.0f, !(len2 > (float16)0.0f));
-  f[12] = ref_x;
-  f[13] = ref_y;
-  f[14] = as_float16(material);
-  f[15] = as_float16(flags);
-  clr_transpose16(f);
-  /* Only drawn lanes: a skipped triangle's record may belong to another pass
-     (the opaque pass's records survive the transparent pass). */
-  int d[16];
-  vstore16(drawn, 0, d);
-  __global float* dst = (__global float*)(shade_tris + first);
-  for (int k = 0; k < 16; ++k)
-    if (d[k])
-      vstore16(f[k], k, dst);
-}
-#endif
-
-__kernel void setup_triangles(__global const uint4* tris, __global const uint* tri_material,
-                              __global const clr_ObjectXform* xforms, __global const float* vtx,
-                              uint stride, clr_ViewParams view, __global clr_RasterTri* setup_tris,
-                              __global clr_ShadeTri* shade_tris, __global const float* vtx_colors,
-                              __global const float* tri_colors, uint tri_stride,
-                              __global float* shade_colors, __global float* shade_positions,
-                              __global const float4* tri_normal, volatile __global clr_Counters* counters) {
+__kernel void setup_triangles(__global const uint4* tris, __global const clr_ObjectXform* xforms,
+                              __global const float* vtx, uint stride, clr_ViewParams view,
+                              __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
   uint first = get_global_id(0) * 16;
   if (first >= view.tri_count)
     return;
-  SetupColors attr = {vtx_colors, tri_colors, tri_stride, shade_colors, shade_positions, tri_normal};
   uint16 tid = first + LANE16;
   int16 valid = tid < (uint16)view.tri_count;
   uint16 tc = min(tid, (uint16)(view.tri_count - 1));
@@ -554,52 +301,11 @@ __kernel void setup_triangles(__global const uint4* tris, __global const uint* t
       r[23] = 0u;
     }
   }
-#ifndef CLR_DEPTH_ONLY
-  if (any(drawn)) {
-    uint16 shading = CLR_GATHER16_U(xforms, obj, shading);
-    float16 ref_x = (v.X[0] / v.W[0] + v.X[1] / v.W[1] + v.X[2] / v.W[2]) * (1.0f / 3.0f);
-    float16 ref_y = (v.Y[0] / v.W[0] + v.Y[1] / v.W[1] + v.Y[2] / v.W[2]) * (1.0f / 3.0f);
-    /* The homogeneous determinant, signed by the snapped facing (as the scalar path). */
-    double16 det = 0;
-    {
-      double16 X0 = convert_double16(v.X[0]), X1 = convert_double16(v.X[1]), X2 = convert_double16(v.X[2]);
-      double16 Y0 = convert_double16(v.Y[0]), Y1 = convert_double16(v.Y[1]), Y2 = convert_double16(v.Y[2]);
-      double16 W0 = convert_double16(v.W[0]), W1 = convert_double16(v.W[1]), W2 = convert_double16(v.W[2]);
-      det = X0 * (Y1 * W2 - W1 * Y2) + X1 * (W0 * Y2 - Y0 * W2) + X2 * (Y0 * W1 - W0 * Y1);
-      det = select(-fabs(det), fabs(det), convert_long16(back));
-      det = select((double16)1.0, det, convert_long16(drawn) & convert_long16(det != 0.0));
-    }
-    uint16 material = CLR_GATHER16_ARRAY_U(tri_material, tc);
-    uint16 flags = (as_uint16(back) & 1u) | (shading << CLR_TRI_SHADING_SHIFT);
-#ifdef CLR_SCREEN_LINEAR
-    /* Screen-linear mode keeps the per-triangle path (a teaching mode). */
-    int16 per_lane = drawn;
-#else
-    store_shade_records16(&v, first, i0, i1, i2, flags, material, ref_x, ref_y, det, vtx, stride,
-                          tri_normal, xforms, obj, drawn, shade_tris);
-#if defined(CLR_HAS_GOURAUD) || defined(CLR_HAS_FLAT)
-    int16 per_lane = drawn & (shading != (uint16)CLR_SHADING_PHONG);
-#else
-    int16 per_lane = 0;
-#endif
-#endif
-    if (any(per_lane)) {
-      /* Lanes whose colour records (or screen-linear planes) are written one
-         triangle at a time: through the scalar path on an unclipped triangle. */
-      int pl[16];
-      vstore16(per_lane, 0, pl);
-      for (int k = 0; k < 16; ++k)
-        if (pl[k])
-          setup_shading_only(first + k, tris, tri_material, xforms, vtx, stride, &view, shade_tris, &attr);
-    }
-  }
-#endif
   if (any(to_clip)) {
     int c[16];
     vstore16(to_clip, 0, c);
     for (int k = 0; k < 16; ++k)
       if (c[k])
-        setup_triangle_impl(first + k, tris, tri_material, xforms, vtx, stride, &view, setup_tris,
-                            shade_tris, &attr, counters);
+        setup_triangle_impl(first + k, tris, xforms, vtx, stride, &view, setup_tris, counters);
   }
 }

@@ -19,11 +19,13 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
   clr_v3 c = v3s(sp.background[0], sp.background[1], sp.background[2]);
 #endif
   if (!all(background)) {
-    uint16 tri = convert_uint16(key & 0xffffffffUL);
+    uint16 low = convert_uint16(key & 0xffffffffUL);
+    uint16 tri = low & CLR_KEY_ID_MASK;
+    int16 back = (low & CLR_KEY_BACK_BIT) != 0u;
     /* Background lanes borrow a drawn lane's triangle so every gather is in range. */
     uint first = CLR_NO_TRIANGLE;
     uint t[16];
-    vstore16(tri, 0, t);
+    vstore16(select(tri, (uint16)CLR_NO_TRIANGLE, as_uint16(background)), 0, t);
     for (int k = 0; k < 16 && first == CLR_NO_TRIANGLE; ++k)
       first = t[k];
     tri = select(tri, (uint16)first, as_uint16(background));
@@ -32,7 +34,7 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     ShadeInputs in;
     CLR_SHADE_INPUTS_INIT(in, offset, tri);
     float16 alpha;
-    clr_v3 lit = shade_block(tri, lane_sample_x(x0), (float16)((float)y + 0.5f), d, &view, &sp, &in, &alpha);
+    clr_v3 lit = shade_block(tri, back, lane_sample_x(x0), (float16)((float)y + 0.5f), d, &view, &sp, &in, &alpha);
     c = v3_select(lit, c, background);
   }
   vstore16(c.x, 0, color + offset);

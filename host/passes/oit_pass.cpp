@@ -27,7 +27,7 @@ OitPass::OitPass(ProgramCache& cache, const FeaturePlan& plan) : method_(plan.tr
 void OitPass::set_tile_args(cl::Kernel& k, const OitFrame& f, cl_uint& next) {
   set_args(k, f.view.setup_tris.buffer(), f.params, f.view.bin_offsets.buffer(), f.view.bin_tri_ids.buffer(),
            f.shade.vis.buffer(), cl_uint(f.grid.pitch));
-  next = ShadePass::bind_inputs(k, 6, f.scene, f.shade, f.shadows, f.sp, f.grid);
+  next = ShadePass::bind_inputs(k, 6, f.scene, f.view, f.shade, f.shadows, f.sp, f.grid);
 }
 
 void OitPass::before_shade(Launcher& l, const OitFrame& f) {

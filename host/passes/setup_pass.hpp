@@ -1,5 +1,4 @@
-// SetupPass (kernels/setup.cl): cull, clip, snap and emit raster triangles;
-// for the camera view also the per-triangle shading records.
+// SetupPass (kernels/setup.cl): cull, clip, snap and emit raster triangles.
 #pragma once
 
 #include "cl/launcher.hpp"
@@ -12,9 +11,7 @@ namespace clr {
 class SetupPass {
 public:
   SetupPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_only);
-  // `shade` may be null for depth-only views.
-  void enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view, ShadeBuffers* shade,
-               const clr_ViewParams& params);
+  void enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view, const clr_ViewParams& params);
   // Depth-only setup of triangles that are not the scene's (planar shadow
   // projections, shadow volumes): `tris` index `vtx` (CLR_VTX_CLIP_COMPONENTS
   // arrays of `stride`), params.tri_count of them, object 0 of the view's xforms.
@@ -22,9 +19,7 @@ public:
                          std::uint32_t stride, ViewBuffers& view, const clr_ViewParams& params);
 
 private:
-  const cl::Buffer& unused(Launcher& l);
   cl::Kernel setup_;
-  DeviceBuffer<float> unused_{"unused"};
 };
 
 } // namespace clr

@@ -6,21 +6,23 @@ ShadePass::ShadePass(ProgramCache& cache, const FeaturePlan& plan)
     : shade_(cache.kernel("shade.cl", plan.program("shade.cl").defines, "shade_samples")) {}
 
 cl_uint ShadePass::bind_inputs(cl::Kernel& kernel, cl_uint first, const SceneBuffers& scene,
-                               const ShadeBuffers& shade, const ShadowBuffers& shadows,
-                               const clr_ShadeParams& sp, const SampleGrid& grid) {
-  set_args_from(kernel, first, sp, shadows.lights.buffer(), shadows.views.buffer(),
-                shadows.maps.buffer(), shade.shade_tris.buffer(), scene.materials.buffer(),
-                scene.lights.buffer(), shade.shade_colors.buffer(), shade.shade_positions.buffer(),
-                shadows.planar_mask.buffer(), scene.tris.buffer(), shadows.object_receivers.buffer(),
+                               const ViewBuffers& view, const ShadeBuffers& shade,
+                               const ShadowBuffers& shadows, const clr_ShadeParams& sp,
+                               const SampleGrid& grid) {
+  set_args_from(kernel, first, sp, shadows.lights.buffer(), shadows.views.buffer(), shadows.maps.buffer(),
+                scene.tris.buffer(), view.camera_xforms, view.vtx.buffer(), cl_uint(scene.vertex_stride),
+                scene.tri_normal.buffer(), scene.tri_material.buffer(), scene.materials.buffer(),
+                scene.lights.buffer(), shade.vtx_colors.buffer(), shade.tri_colors.buffer(),
+                cl_uint(scene.tri_stride), shadows.planar_mask.buffer(), shadows.object_receivers.buffer(),
                 shadows.volume_stencil.buffer(), cl_uint(grid.count()));
-  return first + 14;
+  return first + 19;
 }
 
-void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, ShadeBuffers& shade,
-                        const ShadowBuffers& shadows, const clr_ViewParams& params,
+void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view,
+                        ShadeBuffers& shade, const ShadowBuffers& shadows, const clr_ViewParams& params,
                         const clr_ShadeParams& sp, const SampleGrid& grid) {
   set_args(shade_, shade.vis.buffer(), cl_uint(grid.pitch), params);
-  cl_uint next = bind_inputs(shade_, 3, scene, shade, shadows, sp, grid);
+  cl_uint next = bind_inputs(shade_, 3, scene, view, shade, shadows, sp, grid);
   set_args_from(shade_, next, shade.color.buffer());
   l.launch("shade", shade_, cl::NDRange(grid.pitch / 16, grid.rows), cl::NDRange(1, 8));
 }

@@ -11,14 +11,15 @@ namespace clr {
 class ShadePass {
 public:
   ShadePass(ProgramCache& cache, const FeaturePlan& plan);
-  void enqueue(Launcher& l, const SceneBuffers& scene, ShadeBuffers& shade,
+  void enqueue(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view, ShadeBuffers& shade,
                const ShadowBuffers& shadows, const clr_ViewParams& params,
                const clr_ShadeParams& sp, const SampleGrid& grid);
   // Sets CLR_SHADE_PARAMS (lib/shade_sample.clh) of any shading kernel, from argument `first`;
   // returns the index after them.
   static cl_uint bind_inputs(cl::Kernel& kernel, cl_uint first, const SceneBuffers& scene,
-                             const ShadeBuffers& shade, const ShadowBuffers& shadows,
-                             const clr_ShadeParams& sp, const SampleGrid& grid);
+                             const ViewBuffers& view, const ShadeBuffers& shade,
+                             const ShadowBuffers& shadows, const clr_ShadeParams& sp,
+                             const SampleGrid& grid);
 
 private:
   cl::Kernel shade_;

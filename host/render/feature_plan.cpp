@@ -175,12 +175,12 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
   p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
   p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
   p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
-  p.buffers.push_back({"shade_tris", tris * 64, "per-triangle shading records"});
-  if (!p.perspective_correct)
-    p.buffers.push_back({"shade_positions", tris * 9 * 4, "screen-linear position planes"});
-  if (p.gouraud || p.flat)
-    p.buffers.push_back({"shade_colors", tris * (9 * std::uint64_t(p.color_sets) + 3) * 4,
-                         "Gouraud/flat colour-set planes"});
+  if (p.gouraud)
+    p.buffers.push_back({"vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets),
+                         "Gouraud colour sets per vertex (both sides)"});
+  if (p.flat)
+    p.buffers.push_back({"tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets),
+                         "flat colour sets per triangle (both sides)"});
 }
 
 // Features of the contract this build does not render yet: a clear error,

@@ -38,8 +38,9 @@ struct ViewBuffers {
   DeviceBuffer<std::uint32_t> bin_offsets{"bin_offsets"}; // per tile + 1 (total)
   DeviceBuffer<std::uint32_t> bin_tri_ids{"bin_tri_ids"};
   DeviceBuffer<clr_Counters> counters{"counters"};       // kCounterStride per view
-  // The view being enqueued: sub-buffers of xforms and counters.
-  cl::Buffer view_xforms, view_counters;
+  // The view being enqueued: sub-buffers of xforms and counters; and the
+  // camera view's xforms, which shading reads after other views ran.
+  cl::Buffer view_xforms, view_counters, camera_xforms;
   void select_view(std::size_t view, std::size_t object_count) {
     view_xforms = xforms.sub(view * object_count, object_count);
     view_counters = counters.sub(view * kCounterStride, 1);
@@ -47,11 +48,8 @@ struct ViewBuffers {
 };
 
 struct ShadeBuffers {
-  DeviceBuffer<clr_ShadeTri> shade_tris{"shade_tris"};   // per input triangle
   DeviceBuffer<float> vtx_colors{"vtx_colors"};          // vertex_light output
   DeviceBuffer<float> tri_colors{"tri_colors"};          // face_light output
-  DeviceBuffer<float> shade_colors{"shade_colors"};      // colour-set planes per triangle
-  DeviceBuffer<float> shade_positions{"shade_positions"}; // screen-linear position planes
   DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
   DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"};    // linked-list head per sample
   DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};      // the node pool (grown on overflow)

@@ -201,15 +201,10 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);
   view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
   view_buffers.counters.reserve(ctx, kCounterStride * view_count());
-  shade_buffers.shade_tris.reserve(ctx, b.tri_stride); // written 16 at a time
   if (plan.gouraud)
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
   if (plan.flat)
     shade_buffers.tri_colors.reserve(ctx, 2 * sets * 3 * b.tri_stride);
-  if (!plan.perspective_correct)
-    shade_buffers.shade_positions.reserve(ctx, 9 * std::size_t(b.tri_count));
-  if (plan.gouraud || plan.flat)
-    shade_buffers.shade_colors.reserve(ctx, (sets * CLR_COLOR_SET_FLOATS + 3) * b.tri_count);
   shade_buffers.vis.reserve(ctx, grid.count());
   if (plan.planar_shadows)
     shadow_buffers.planar_mask.reserve(ctx, grid.count());
@@ -370,7 +365,7 @@ void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& para
     p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
     if (plan.transparency == Transparency::linked_list)
       p.clear.u32(l, shade_buffers.oit_heads.buffer(), grid.count(), CLR_OIT_END);
-    p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
+    p.setup.enqueue(l, scene_buffers, view_buffers, params);
     p.bin.enqueue(l, p.clear, view_buffers, params);
   }
   oit_pass->before_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
@@ -391,7 +386,7 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
       Launcher::Scope scope(l, stage);
       p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
       depth_passes->vertex.transform(l, scene_buffers, view_buffers, params);
-      depth_passes->setup.enqueue(l, scene_buffers, view_buffers, nullptr, params);
+      depth_passes->setup.enqueue(l, scene_buffers, view_buffers, params);
       p.bin.enqueue(l, p.clear, view_buffers, params);
       depth_passes->raster.enqueue(l, view_buffers, params, face, f.params.width);
     }
@@ -408,11 +403,12 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   if (depth_passes && !shadow_maps_valid)
     enqueue_shadow_maps(l);
   view_buffers.select_view(0, scene->objects.size());
+  view_buffers.camera_xforms = view_buffers.view_xforms;
   p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
   // No clear of vis: raster_tiles stores every sample of every tile row.
   p.vertex.transform(l, scene_buffers, view_buffers, params);
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
-  p.setup.enqueue(l, scene_buffers, view_buffers, &shade_buffers, params);
+  p.setup.enqueue(l, scene_buffers, view_buffers, params);
   p.bin.enqueue(l, p.clear, view_buffers, params);
   p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
   if (planar_pass)
@@ -421,7 +417,7 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
     enqueue_volumes(l, params, camera_view);
   if (oit_pass)
     enqueue_transparent(l, params, lights);
-  p.shade.enqueue(l, scene_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
+  p.shade.enqueue(l, scene_buffers, view_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
   if (oit_pass) {
     oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
                                       lights.params, grid, oit_capacity});

@@ -176,7 +176,7 @@ TEST(Raster, NearestDepthWinsAndTiesGoToLowerTriangleId) {
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) {
         std::uint64_t k = r.key(x, y);
-        ASSERT_EQ(std::uint32_t(k), 1u) << "sample " << x << "," << y;
+        ASSERT_EQ(std::uint32_t(k) & CLR_KEY_ID_MASK, 1u) << "sample " << x << "," << y;
         float depth;
         std::uint32_t hi = std::uint32_t(k >> 32);
         std::memcpy(&depth, &hi, 4); // orthographic harness: the key holds d itself
@@ -201,7 +201,7 @@ TEST(Raster, DepthInterpolationIsExactAtVerticesAndOrdered) {
       if (std::abs(d0 - d1) < 1e-3 || x + y > 30)
         continue; // the crossing line, or outside both triangles
       std::uint32_t want = d0 < d1 ? 0u : 1u;
-      ASSERT_EQ(std::uint32_t(r.key(x, y)), want) << "sample " << x << "," << y;
+      ASSERT_EQ(std::uint32_t(r.key(x, y)) & CLR_KEY_ID_MASK, want) << "sample " << x << "," << y;
     }
 }
 

@@ -86,7 +86,6 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
     view.bin_offsets.reserve(ctx, tiles + 1);
     view.bin_tri_ids.reserve(ctx, params.bin_capacity);
     view.counters.reserve(ctx, 1);
-    shade.shade_tris.reserve(ctx, scene.tri_stride);
     DeviceBuffer<std::uint64_t> target("target");
     target.reserve(ctx, grid.count());
     Launcher l(q);
@@ -96,7 +95,7 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
       clear.u64(l, target.buffer(), grid.count(), CLR_KEY_CLEAR);
     else
       clear.u32(l, target.buffer(), grid.count(), mode == RasterMode::depth_only ? CLR_DEPTH_CLEAR : 0);
-    setup.enqueue(l, scene, view, &shade, params);
+    setup.enqueue(l, scene, view, params);
     bin.enqueue(l, clear, view, params);
     raster.enqueue(l, view, params, target.buffer(), grid.pitch);
     l.collect();
