@@ -18,6 +18,7 @@
 #include "clr_shared.h"
 #include "lib/depth.clh"
 #include "lib/raster_row.clh"
+#include "lib/vec16.clh"
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
 
@@ -149,12 +150,7 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #endif
   /* Fragments tested: one atomic per work-group, not per work-item. */
   __local uint row_counts[CLR_TILE_H];
-  int c[16];
-  vstore16(covered, 0, c);
-  uint total = 0;
-  for (int k = 0; k < 16; ++k)
-    total += (uint)c[k];
-  row_counts[get_local_id(0)] = total;
+  row_counts[get_local_id(0)] = (uint)clr_hsum16(covered);
   barrier(CLK_LOCAL_MEM_FENCE);
   if (get_local_id(0) == 0) {
     uint sum = 0;

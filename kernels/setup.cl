@@ -184,14 +184,7 @@ inline int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
   return o;
 }
 
-inline uint popcount16(int16 m) {
-  int c[16];
-  vstore16(m & 1, 0, c);
-  uint n = 0;
-  for (int k = 0; k < 16; ++k)
-    n += (uint)c[k];
-  return n;
-}
+inline uint popcount16(int16 m) { return (uint)clr_hsum16(m & 1); }
 
 /* Edge i from vertex `from` to `to`: a = -dy, b = dx, c = dy*from.x - dx*from.y. */
 inline void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c, int16* not_top_left) {

@@ -57,6 +57,7 @@ struct BenchArgs {
   std::string scene, device, quality;
   int frames = 10, warmup = 2;
   bool orbit = false;
+  bool rebuild_shadow_maps = false;
   std::vector<std::string> overrides;
 };
 
@@ -91,7 +92,10 @@ int run_bench(const BenchArgs& a) {
   double first_frame_ms = 0;
   for (int i = 0; i < a.warmup + a.frames; ++i) {
     clr::Camera cam = a.orbit ? orbit_camera(scene.camera, i, a.frames) : scene.camera;
-    renderer.render_frame(&cam);
+    clr::Renderer::FrameOptions frame;
+    frame.image = i + 1 == a.warmup + a.frames; // like an on-screen frame loop: read back only the last
+    frame.rebuild_shadow_maps = a.rebuild_shadow_maps;
+    renderer.render_frame(&cam, frame);
     const clr::RenderStats& st = renderer.stats();
     if (i == 0)
       first_frame_ms = st.frame_wall_ms;
@@ -194,6 +198,8 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--frames", bench.frames, "timed frames")->check(CLI::Range(1, 100000));
   cmd_bench->add_option("--warmup", bench.warmup, "untimed frames first")->check(CLI::Range(0, 1000));
   cmd_bench->add_flag("--orbit", bench.orbit, "orbit the camera around its target");
+  cmd_bench->add_flag("--rebuild-shadow-maps", bench.rebuild_shadow_maps,
+                      "render every shadow map every frame (as if the lights moved)");
   cmd_bench->add_option("--set", bench.overrides, "override a scene value: json.path=value");
   cmd_bench->add_option("--device", bench.device, "OpenCL device");
   cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")

@@ -101,6 +101,7 @@ struct Renderer::Impl {
   std::uint32_t oit_capacity = 0; // nodes in the pool
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
+  bool read_image = true;         // this frame converts and reads back its image
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
   // Views: the camera (opaque objects), every shadow-map face, every planar
@@ -119,7 +120,7 @@ struct Renderer::Impl {
   void enqueue_volumes(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
   void enqueue_planar(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view);
   void prepare(const Scene& s);
-  RenderResult render_frame(const Camera& camera);
+  RenderResult render_frame(const Camera& camera, const Renderer::FrameOptions& frame);
   clr_ViewParams camera_params(const Camera& camera) const;
   clr_ViewParams with_capacities(clr_ViewParams p) const;
   void reserve_frame_buffers(const clr_ViewParams& params);
@@ -422,7 +423,8 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
     oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
                                       lights.params, grid, oit_capacity});
   }
-  p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
+  if (read_image)
+    p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
                    options.srgb);
 }
@@ -457,7 +459,10 @@ bool Renderer::Impl::grow_after_overflow(const std::vector<clr_Counters>& counte
   return false;
 }
 
-RenderResult Renderer::Impl::render_frame(const Camera& camera) {
+RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::FrameOptions& frame) {
+  if (frame.rebuild_shadow_maps)
+    shadow_maps_valid = false;
+  read_image = frame.image;
   if (!scene)
     throw std::logic_error("Renderer::render_frame before prepare");
   glm::dmat4 view = look_at(camera.eye, camera.target, camera.up);
@@ -476,7 +481,9 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera) {
     enqueue_frame(launcher, params, lights, view);
     std::vector<clr_Counters> counters = view_buffers.counters.download(q, kCounterStride * view_count());
     std::size_t pixels = std::size_t(plan.width) * plan.height;
-    if (options.format == OutputFormat::rgb8) {
+    if (!read_image) {
+      // The frame stays in device memory.
+    } else if (options.format == OutputFormat::rgb8) {
       result.rgb8 = shade_buffers.out_rgb8.download(q, 3 * pixels);
     } else {
       result.rgb = shade_buffers.out_float.download(q, 3 * pixels);
@@ -513,10 +520,12 @@ Renderer::~Renderer() = default;
 
 void Renderer::prepare(const Scene& scene) { impl_->prepare(scene); }
 
-RenderResult Renderer::render_frame(const Camera* camera) {
+RenderResult Renderer::render_frame(const Camera* camera) { return render_frame(camera, FrameOptions{}); }
+
+RenderResult Renderer::render_frame(const Camera* camera, const FrameOptions& frame) {
   if (!impl_->scene)
     throw std::logic_error("Renderer::render_frame before prepare");
-  return impl_->render_frame(camera ? *camera : impl_->scene->camera);
+  return impl_->render_frame(camera ? *camera : impl_->scene->camera, frame);
 }
 
 RenderResult Renderer::render(const Scene& scene) {

@@ -70,7 +70,16 @@ public:
 
   RenderResult render(const Scene& scene);                    // prepare + render_frame
   void prepare(const Scene& scene);                           // upload, plan, compile
-  RenderResult render_frame(const Camera* camera = nullptr);  // the prepared scene
+  // The prepared scene again. FrameOptions::image false renders the frame into
+  // device memory only (no output conversion, no read-back: a frame loop's
+  // inner frames); rebuild_shadow_maps forces the shadow-map passes even when
+  // nothing they depend on changed (to time them).
+  struct FrameOptions {
+    bool image = true;
+    bool rebuild_shadow_maps = false;
+  };
+  RenderResult render_frame(const Camera* camera = nullptr);
+  RenderResult render_frame(const Camera* camera, const FrameOptions& frame);
   const RenderStats& stats() const;
   std::string device_description() const;
 
