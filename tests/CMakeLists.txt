@@ -29,3 +29,21 @@ endfunction()
 foreach(folder host kernels e2e reference stability)
   clraster_test_folder(${folder})
 endforeach()
+
+# Checks that need builds of their own (tests/ci/*.sh), each in a tree under
+# this build directory that later runs reuse: the scene-loader libFuzzer
+# target for 60 s (skipped without clang++/libFuzzer), and test_host plus
+# test_kernels under AddressSanitizer + UBSan (-DCLRASTER_SANITIZE=ON, -O1).
+# COST makes ctest -j start them first, so their builds overlap the other
+# tests instead of trailing them; RUN_SERIAL is not needed. The timeouts are
+# generous for a cold build on 2 busy cores (tests/ci/README.md has timings).
+if(NOT CLRASTER_SANITIZE)
+  add_test(NAME ci.fuzz_scene_60s
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/fuzz.sh" "${PROJECT_SOURCE_DIR}"
+                   "${CMAKE_BINARY_DIR}/ci-fuzz" 60)
+  set_tests_properties(ci.fuzz_scene_60s PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 COST 1000)
+  add_test(NAME ci.sanitize_host_kernels
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/sanitize.sh" "${PROJECT_SOURCE_DIR}"
+                   "${CMAKE_BINARY_DIR}/ci-sanitize" test_host test_kernels)
+  set_tests_properties(ci.sanitize_host_kernels PROPERTIES TIMEOUT 2400 COST 2000)
+endif()

@@ -8,7 +8,7 @@
 //         -DCLRASTER_FUZZ=ON -DCLRASTER_BUILD_TESTS=OFF -DCLRASTER_BUILD_BENCH=OFF
 //   ninja -C build/fuzz fuzz_scene
 //   python3 tests/fuzz/make_corpus.py . build/fuzz/seed
-//   build/fuzz/tests/fuzz/fuzz_scene -max_total_time=300 -timeout=10 -rss_limit_mb=4096 \
+//   build/fuzz/fuzz_scene -max_total_time=300 -timeout=30 -rss_limit_mb=4096 \
 //         -dict=tests/fuzz/scene.dict build/fuzz/corpus build/fuzz/seed tests/fuzz/regressions
 // (tests/ci/fuzz.sh does all of this; ctest runs it as ci.fuzz_scene_60s.)
 #include "fuzz_input.hpp"

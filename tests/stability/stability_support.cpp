@@ -73,7 +73,7 @@ SceneCoverage scene_coverage(const Scene& s) {
   r.height = int(params.height);
   r.pitch = grid.pitch;
   for (int attempt = 0; attempt < 4; ++attempt) {
-    view.vtx.reserve(ctx, std::size_t(CLR_VTX_COMPONENTS) * b.vertex_stride);
+    view.vtx.reserve(ctx, std::size_t(CLR_VTX_FLOATS) * b.vertex_stride);
     view.setup_tris.reserve(ctx, params.raster_capacity);
     view.bin_counts.reserve(ctx, tiles);
     view.bin_offsets.reserve(ctx, tiles + 1);
@@ -86,7 +86,7 @@ SceneCoverage scene_coverage(const Scene& s) {
     clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
     clear.u32(l, target.buffer(), grid.count(), 0);
     vertex.transform(l, b, view, params);
-    setup.enqueue(l, b, view, nullptr, params);
+    setup.enqueue(l, b, view, params);
     bin.enqueue(l, clear, view, params);
     raster.enqueue(l, view, params, target.buffer(), grid.pitch);
     l.collect();

@@ -110,13 +110,13 @@ Scene lit_scene(Shading shading, bool with_degenerate) {
   return s;
 }
 
-// Known bug (kernels/setup.cl, reported): an exactly collinear triangle whose
-// vertices reach 1e5 units in front of and behind the eye, crossing the near
-// plane, covers a few samples. setup's degeneracy test uses the float
-// homogeneous coordinates (rounded in the vertex stage, so their determinant
-// is not 0), and clip.clh then cuts the edge between the two far vertices
-// (|X| ~ 3e7, ulp 4) in float: the new vertex at w = near lands tens of
-// samples off the line, and the clipped polygon is no longer degenerate.
+// Found by this suite (fixed in c77d608/c8cf0e1: zero-area triangles are now
+// collapsed at upload): an exactly collinear triangle whose vertices reach
+// 1e5 units in front of and behind the eye, crossing the near plane, covered
+// a few samples. The float vertex transform breaks the exact collinearity,
+// and clip.clh then cuts the edge between the two far vertices (|X| ~ 3e7,
+// ulp 4) in float: the new vertex at w = near landed tens of samples off the
+// line, and the clipped polygon was no longer degenerate.
 TEST(Degenerate, CollinearTriangleFarAcrossTheNearPlaneCoversNothing) {
   for (double far : {1e5, 1e6})
     for (double y : {0.1, 1.0}) {
@@ -130,10 +130,8 @@ TEST(Degenerate, CollinearTriangleFarAcrossTheNearPlaneCoversNothing) {
       add_object(s, m, 1);
       s.objects[0].cull = Cull::none;
       SceneCoverage c = scene_coverage(s);
-      if (c.total() != 0)
-        GTEST_SKIP() << "known bug: collinear triangle (vertices at +-" << far << ", y = " << y
-                     << ") across the near plane covers " << c.total()
-                     << " samples (float clipping of far vertices in setup.cl/clip.clh)";
+      EXPECT_EQ(c.total(), 0u) << "collinear triangle (vertices at +-" << far << ", y = " << y
+                               << ") across the near plane covers samples";
     }
 }
 
@@ -284,18 +282,16 @@ TEST(Degenerate, ZeroLengthNormalsFallBackToTheFaceNormal) {
   }
 }
 
-// Known bug (kernels/vertex.cl vertex_light, reported): Gouraud lights each
-// vertex with its own normal and has no face normal to fall back to, so a zero
-// vertex normal gives n.l = 0 (ambient only) instead of the face-normal
-// shading that Phong and the AOV docs (docs/aov.md, `normal`) promise.
+// Found by this suite (fixed in c77d608: Gouraud falls back to face normals):
+// Gouraud lit each vertex with its own normal and had no face normal to fall
+// back to, so a zero vertex normal gave n.l = 0 (ambient only, 0.53 off here)
+// instead of the face-normal shading that Phong and docs/aov.md promise.
 TEST(Degenerate, ZeroLengthNormalsFallBackToTheFaceNormalInGouraud) {
   auto dir = stability_scratch();
   NormalCase c = zero_normal_scenes(dir, "vn 0 0 0\n", "gouraud");
   RenderResult a = render_float(c.smooth), b = render_float(c.flat);
   ASSERT_EQ(count_non_finite(a.rgb), 0u);
-  float worst = max_difference(a, b);
-  if (worst > 1e-5f)
-    GTEST_SKIP() << "known bug: Gouraud with zero vertex normals differs from face-normal shading by " << worst;
+  EXPECT_LT(max_difference(a, b), 1e-5f) << "Gouraud with zero vertex normals vs face-normal shading";
 }
 
 TEST(Degenerate, TinyNormalsAreRenormalisedAtLoad) {

@@ -174,7 +174,7 @@ TEST(Differential, RandomTrianglesCoverageAndDepthVsExactReference) {
           continue;
         }
         ASSERT_NE(key, CLR_KEY_CLEAR) << "seed " << seed << " at " << x << "," << y;
-        std::uint32_t id = std::uint32_t(key & 0xffffffffu), hi = std::uint32_t(key >> 32);
+        std::uint32_t id = std::uint32_t(key) & CLR_KEY_ID_MASK, hi = std::uint32_t(key >> 32); // low word: id | back-face bit
         ASSERT_LT(id, exact.size());
         SnappedTri st{exact[id].x, exact[id].y};
         ASSERT_TRUE(ref_covers(st, x, y)) << "seed " << seed << ": winner " << id << " does not cover " << x << "," << y;

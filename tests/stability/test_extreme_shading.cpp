@@ -13,12 +13,12 @@
 namespace clr::test {
 namespace {
 
-// Gouraud colours are reconstructed as (colour/w plane) * d with d from the
-// visibility key (snapped geometry), which does not reproduce even a constant
-// colour exactly: up to 0.2% off near a horizon (see the known-bug tests
-// GouraudConstantColour... below). Phong and flat are exact to float rounding.
+// Gouraud colours come from colour/w and 1/w planes evaluated far from their
+// reference point for clipped triangles: float rounding of ~1e-5 relative
+// (see GouraudConstantColourIsInterpolatedExactly). Phong and flat are exact
+// to float rounding of the final sum.
 float shading_tolerance(Shading shading, float value) {
-  return shading == Shading::gouraud ? 2e-3f * value : 1e-6f;
+  return shading == Shading::gouraud ? 2e-5f * value : 1e-6f;
 }
 
 const char* shading_name(Shading s) {
@@ -224,18 +224,15 @@ TEST(ExtremeShading, LightInTheTangentPlaneGivesNoLight) {
   EXPECT_LE(tangent_light_error(p), 1e-5f);
 }
 
-// Known bug (kernels/vertex.cl face_light, reported): flat shading computes
-// the face normal as a float cross product, which FMA contraction makes
-// inexact (a*b - b*a != 0), so for a light exactly in the tangent plane n.l
-// is +-1e-8 instead of 0. Where it is positive the Phong term does not vanish
-// (as n.l -> 0+, r -> -l and spec -> (v.(-l))^ns): the floor shows a full
-// highlight (1.02 here) instead of no light. setup.cl's face normal is
-// computed in double and is exact here; using it (or a cross product that is
-// exactly antisymmetric) would fix it.
+// Found by this suite (fixed in 0c46040: face normals from object space through
+// the normal matrix): flat shading computed the face normal as a float cross
+// product of view-space positions, which FMA contraction makes inexact
+// (a*b - b*a != 0), so for a light exactly in the tangent plane n.l was +-1e-8
+// instead of 0. Where it is positive the Phong term does not vanish (as
+// n.l -> 0+, r -> -l and spec -> (v.(-l))^ns): the floor showed a full
+// highlight (1.02 here) instead of no light.
 TEST(ExtremeShading, LightInTheTangentPlaneGivesNoLightFlat) {
-  float worst = tangent_light_error(tangent_light_scene(Shading::flat));
-  if (worst > 1e-6f)
-    GTEST_SKIP() << "known bug: flat shading lit by a light in the tangent plane, error " << worst;
+  EXPECT_LE(tangent_light_error(tangent_light_scene(Shading::flat)), 1e-6f);
 }
 
 // A spot light at height 1 pointing along +x with cutoff 90 degrees sits above
@@ -369,11 +366,11 @@ TEST(ExtremeShading, AlphaExactlyZeroAndOne) {
   }
 }
 
-// Known bug (kernels/shade.cl, reported): Gouraud colours are multiplied by the
-// view depth d to undo the colour/w planes, but under an orthographic camera
-// w = 1, so every Gouraud colour comes out d times too bright (here d = 5: an
-// ambient-only floor of 0.05 renders as 0.25). Should multiply by w (1 for
-// orthographic views), or divide by the 1/w plane.
+// Found by this suite (fixed in 0c46040: Gouraud colours divided by the 1/w
+// plane): Gouraud colours were multiplied by the view depth d to undo the
+// colour/w planes, but under an orthographic camera w = 1, so every Gouraud
+// colour came out d times too bright (d = 5: an ambient-only floor of 0.05
+// rendered as 0.25).
 TEST(ExtremeShading, GouraudUnderAnOrthographicCamera) {
   Scene s = floor_from_above(0.0f);
   s.objects[0].shading = Shading::gouraud;
@@ -381,21 +378,17 @@ TEST(ExtremeShading, GouraudUnderAnOrthographicCamera) {
   float worst = 0;
   for (float v : img.rgb)
     worst = std::max(worst, std::abs(v - 0.05f));
-  if (worst > 1e-6f)
-    GTEST_SKIP() << "known bug: orthographic Gouraud colour " << pixel(img, 5, 5).r << " instead of 0.05";
+  EXPECT_LE(worst, 1e-6f) << "orthographic Gouraud colour " << pixel(img, 5, 5).r << " instead of 0.05";
 }
 
-// Known bug (kernels/shade.cl + setup.cl, reported): a constant Gouraud colour
-// (every vertex 0.7) is not reproduced exactly under perspective: the shader
-// multiplies the colour/w plane (from the unsnapped float vertices) by the
-// depth d decoded from the visibility key (interpolated from the snapped
-// vertices). The two disagree by the snapping (1/512 sample) times the
-// relative depth gradient, which grows without bound towards a horizon:
-// measured 1.6e-4 on a 4-unit floor, 1.3e-3 on a 400-unit floor. Dividing the
-// colour/w plane by the 1/w plane of the same basis would be exact up to
-// float rounding (as for flat and Phong normals, which are renormalised);
-// with that (in progress in the working tree at the time of writing) the
-// error is 4.7e-6.
+// Found by this suite (fixed in 0c46040): a constant Gouraud colour (every
+// vertex 0.7) was not reproduced under perspective: the shader multiplied the
+// colour/w plane (from the unsnapped float vertices) by the depth d decoded
+// from the visibility key (interpolated from the snapped vertices). The two
+// disagree by the snapping (1/512 sample) times the relative depth gradient,
+// which grows without bound towards a horizon: 1.6e-4 on a 4-unit floor,
+// 1.3e-3 on a 400-unit floor. Dividing by the 1/w plane of the same basis is
+// exact up to float rounding: 4.7e-6 now.
 TEST(ExtremeShading, GouraudConstantColourIsInterpolatedExactly) {
   Scene s = empty_scene(64, 48);
   s.camera.eye = {0, 0.5, 6};
@@ -412,11 +405,9 @@ TEST(ExtremeShading, GouraudConstantColourIsInterpolatedExactly) {
     for (int x = 0; x < img.width; ++x)
       if (decode_triangle_id(ids, x, y) >= 0)
         worst = std::max(worst, std::abs(pixel(img, x, y).r - 0.7f));
-  EXPECT_LT(worst, 2e-3f * 0.7f); // what the other tests allow
   // Float rounding of the plane evaluation (reference points of clipped
   // triangles lie up to the guard band away): ~1e-5 relative.
-  if (worst > 2e-5f * 0.7f)
-    GTEST_SKIP() << "known bug: constant Gouraud colour 0.7 off by up to " << worst;
+  EXPECT_LE(worst, 2e-5f * 0.7f) << "constant Gouraud colour 0.7";
 }
 
 } // namespace
