@@ -92,7 +92,10 @@ typedef float clr_f32;
 #define CLR_COLOR_SETS 1
 #endif
 
-#define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
+#define CLR_RASTER_BACK 8u  /* clr_RasterTri.bias: seen from behind */
+#define CLR_RASTER_SMALL 16u /* clr_RasterTri.bias: at most CLR_SMALL_TRI_SAMPLES across,
+                                so its edge functions over a tile fit in 32 bits */
+#define CLR_SMALL_TRI_SAMPLES 96
 
 /* clr_ObjectXform.shading */
 #define CLR_SHADING_FLAT 0u

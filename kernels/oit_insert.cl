@@ -30,11 +30,10 @@ __kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParam
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     if (y < t->min_y || y > t->max_y)
       continue;
-    long16 e0, e1, e2;
-    long16 cover = raster_row_coverage(t, xs, ys, &e0, &e1, &e2);
+    float16 z = 0.0f;
+    long16 cover = raster_row(t, x0, xs, ys, &z);
     if (!any(cover))
       continue;
-    float16 z = raster_row_depth(t, e0, e1, e2);
     uint16 hi = depth_key_hi(z, view.orthographic);
     /* In front of the nearest opaque surface (strictly: at equal depth the opaque one wins). */
     int16 keep = convert_int16(cover & depth_within_far(z, &view)) & (hi < opaque);

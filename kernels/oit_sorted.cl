@@ -73,11 +73,10 @@ __kernel void sorted_blend(__global const clr_RasterTri* setup_tris, clr_ViewPar
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     if (y < t->min_y || y > t->max_y)
       continue;
-    long16 e0, e1, e2;
-    long16 cover = raster_row_coverage(t, xs, ys, &e0, &e1, &e2);
+    float16 z = 0.0f;
+    long16 cover = raster_row(t, x0, xs, ys, &z);
     if (!any(cover))
       continue;
-    float16 z = raster_row_depth(t, e0, e1, e2);
     int16 keep = convert_int16(cover & depth_within_far(z, &view)) & (depth_key_hi(z, view.orthographic) < opaque);
     if (!any(keep))
       continue;

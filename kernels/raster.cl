@@ -101,8 +101,8 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     __global const clr_RasterTri* t = setup_tris + tri;
     if (y < t->min_y || y > t->max_y)
       continue;
-    long16 e0, e1, e2;
-    long16 mask = raster_row_coverage(t, xs, ys, &e0, &e1, &e2);
+    float16 z_row = 0.0f;
+    long16 mask = raster_row(t, x0, xs, ys, &z_row);
     if (!any(mask))
       continue;
 #if defined(CLR_RASTER_COUNT)
@@ -115,11 +115,11 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     any_cover |= convert_int16(mask);
 #elif defined(CLR_RASTER_STENCIL)
     /* No far plane here: back caps lie beyond everything by construction. */
-    uint16 hi = depth_key_hi(raster_row_depth(t, e0, e1, e2), view.orthographic);
+    uint16 hi = depth_key_hi(z_row, view.orthographic);
     int16 counted = convert_int16(mask) & (hi >= scene_hi);
     count += select((int16)0, (t->bias & CLR_RASTER_BACK) ? (int16)1 : (int16)-1, counted);
 #else
-    float16 z = raster_row_depth(t, e0, e1, e2);
+    float16 z = z_row;
     mask &= depth_within_far(z, &view);
 #ifdef CLR_DEPTH_ONLY
     key16 key = depth_key_hi(z, view.orthographic);

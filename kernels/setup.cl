@@ -256,8 +256,13 @@ __kernel void setup_triangles(__global const uint4* tris, __global const clr_Obj
   edge16(ox1, oy1, ox2, oy2, &ea[0], &eb[0], &ec[0], &ntl[0]);
   edge16(ox2, oy2, sx[0], sy[0], &ea[1], &eb[1], &ec[1], &ntl[1]);
   edge16(sx[0], sy[0], ox1, oy1, &ea[2], &eb[2], &ec[2], &ntl[2]);
+  /* Small: |E| <= 2 * 256^2 * S * (S + 16) < 2^31 over the triangle's bounding
+     box widened by a tile, for S = CLR_SMALL_TRI_SAMPLES. */
+  int16 extent = max(max(max(sx[0], sx[1]), sx[2]) - min(min(sx[0], sx[1]), sx[2]),
+                     max(max(sy[0], sy[1]), sy[2]) - min(min(sy[0], sy[1]), sy[2]));
+  int16 small = extent <= (int16)(CLR_SMALL_TRI_SAMPLES * CLR_SUBPIXEL_SIZE);
   uint16 bias = (as_uint16(ntl[0]) & 1u) | ((as_uint16(ntl[1]) & 1u) << 1) | ((as_uint16(ntl[2]) & 1u) << 2) |
-                (as_uint16(back) & CLR_RASTER_BACK);
+                (as_uint16(back) & CLR_RASTER_BACK) | (as_uint16(small) & CLR_RASTER_SMALL);
   float16 inv_area = 1.0f / convert_float16(area);
   float16 sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
   /* Counters: one atomic per kind per work-item. */
