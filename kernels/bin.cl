@@ -23,9 +23,17 @@ inline void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const c
   bool single = tx0 == tx1 && ty0 == ty1;
   uint entries = 0;
   for (int ty = ty0; ty <= ty1; ++ty) {
-    for (int tx = tx0; tx <= tx1; ++tx) {
+    int y0 = max(ty << CLR_TILE_H_LOG2, t->min_y), y1 = min(((ty + 1) << CLR_TILE_H_LOG2) - 1, t->max_y);
+    int rtx0 = tx0, rtx1 = tx1;
+    if (!single && tx1 - tx0 > 1) { /* wide triangle: only the tiles its row band reaches */
+      int k0, k1;
+      if (!triangle_row_span(t, y0, y1, &k0, &k1))
+        continue;
+      rtx0 = k0 >> CLR_TILE_W_LOG2;
+      rtx1 = k1 >> CLR_TILE_W_LOG2;
+    }
+    for (int tx = rtx0; tx <= rtx1; ++tx) {
       int x0 = max(tx << CLR_TILE_W_LOG2, t->min_x), x1 = min(((tx + 1) << CLR_TILE_W_LOG2) - 1, t->max_x);
-      int y0 = max(ty << CLR_TILE_H_LOG2, t->min_y), y1 = min(((ty + 1) << CLR_TILE_H_LOG2) - 1, t->max_y);
       if (!single && !triangle_overlaps_rect(t, x0, y0, x1, y1))
         continue;
       uint tile = (uint)ty * view->tiles_x + (uint)tx;

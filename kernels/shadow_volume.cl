@@ -7,7 +7,10 @@
  * own orientation (the two quads would cancel: interior edges of a closed
  * mesh). Boundary edges of open meshes always get their quad, so every
  * triangle's prism is closed: the documented behaviour for open meshes is
- * that each triangle shadows as a two-sided sheet. 8 output triangles per
+ * that each triangle shadows as a two-sided sheet. A closed mesh (every edge
+ * shared by exactly two consistently wound triangles of the object) needs
+ * only its light-facing half: the classic volume, caps of the light-facing
+ * triangles and one quad per silhouette edge, half the geometry to fill. 8 output triangles per
  * input triangle at fixed slots; unused slots are degenerate (culled by setup).
  * raster.cl (CLR_RASTER_STENCIL) then counts, per sample, volume faces at or
  * behind the visible surface: back faces +1, front faces -1 (Carmack's
@@ -62,7 +65,8 @@ inline void store_tri(__global float* out, uint stride, uint slot, float4 a, flo
  * neighbour -1 = boundary or non-manifold edge; flags bit k = the neighbour
  * runs edge k in the same direction as t (inconsistent winding). */
 __kernel void volume_extrude(__global const uint4* tris, __global const int4* adjacency,
-                             __global const uint* caster, __global const float* vtx, uint stride,
+                             __global const uint* caster, __global const uint* closed,
+                             __global const float* vtx, uint stride,
                              float4 light, float reach, clr_ViewParams view, __global float* out,
                              uint out_stride, uint tri_count) {
   uint tri = get_global_id(0);
@@ -85,6 +89,12 @@ __kernel void volume_extrude(__global const uint4* tris, __global const int4* ad
     far_v[k] = to_sample_space(extrude(p[k], light, reach), &view);
   }
   bool flip = faces_away(p[0], p[1], p[2], light);
+  bool one_sided = closed[t.w] != 0;
+  if (one_sided && flip) { /* closed mesh: the light-facing half bounds the volume */
+    for (int k = 0; k < VOL_TRIS; ++k)
+      store_tri(out, out_stride, base + k, none, none, none);
+    return;
+  }
   /* Caps: v0 first in both orders, so setup orients them like the camera's triangle. */
   if (flip) {
     store_tri(out, out_stride, base + 0, near_v[0], near_v[2], near_v[1]);
@@ -103,8 +113,9 @@ __kernel void volume_extrude(__global const uint4* tris, __global const int4* ad
       bool flip_n = caster[tn.w] && faces_away(view_pos(vtx, stride, tn.x), view_pos(vtx, stride, tn.y),
                                                view_pos(vtx, stride, tn.z), light);
       bool same_dir = (adj.w >> k) & 1;
-      /* The oriented edges run opposite ways: the two quads cancel exactly. */
-      bool cancel = caster[tn.w] && ((flip != flip_n) == same_dir);
+      /* The oriented edges run opposite ways: the two quads cancel exactly.
+         Closed mesh: only silhouette edges (the neighbour faces away) bound the volume. */
+      bool cancel = one_sided ? !flip_n : caster[tn.w] && ((flip != flip_n) == same_dir);
       if (cancel) {
         store_tri(out, out_stride, slot, none, none, none);
         store_tri(out, out_stride, slot + 1, none, none, none);

@@ -23,8 +23,10 @@ struct VolumeSlotInputs {
 class ShadowVolumePass {
 public:
   ShadowVolumePass(ProgramCache& cache, const FeaturePlan& plan);
+  // `closed`: per object, 1 when its mesh is closed (classic one-sided volume).
   void prepare(cl::Context& ctx, cl::CommandQueue& q, const std::vector<cl_int4>& adjacency,
-               const std::vector<std::uint32_t>& casters, std::uint32_t tri_count);
+               const std::vector<std::uint32_t>& casters, const std::vector<std::uint32_t>& closed,
+               std::uint32_t tri_count);
   void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, const VolumeSlotInputs& in,
                const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params,
                const cl::Buffer& stencil, const cl::Buffer& scene_vis, std::uint32_t pitch);
@@ -35,6 +37,7 @@ private:
   RasterPass raster_;
   DeviceBuffer<cl_int4> adjacency_{"volume_adjacency"};
   DeviceBuffer<std::uint32_t> casters_{"volume_casters"};
+  DeviceBuffer<std::uint32_t> closed_{"volume_closed"};
   DeviceBuffer<cl_uint4> tris_{"volume_tris"}; // fixed: 8 per scene triangle
   DeviceBuffer<float> vtx_{"volume_vtx"};      // 24 vertices per scene triangle
   std::uint32_t tri_count_ = 0, stride_ = 0;

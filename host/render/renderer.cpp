@@ -301,7 +301,8 @@ void Renderer::Impl::prepare_volumes() {
   for (std::size_t o = 0; o < casters.size(); ++o)
     casters[o] = scene->objects[o].casts_shadows ? 1 : 0;
   volume_pass = std::make_unique<ShadowVolumePass>(cache, plan);
-  volume_pass->prepare(device.context(), device.queue(), triangle_adjacency(geometry), casters,
+  std::vector<cl_int4> adjacency = triangle_adjacency(geometry);
+  volume_pass->prepare(device.context(), device.queue(), adjacency, casters, closed_objects(geometry, adjacency),
                        scene_buffers.tri_count);
 }
 

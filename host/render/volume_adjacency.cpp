@@ -53,4 +53,20 @@ std::vector<cl_int4> triangle_adjacency(const SceneGeometry& g) {
   return adj;
 }
 
+std::vector<std::uint32_t> closed_objects(const SceneGeometry& g, const std::vector<cl_int4>& adj) {
+  std::vector<std::uint32_t> closed(g.objects.size(), 1);
+  for (std::size_t o = 0; o < g.objects.size(); ++o) {
+    const ObjectRange& r = g.objects[o];
+    for (std::uint32_t t = r.first_tri; t < r.first_tri + r.tri_count && closed[o]; ++t) {
+      const auto& v = g.tris[t];
+      if (v[0] == v[1] && v[1] == v[2])
+        continue; // collapsed zero-area triangle: no edges
+      for (int k = 0; k < 3; ++k)
+        if (adj[t].s[k] < 0 || ((adj[t].s[3] >> k) & 1))
+          closed[o] = 0; // boundary, non-manifold or inconsistently wound
+    }
+  }
+  return closed;
+}
+
 } // namespace clr

@@ -16,4 +16,8 @@ namespace clr {
 
 std::vector<cl_int4> triangle_adjacency(const SceneGeometry& geometry);
 
+// Per object: 1 when every edge of every (non-degenerate) triangle has a
+// consistently wound neighbour of the same object (a closed, oriented mesh).
+std::vector<std::uint32_t> closed_objects(const SceneGeometry& geometry, const std::vector<cl_int4>& adjacency);
+
 } // namespace clr
