@@ -13,6 +13,10 @@ option(CLRASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CLRASTER_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(CLRASTER_SANITIZE "Build host code with AddressSanitizer and UBSan" OFF)
 option(CLRASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# Compile whole features out (host passes and their kernels), to show that a
+# scene without them costs the same as a renderer that cannot do them.
+option(CLRASTER_WITH_SHADOWS "Build shadow maps, planar shadows and shadow volumes" ON)
+option(CLRASTER_WITH_TRANSPARENCY "Build the transparency methods" ON)
 
 find_package(OpenCL REQUIRED)
 find_package(glm REQUIRED)

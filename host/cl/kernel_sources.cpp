@@ -32,6 +32,12 @@ void expand_into(const std::string& name, std::set<std::string>& seen, std::stri
   if (!seen.insert(name).second)
     return; // every file once: headers need no include guards
   const EmbeddedFile* file = find_file(name);
+  if (!file && !seen.empty() && seen.size() > 1) {
+    // An include of a file compiled out of this build (CMake feature options):
+    // fine inside an inactive #if, an error for the OpenCL compiler otherwise.
+    out += "#error \"" + name + " is not part of this build\"\n";
+    return;
+  }
   if (!file)
     throw std::runtime_error("kernel source '" + name + "' is not embedded in this build");
   out += "#line 1 \"" + name + "\"\n";

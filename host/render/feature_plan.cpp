@@ -183,12 +183,18 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                          "flat colour sets per triangle (both sides)"});
 }
 
-// Features of the contract this build does not render yet: a clear error,
-// never a silently different image.
-void reject_unimplemented(const Scene& scene, const FeaturePlan& p) {
-  auto fail = [&](const std::string& what) {
-    throw std::runtime_error(scene.path + ": " + what + " is not implemented yet in this build");
+// Features compiled out of this build (CMake options): a clear error, never a
+// silently different image.
+void reject_compiled_out(const Scene& scene, const FeaturePlan& p) {
+  auto compiled_out = [&](const std::string& what, const char* option) {
+    throw std::runtime_error(scene.path + ": " + what + " needs a build with " + option + "=ON");
   };
+  if (!CLR_WITH_SHADOWS)
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+      if (scene.lights[i].shadow.method != ShadowMethod::none)
+        compiled_out("lights[" + std::to_string(i) + "].shadow", "CLRASTER_WITH_SHADOWS");
+  if (!CLR_WITH_TRANSPARENCY && p.transparency != Transparency::none)
+    compiled_out("transparency (objects with alpha < 1)", "CLRASTER_WITH_TRANSPARENCY");
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
   }
@@ -234,7 +240,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   analyse_lights(scene, p);
   analyse_objects(scene, p);
   analyse_transparency(scene, p);
-  reject_unimplemented(scene, p);
+  reject_compiled_out(scene, p);
   analyse_shadows(scene, p);
   plan_programs(p);
   plan_passes_and_buffers(scene, p);

@@ -6,14 +6,18 @@
 #include "cl/device.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
+#if CLR_WITH_TRANSPARENCY
 #include "passes/oit_pass.hpp"
+#endif
 #include "passes/output_pass.hpp"
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
 #include "passes/shade_pass.hpp"
+#if CLR_WITH_SHADOWS
 #include "passes/shadow_planar_pass.hpp"
 #include "passes/shadow_volume_pass.hpp"
 #include "render/volume_adjacency.hpp"
+#endif
 #include "passes/vertex_pass.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
@@ -94,10 +98,16 @@ struct Renderer::Impl {
   ViewBuffers view_buffers;
   ShadeBuffers shade_buffers;
   std::unique_ptr<CameraPasses> passes;
+  // Feature passes; with CLRASTER_WITH_SHADOWS / _TRANSPARENCY off they are
+  // not built at all (the plan rejects scenes that need them).
   std::unique_ptr<DepthPasses> depth_passes;
+#if CLR_WITH_SHADOWS
   std::unique_ptr<ShadowPlanarPass> planar_pass;
   std::unique_ptr<ShadowVolumePass> volume_pass;
+#endif
+#if CLR_WITH_TRANSPARENCY
   std::unique_ptr<OitPass> oit_pass;
+#endif
   std::uint32_t oit_capacity = 0; // nodes in the pool
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
@@ -158,9 +168,13 @@ void Renderer::Impl::prepare(const Scene& s) {
   shadow_maps_valid = false;
   if (plan.shadows.map_texels)
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
+#if CLR_WITH_SHADOWS
   prepare_planar();
   prepare_volumes();
+#endif
+#if CLR_WITH_TRANSPARENCY
   oit_pass = plan.transparency != Transparency::none ? std::make_unique<OitPass>(cache, plan) : nullptr;
+#endif
   oit_capacity = plan.transparency == Transparency::linked_list ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
                                 2ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
                             max_oit_nodes())
@@ -262,6 +276,7 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
   view_buffers.xforms.upload(ctx, q, xforms);
 }
 
+#if CLR_WITH_SHADOWS
 // Planar slots: casters (every caster but the slot's receivers) and receiver bits per object.
 void Renderer::Impl::prepare_planar() {
   cl::Context& ctx = device.context();
@@ -354,6 +369,9 @@ void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera,
   }
 }
 
+#endif
+
+#if CLR_WITH_TRANSPARENCY
 // The transparent objects through setup and binning again, their fragments
 // shaded into the per-pixel lists (after the opaque raster: lists keep only
 // fragments in front of the opaque surface).
@@ -373,6 +391,8 @@ void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& para
   oit_pass->before_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
                                      lights.params, grid, oit_capacity});
 }
+
+#endif
 
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
 void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
@@ -413,17 +433,23 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   p.setup.enqueue(l, scene_buffers, view_buffers, params);
   p.bin.enqueue(l, p.clear, view_buffers, params);
   p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
+#if CLR_WITH_SHADOWS
   if (planar_pass)
     enqueue_planar(l, params, camera_view);
   if (volume_pass)
     enqueue_volumes(l, params, camera_view);
+#endif
+#if CLR_WITH_TRANSPARENCY
   if (oit_pass)
     enqueue_transparent(l, params, lights);
+#endif
   p.shade.enqueue(l, scene_buffers, view_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
+#if CLR_WITH_TRANSPARENCY
   if (oit_pass) {
     oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
                                       lights.params, grid, oit_capacity});
   }
+#endif
   if (read_image)
     p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
                    options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
