@@ -110,6 +110,45 @@ Scene lit_scene(Shading shading, bool with_degenerate) {
   return s;
 }
 
+// The hardest case for "covers nothing": zero-area triangles lying exactly on
+// sample centres (orthographic view, 1 unit = 1 sample, centres at x.5): a
+// horizontal and a vertical segment through rows/columns of centres, a
+// diagonal through centres, a point triangle on a centre, and a repeated
+// vertex pair on centres. Only the zero-area handling (host collapse, setup's
+// snapped-area test, and the top-left rule, which never includes all three
+// edges of a degenerate triangle) keeps them out.
+TEST(Degenerate, ZeroAreaTrianglesOnSampleCentresCoverNothing) {
+  Scene s = empty_scene(64, 64);
+  s.camera.projection = Projection::orthographic;
+  s.camera.ortho_height = 64; // sample x = world x + 32, sample y = 32 - world y
+  s.camera.eye = {0, 0, 100};
+  s.camera.target = {0, 0, 0};
+  s.camera.near = 1;
+  s.camera.far = 1000;
+  Mesh m;
+  m.source = "test:degenerate on centres";
+  auto v = [&](double sx, double sy) {
+    m.positions.emplace_back(float(sx - 32), float(32 - sy), 0.0f);
+    m.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    return std::uint32_t(m.positions.size() - 1);
+  };
+  m.triangles.push_back({v(2.5, 10.5), v(20.5, 10.5), v(40.5, 10.5)}); // horizontal through centres
+  m.triangles.push_back({v(40.5, 10.5), v(2.5, 10.5), v(20.5, 10.5)}); // the other winding
+  m.triangles.push_back({v(7.5, 2.5), v(7.5, 50.5), v(7.5, 30.5)});    // vertical
+  m.triangles.push_back({v(12.5, 12.5), v(44.5, 44.5), v(30.5, 30.5)}); // diagonal through centres
+  m.triangles.push_back({v(33.5, 20.5), v(33.5, 20.5), v(33.5, 20.5)}); // a point on a centre
+  std::uint32_t a = v(50.5, 5.5), b = v(60.5, 5.5);
+  m.triangles.push_back({a, a, b}); // repeated vertex, on centres
+  m.triangles.push_back({a, b, b});
+  m.tri_material.assign(m.triangles.size(), 0);
+  add_object(s, m, 1);
+  for (Cull cull : {Cull::back, Cull::none}) {
+    s.objects[0].cull = cull;
+    SceneCoverage c = scene_coverage(s);
+    EXPECT_EQ(c.total(), 0u) << (cull == Cull::back ? "cull back" : "cull none");
+  }
+}
+
 // Found by this suite (fixed in c77d608/c8cf0e1: zero-area triangles are now
 // collapsed at upload): an exactly collinear triangle whose vertices reach
 // 1e5 units in front of and behind the eye, crossing the near plane, covered
