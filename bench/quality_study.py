@@ -36,6 +36,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import perf_common  # noqa: E402  (fill_doc, shared with the performance scripts)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # ---------------------------------------------------------------------------
@@ -425,18 +428,7 @@ def write_markdown(out, scenes, rows, ref_rows, meta, doc):
 
 def fill_doc(doc, blocks):
     """Replaces each `<!-- BEGIN study:NAME -->` ... `<!-- END study:NAME -->` block of `doc`."""
-    with open(doc) as f:
-        text = f.read()
-    def repl(m):
-        name = m.group(1)
-        if name not in blocks:
-            return m.group(0)
-        return f"<!-- BEGIN study:{name} -->\n" + "\n".join(blocks[name]) + f"\n<!-- END study:{name} -->"
-    new = re.sub(r"<!-- BEGIN study:([\w:-]+) -->.*?<!-- END study:\1 -->", repl, text, flags=re.S)
-    if new != text:
-        with open(doc, "w") as f:
-            f.write(new)
-        print(f"updated the tables in {doc}")
+    perf_common.fill_doc(doc, blocks, tag="study")
 
 
 if __name__ == "__main__":

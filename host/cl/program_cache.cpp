@@ -71,8 +71,7 @@ cl::Program& ProgramCache::program(const std::string& file, const std::vector<st
     ++stats_.reused_in_memory;
     return it->second;
   }
-  cl::Program built = build(file + (defines.empty() ? "" : " [" + join_defines(defines) + "]"),
-                            source, options, key);
+  cl::Program built = build(file + (defines.empty() ? "" : " [" + join_defines(defines) + "]"), source, options, key);
   return programs_.emplace(key, std::move(built)).first->second;
 }
 
@@ -82,13 +81,13 @@ cl::Kernel ProgramCache::kernel(const std::string& file, const std::vector<std::
   return cl_call("clCreateKernel(" + name + ")", [&] { return cl::Kernel(p, name.c_str()); });
 }
 
-cl::Program ProgramCache::build(const std::string& label, const std::string& source,
-                                const std::string& options, const std::string& key) {
+cl::Program ProgramCache::build(const std::string& label, const std::string& source, const std::string& options,
+                                const std::string& key) {
   auto t0 = std::chrono::steady_clock::now();
   std::filesystem::path path = disk_dir_.empty() ? disk_dir_ : disk_dir_ / (key + ".bin");
   cl::Program program;
   std::string how;
-  if (!path.empty() && try_load_binary(path, options, program)) {
+  if (!path.empty() && try_load_binary(path, key, options, program)) {
     ++stats_.loaded_from_disk;
     how = "disk-hit";
   } else {
@@ -99,7 +98,7 @@ cl::Program ProgramCache::build(const std::string& label, const std::string& sou
     ++stats_.built_from_source;
     how = "built";
     if (!path.empty())
-      save_binary(program, path);
+      save_binary(program, key, path);
   }
   double ms = ms_since(t0);
   stats_.compile_ms += ms;
@@ -109,13 +108,23 @@ cl::Program ProgramCache::build(const std::string& label, const std::string& sou
   return program;
 }
 
-bool ProgramCache::try_load_binary(const std::filesystem::path& path, const std::string& options,
-                                   cl::Program& out) {
+// A cache file is one header line naming the program's key and the binary's
+// size and hash, then the binary: a file holding another program's (or a
+// truncated) binary is never trusted, whatever the device would accept.
+std::string binary_header(const std::string& key, const std::vector<unsigned char>& binary) {
+  std::string bytes(binary.begin(), binary.end());
+  return "clraster-program-v1 " + key + " " + std::to_string(binary.size()) + " " + hex(fnv1a(bytes)) + "\n";
+}
+
+bool ProgramCache::try_load_binary(const std::filesystem::path& path, const std::string& key,
+                                   const std::string& options, cl::Program& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return false;
+  std::string header;
+  std::getline(in, header);
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), {});
-  if (bytes.empty())
+  if (bytes.empty() || header + "\n" != binary_header(key, bytes))
     return false;
   try {
     cl::Program::Binaries binaries{bytes};
@@ -127,7 +136,7 @@ bool ProgramCache::try_load_binary(const std::filesystem::path& path, const std:
   }
 }
 
-void ProgramCache::save_binary(const cl::Program& program, const std::filesystem::path& path) {
+void ProgramCache::save_binary(const cl::Program& program, const std::string& key, const std::filesystem::path& path) {
   try {
     std::vector<std::vector<unsigned char>> binaries = program.getInfo<CL_PROGRAM_BINARIES>();
     if (binaries.empty() || binaries.front().empty())
@@ -138,6 +147,7 @@ void ProgramCache::save_binary(const cl::Program& program, const std::filesystem
     tmp += ".tmp" + std::to_string(::getpid()); // unique per concurrent process
     {
       std::ofstream out(tmp, std::ios::binary);
+      out << binary_header(key, binaries.front());
       out.write(reinterpret_cast<const char*>(binaries.front().data()),
                 static_cast<std::streamsize>(binaries.front().size()));
       if (!out)

@@ -15,7 +15,7 @@
 namespace clr {
 
 struct CompileStats {
-  double compile_ms = 0;   // clBuildProgram from source or binary, plus binary I/O
+  double compile_ms = 0; // clBuildProgram from source or binary, plus binary I/O
   int built_from_source = 0;
   int loaded_from_disk = 0;
   int reused_in_memory = 0;
@@ -30,8 +30,7 @@ public:
   static std::filesystem::path default_disk_dir();
 
   cl::Program& program(const std::string& file, const std::vector<std::string>& defines);
-  cl::Kernel kernel(const std::string& file, const std::vector<std::string>& defines,
-                    const std::string& name);
+  cl::Kernel kernel(const std::string& file, const std::vector<std::string>& defines, const std::string& name);
   const CompileStats& stats() const { return stats_; }
   // The options string a program is built with (also part of the cache key).
   static std::string build_options(const std::vector<std::string>& defines);
@@ -39,9 +38,9 @@ public:
 private:
   cl::Program build(const std::string& file, const std::string& source, const std::string& options,
                     const std::string& key);
-  bool try_load_binary(const std::filesystem::path& path, const std::string& options,
+  bool try_load_binary(const std::filesystem::path& path, const std::string& key, const std::string& options,
                        cl::Program& out);
-  void save_binary(const cl::Program& program, const std::filesystem::path& path);
+  void save_binary(const cl::Program& program, const std::string& key, const std::filesystem::path& path);
 
   ClDevice& device_;
   std::filesystem::path disk_dir_;

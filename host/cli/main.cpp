@@ -2,9 +2,9 @@
 //   clraster render SCENE -o OUT.png|OUT.exr [--width W --height H] [--stats] ...
 //   clraster devices
 // Every error is one line on stderr and a non-zero exit; no partial output file.
-#include "image/render_output.hpp"
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
+#include "image/render_output.hpp"
 #include "reference/reference_command.hpp"
 #include "render/feature_plan.hpp"
 #include "render/quality_preset.hpp"
@@ -15,8 +15,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <iostream>
+#include <map>
 
 namespace {
 
@@ -49,7 +49,8 @@ int run_render(const RenderArgs& a) {
   clr::RenderResult image = renderer.render(scene);
   clr::write_render_result(a.out, image);
   if (a.stats)
-    std::cout << renderer.stats().describe();
+    std::cout << "feature plan:\n"
+              << clr::make_feature_plan(scene, clr::PlanOptions{a.aov}).describe() << renderer.stats().describe();
   return 0;
 }
 
@@ -71,8 +72,8 @@ clr::Camera orbit_camera(const clr::Camera& base, int i, int frames) {
   clr::Camera c = base;
   double angle = 2.0 * 3.14159265358979 * double(i) / double(std::max(frames, 1));
   glm::dvec3 d = base.eye - base.target;
-  c.eye = base.target + glm::dvec3(d.x * std::cos(angle) - d.z * std::sin(angle), d.y,
-                                   d.x * std::sin(angle) + d.z * std::cos(angle));
+  c.eye = base.target +
+          glm::dvec3(d.x * std::cos(angle) - d.z * std::sin(angle), d.y, d.x * std::sin(angle) + d.z * std::cos(angle));
   return c;
 }
 
@@ -110,29 +111,27 @@ int run_bench(const BenchArgs& a) {
     }
   }
   const clr::RenderStats& st = renderer.stats();
-  std::printf("scene: %s  %dx%d  %d samples  %llu triangles\n", a.scene.c_str(), scene.image.width,
-              scene.image.height, scene.render.samples,
-              static_cast<unsigned long long>(st.counters.triangles_in));
+  std::printf("scene: %s  %dx%d  %d samples  %llu triangles\n", a.scene.c_str(), scene.image.width, scene.image.height,
+              scene.render.samples, static_cast<unsigned long long>(st.counters.triangles_in));
   std::printf("device: %s\n", st.device.c_str());
   std::printf("compile: %.1f ms (%d built, %d from disk cache); prepare %.1f ms; first frame %.1f ms\n",
-              st.compile.compile_ms, st.compile.built_from_source, st.compile.loaded_from_disk,
-              prepare_ms, first_frame_ms);
+              st.compile.compile_ms, st.compile.built_from_source, st.compile.loaded_from_disk, prepare_ms,
+              first_frame_ms);
   auto mm = [](const std::vector<double>& v) {
     return std::make_pair(*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
   };
   auto [wmin, wmax] = mm(wall);
-  std::printf("frames: %d (warm-up %d)%s: median %.2f ms/frame wall (min %.2f, max %.2f), device %.2f ms\n",
-              a.frames, a.warmup, a.orbit ? ", orbiting" : "", median(wall), wmin, wmax, median(device));
+  std::printf("frames: %d (warm-up %d)%s: median %.2f ms/frame wall (min %.2f, max %.2f), device %.2f ms\n", a.frames,
+              a.warmup, a.orbit ? ", orbiting" : "", median(wall), wmin, wmax, median(device));
   for (const std::string& name : stage_order) {
     auto [smin, smax] = mm(per_stage[name]);
-    std::printf("  %-14s median %8.3f ms  (min %.3f, max %.3f)\n", name.c_str(), median(per_stage[name]),
-                smin, smax);
+    std::printf("  %-14s median %8.3f ms  (min %.3f, max %.3f)\n", name.c_str(), median(per_stage[name]), smin, smax);
   }
   return 0;
 }
 
-int run_plan(const std::string& scene_path, const std::vector<std::string>& overrides,
-             const std::string& aov, const std::string& quality) {
+int run_plan(const std::string& scene_path, const std::vector<std::string>& overrides, const std::string& aov,
+             const std::string& quality) {
   clr::Scene scene = clr::load_scene_file(scene_path, overrides);
   if (!quality.empty())
     clr::apply_quality_preset(scene, quality);
@@ -162,7 +161,7 @@ int main(int argc, char** argv) {
   cmd_render->add_option("--aov", render.aov, "write one quantity instead of the colour");
   cmd_render->add_option("--quality", render.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
-  cmd_render->add_flag("--stats", render.stats, "print per-stage device times and counters");
+  cmd_render->add_flag("--stats", render.stats, "print the feature plan, per-stage device times and counters");
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");

@@ -1,14 +1,21 @@
 #include "passes/raster_pass.hpp"
 
+#include "render/feature_plan.hpp"
+
 namespace clr {
 namespace {
 std::vector<std::string> mode_defines(RasterMode mode) {
   switch (mode) {
-  case RasterMode::depth_only: return {"CLR_DEPTH_ONLY"};
-  case RasterMode::coverage_count: return {"CLR_RASTER_COUNT"};
-  case RasterMode::mask: return {"CLR_RASTER_MASK"};
-  case RasterMode::stencil: return {"CLR_RASTER_STENCIL"};
-  default: return {};
+  case RasterMode::depth_only:
+    return depth_only_defines();
+  case RasterMode::coverage_count:
+    return {"CLR_RASTER_COUNT"};
+  case RasterMode::mask:
+    return {"CLR_RASTER_MASK"};
+  case RasterMode::stencil:
+    return {"CLR_RASTER_STENCIL"};
+  default:
+    return {};
   }
 }
 } // namespace
@@ -16,12 +23,11 @@ std::vector<std::string> mode_defines(RasterMode mode) {
 RasterPass::RasterPass(ProgramCache& cache, RasterMode mode)
     : raster_(cache.kernel("raster.cl", mode_defines(mode), "raster_tiles")) {}
 
-void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params,
-                         const cl::Buffer& target, std::uint32_t pitch, const cl::Buffer* scene_vis) {
+void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params, const cl::Buffer& target,
+                         std::uint32_t pitch, const cl::Buffer* scene_vis) {
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
-  set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(),
-           view.bin_tri_ids.buffer(), target, cl_uint(pitch), view.view_counters,
-           scene_vis ? *scene_vis : target);
+  set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), target,
+           cl_uint(pitch), view.view_counters, scene_vis ? *scene_vis : target);
   l.launch("raster", raster_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
 }
 

@@ -34,12 +34,18 @@ void analyse_objects(const Scene& scene, FeaturePlan& p) {
 
 std::vector<std::string> lighting_defines(const FeaturePlan& p) {
   std::vector<std::string> d;
-  if (p.point) d.push_back("CLR_HAS_POINT");
-  if (p.spot) d.push_back("CLR_HAS_SPOT");
-  if (p.directional) d.push_back("CLR_HAS_DIRECTIONAL");
-  if (p.specular) d.push_back("CLR_HAS_SPECULAR");
-  if (p.attenuation) d.push_back("CLR_HAS_ATTENUATION");
-  if (p.specular && p.blinn) d.push_back("CLR_BLINN");
+  if (p.point)
+    d.push_back("CLR_HAS_POINT");
+  if (p.spot)
+    d.push_back("CLR_HAS_SPOT");
+  if (p.directional)
+    d.push_back("CLR_HAS_DIRECTIONAL");
+  if (p.specular)
+    d.push_back("CLR_HAS_SPECULAR");
+  if (p.attenuation)
+    d.push_back("CLR_HAS_ATTENUATION");
+  if (p.specular && p.blinn)
+    d.push_back("CLR_BLINN");
   return d;
 }
 
@@ -52,6 +58,8 @@ void analyse_transparency(const Scene& scene, FeaturePlan& p) {
 }
 
 void analyse_shadows(const Scene& scene, FeaturePlan& p) {
+  if (!p.lit)
+    return; // a geometric AOV: no shadow pass, map or stencil is needed
   p.shadows = plan_shadows(scene, scene_emitters(scene));
   p.shadow_slots = int(p.shadows.slots.size());
   for (const ShadowSlot& s : p.shadows.slots) {
@@ -62,22 +70,33 @@ void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   p.color_sets = 1 + p.shadow_slots;
 }
 
-
 std::vector<std::string> shading_defines(const FeaturePlan& p) {
   std::vector<std::string> d;
   if (p.shadow_slots) {
     d.push_back("CLR_HAS_SHADOWS");
     d.push_back("CLR_SHADOW_SLOTS=" + std::to_string(p.shadow_slots));
   }
-  if (p.shadow_maps) d.push_back("CLR_HAS_SHADOW_MAP");
-  if (p.planar_shadows) d.push_back("CLR_HAS_PLANAR_SHADOW");
-  if (p.shadow_volumes) d.push_back("CLR_HAS_SHADOW_VOLUME");
-  if (p.aov_code != CLR_AOV_COLOR) d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
-  if (!p.perspective_correct) d.push_back("CLR_SCREEN_LINEAR");
-  if (p.phong) d.push_back("CLR_HAS_PHONG");
-  if (p.gouraud) d.push_back("CLR_HAS_GOURAUD");
-  if (p.flat) d.push_back("CLR_HAS_FLAT");
-  if (p.color_sets != 1) d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
+  if (p.shadow_maps)
+    d.push_back("CLR_HAS_SHADOW_MAP");
+  if (p.planar_shadows)
+    d.push_back("CLR_HAS_PLANAR_SHADOW");
+  if (p.shadow_volumes)
+    d.push_back("CLR_HAS_SHADOW_VOLUME");
+  if (p.aov_code != CLR_AOV_COLOR)
+    d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
+  if (!p.perspective_correct)
+    d.push_back("CLR_SCREEN_LINEAR");
+  if (!p.lit)
+    return d; // geometric AOVs read no shading model's code
+  if (p.phong)
+    d.push_back("CLR_HAS_PHONG");
+  if (p.gouraud)
+    d.push_back("CLR_HAS_GOURAUD");
+  if (p.flat)
+    d.push_back("CLR_HAS_FLAT");
+  // Colour sets are stored only by vertex_light / face_light.
+  if (p.color_sets != 1 && (p.gouraud || p.flat))
+    d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
   return d;
 }
 
@@ -90,11 +109,30 @@ void plan_programs(FeaturePlan& p) {
   auto light = lighting_defines(p);
   auto shade = shading_defines(p);
   p.programs.push_back({"clear.cl", {}, "targets and counters reset every frame"});
-  p.programs.push_back({"vertex.cl", concat(light, shade),
-                        "vertex transform; per-vertex/per-face lighting for the shading models used"});
-  p.programs.push_back({"setup.cl", shade, "cull, clip, snap; attribute planes of the shading models used"});
+  // vertex_transform reads no feature define; only vertex_light / face_light do.
+  bool per_vertex_or_face = p.runs_vertex_light() || p.runs_face_light();
+  p.programs.push_back({"vertex.cl", per_vertex_or_face ? concat(light, shade) : std::vector<std::string>{},
+                        per_vertex_or_face ? "vertex transform; per-vertex/per-face lighting"
+                                           : "vertex transform (no per-vertex/per-face lighting)"});
+  p.programs.push_back({"setup.cl", {}, "cull, clip, snap to 64-bit edge functions"});
   p.programs.push_back({"bin.cl", {}, "triangles into 16-pixel tiles"});
   p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
+  // The light-view specialisations, only for the shadow methods present.
+  bool light_views = p.shadow_maps || p.planar_shadows || p.shadow_volumes;
+  if (p.shadow_maps)
+    p.programs.push_back({"vertex.cl", depth_only_defines(), "shadow-map faces: clip position only", "depth-only"});
+  if (light_views)
+    p.programs.push_back({"setup.cl", depth_only_defines(), "light-view and shadow-geometry triangles", "depth-only"});
+  if (p.shadow_maps)
+    p.programs.push_back({"raster.cl", depth_only_defines(), "32-bit depth per shadow-map texel", "depth-only"});
+  if (p.planar_shadows) {
+    p.programs.push_back({"shadow_planar.cl", {}, "casters projected onto the receiver plane"});
+    p.programs.push_back({"raster.cl", {"CLR_RASTER_MASK"}, "one bit per sample and planar light", "mask"});
+  }
+  if (p.shadow_volumes) {
+    p.programs.push_back({"shadow_volume.cl", {}, "silhouette quads and caps per caster triangle"});
+    p.programs.push_back({"raster.cl", {"CLR_RASTER_STENCIL"}, "z-fail count per sample", "stencil"});
+  }
   p.programs.push_back({"shade.cl", concat(light, shade), "the shading equation for the lights and models present"});
   p.programs.push_back({"output.cl", {}, "box filter + pixel format"});
   std::vector<std::string> oit_defines = concat(concat(light, shade), {"CLR_HAS_TRANSPARENCY"});
@@ -105,7 +143,8 @@ void plan_programs(FeaturePlan& p) {
   if (p.transparency == Transparency::linked_list) {
     p.programs.push_back({"oit_insert.cl", concat(concat(light, shade), {"CLR_HAS_TRANSPARENCY"}),
                           "transparent fragments shaded into per-pixel lists"});
-    p.programs.push_back({"resolve.cl", {"CLR_MAX_LAYERS=" + std::to_string(p.max_layers)},
+    p.programs.push_back({"resolve.cl",
+                          {"CLR_MAX_LAYERS=" + std::to_string(p.max_layers)},
                           "sort the nearest max_layers per sample and blend"});
   }
 }
@@ -136,9 +175,9 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
     }
   }
   p.passes.push_back({"camera view: vertex, setup, bin, raster", "every scene"});
-  if (p.gouraud)
+  if (p.runs_vertex_light())
     p.passes.push_back({"vertex_light", "Gouraud objects present"});
-  if (p.flat)
+  if (p.runs_face_light())
     p.passes.push_back({"face_light", "flat objects present"});
   if (p.transparency == Transparency::linked_list)
     p.passes.push_back({"transparent view: setup, bin, insert into per-pixel lists",
@@ -151,36 +190,40 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
                         "objects with alpha < 1, transparency.method weighted"});
   p.passes.push_back({"shade", "colour of every visible sample"});
   if (p.transparency == Transparency::linked_list)
-    p.passes.push_back({"resolve (max_layers " + std::to_string(p.max_layers) + ")",
-                        "blend the sorted lists over the opaque colour"});
+    p.passes.push_back(
+        {"resolve (max_layers " + std::to_string(p.max_layers) + ")", "blend the sorted lists over the opaque colour"});
   p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
                       "image format conversion on the device"});
   if (p.shadows.map_texels)
     p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
   if (p.shadow_volumes) {
-    p.buffers.push_back({"volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes), "a z-fail count per sample and volume light"});
-    p.buffers.push_back({"volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16), "caps and quads, 8 triangles per caster triangle"});
+    p.buffers.push_back({"volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes),
+                         "a z-fail count per sample and volume light"});
+    p.buffers.push_back({"volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16),
+                         "caps and quads, 8 triangles per caster triangle"});
   }
   if (p.planar_shadows) {
     p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
-    p.buffers.push_back({"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
+    p.buffers.push_back(
+        {"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
   }
   if (p.transparency == Transparency::weighted)
     p.buffers.push_back({"oit_accum", samples * 5 * 8, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))"});
   if (p.transparency == Transparency::linked_list) {
     p.buffers.push_back({"oit_heads", samples * 4, "list head per sample"});
-    p.buffers.push_back({"oit_nodes", samples * 2 * 32, "node pool, first estimate 2 per sample (grown on overflow, capped)"});
+    p.buffers.push_back(
+        {"oit_nodes", samples * 32, "node pool, first estimate 1 per sample (grown on overflow, capped)"});
   }
   p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
   p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
   p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
   p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
-  if (p.gouraud)
-    p.buffers.push_back({"vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets),
-                         "Gouraud colour sets per vertex (both sides)"});
-  if (p.flat)
-    p.buffers.push_back({"tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets),
-                         "flat colour sets per triangle (both sides)"});
+  if (p.runs_vertex_light())
+    p.buffers.push_back(
+        {"vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets), "Gouraud colour sets per vertex (both sides)"});
+  if (p.runs_face_light())
+    p.buffers.push_back(
+        {"tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets), "flat colour sets per triangle (both sides)"});
 }
 
 // Features compiled out of this build (CMake options): a clear error, never a
@@ -195,24 +238,20 @@ void reject_compiled_out(const Scene& scene, const FeaturePlan& p) {
         compiled_out("lights[" + std::to_string(i) + "].shadow", "CLRASTER_WITH_SHADOWS");
   if (!CLR_WITH_TRANSPARENCY && p.transparency != Transparency::none)
     compiled_out("transparency (objects with alpha < 1)", "CLRASTER_WITH_TRANSPARENCY");
-  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& l = scene.lights[i];
-  }
-
 }
 
 } // namespace
 
-const PlannedProgram& FeaturePlan::program(const std::string& file) const {
+const PlannedProgram& FeaturePlan::program(const std::string& file, const std::string& variant) const {
   for (const PlannedProgram& prog : programs)
-    if (prog.file == file)
+    if (prog.file == file && prog.variant == variant)
       return prog;
-  throw std::logic_error("feature plan has no program " + file);
+  throw std::logic_error("feature plan has no program " + file + (variant.empty() ? "" : " (" + variant + ")"));
 }
 
 int aov_code(const std::string& aov) {
-  static const char* names[] = {"color",    "normal",   "depth",    "albedo",   "diffuse",
-                                "specular", "ambient",  "emission", "shadow",   "triangle-id"};
+  static const char* names[] = {"color",    "normal",  "depth",    "albedo", "diffuse",
+                                "specular", "ambient", "emission", "shadow", "triangle-id"};
   if (aov.empty())
     return CLR_AOV_COLOR;
   for (int i = 0; i < 10; ++i)
@@ -237,7 +276,10 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   p.height = std::uint32_t(scene.image.height);
   p.sample_width = p.width << p.samples_log2;
   p.sample_height = p.height << p.samples_log2;
-  analyse_lights(scene, p);
+  p.lit = p.aov_code != CLR_AOV_NORMAL && p.aov_code != CLR_AOV_DEPTH && p.aov_code != CLR_AOV_ALBEDO &&
+          p.aov_code != CLR_AOV_TRIANGLE_ID;
+  if (p.lit)
+    analyse_lights(scene, p);
   analyse_objects(scene, p);
   analyse_transparency(scene, p);
   reject_compiled_out(scene, p);
@@ -258,6 +300,8 @@ std::string FeaturePlan::describe() const {
   s << "kernel programs:\n";
   for (const PlannedProgram& prog : programs) {
     s << "  " << prog.file;
+    if (!prog.variant.empty())
+      s << " [" << prog.variant << "]";
     for (const std::string& d : prog.defines)
       s << " -D" << d;
     s << "  (" << prog.why << ")\n";

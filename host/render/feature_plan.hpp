@@ -25,6 +25,7 @@ struct PlannedProgram {
   std::string file;
   std::vector<std::string> defines;
   std::string why;
+  std::string variant = {}; // "" for the camera view; "depth-only", "mask", "stencil" for light views
 };
 
 struct PlanOptions {
@@ -37,15 +38,18 @@ struct FeaturePlan {
   bool specular = false, attenuation = false, blinn = false;
   bool phong = false, gouraud = false, flat = false;
   bool perspective_correct = true;
-  int samples = 1, samples_log2 = 0; // per pixel; per axis log2
-  std::uint32_t width = 0, height = 0;                 // output pixels
-  std::uint32_t sample_width = 0, sample_height = 0;   // sample grid
-  int color_sets = 1;   // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)
-  int shadow_slots = 0;  // emitters with a shadow method
+  // False for the geometric AOVs (normal, depth, albedo, triangle-id): no
+  // light, shadow or per-vertex/per-face lighting is planned for them.
+  bool lit = true;
+  int samples = 1, samples_log2 = 0;                 // per pixel; per axis log2
+  std::uint32_t width = 0, height = 0;               // output pixels
+  std::uint32_t sample_width = 0, sample_height = 0; // sample grid
+  int color_sets = 1;                                // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)
+  int shadow_slots = 0;                              // emitters with a shadow method
   bool shadow_maps = false;
   int shadow_volumes = 0; // volume slots (one camera-view pass each)
   int planar_shadows = 0; // planar slots (one camera-view pass each)
-  ShadowPlan shadows;    // slots and shadow-map faces
+  ShadowPlan shadows;     // slots and shadow-map faces
   // Transparency as rendered: none when no object is transparent, for AOVs
   // (they show the nearest surface, unblended) or with method "none".
   Transparency transparency = Transparency::none;
@@ -58,9 +62,17 @@ struct FeaturePlan {
   std::vector<PlannedBuffer> buffers;
   std::vector<PlannedProgram> programs;
 
-  const PlannedProgram& program(const std::string& file) const;
+  bool runs_vertex_light() const { return lit && gouraud; }
+  bool runs_face_light() const { return lit && flat; }
+  const PlannedProgram& program(const std::string& file, const std::string& variant = "") const;
   std::string describe() const; // human-readable, one item per line
 };
+
+// The depth-only variant of vertex.cl, setup.cl and raster.cl (light views and
+// shadow geometry): the plan lists it, the passes and test harnesses build it.
+inline std::vector<std::string> depth_only_defines() {
+  return {"CLR_DEPTH_ONLY"};
+}
 
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options = {});
 

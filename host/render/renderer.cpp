@@ -81,10 +81,9 @@ std::string shadow_stage_name(const Scene& scene, const ShadowSlot& s) {
 
 struct Renderer::Impl {
   explicit Impl(const RenderOptions& o)
-      : options(o), device(o.device),
-        cache(device, !o.disk_cache        ? std::filesystem::path()
-                      : o.cache_dir.empty() ? ProgramCache::default_disk_dir()
-                                            : o.cache_dir) {}
+      : options(o), device(o.device), cache(device, !o.disk_cache         ? std::filesystem::path()
+                                                    : o.cache_dir.empty() ? ProgramCache::default_disk_dir()
+                                                                          : o.cache_dir) {}
 
   RenderOptions options;
   ClDevice device;
@@ -116,11 +115,15 @@ struct Renderer::Impl {
 
   // Views: the camera (opaque objects), every shadow-map face, every planar
   // slot, every volume slot, then the camera again for the transparent objects.
-  bool transparent_view() const { return plan.transparency != Transparency::none; }
+  bool transparent_view() const {
+    return plan.transparency != Transparency::none;
+  }
   std::size_t transparent_view_index() const {
     return 1 + plan.shadows.face_count() + std::size_t(plan.planar_shadows) + std::size_t(plan.shadow_volumes);
   }
-  std::size_t view_count() const { return transparent_view_index() + (transparent_view() ? 1 : 0); }
+  std::size_t view_count() const {
+    return transparent_view_index() + (transparent_view() ? 1 : 0);
+  }
   std::uint32_t max_oit_nodes() const {
     return std::uint32_t(std::min<std::size_t>(options.oit_memory_cap / sizeof(clr_OitNode), 0xFFFFFFF0u));
   }
@@ -175,10 +178,11 @@ void Renderer::Impl::prepare(const Scene& s) {
 #if CLR_WITH_TRANSPARENCY
   oit_pass = plan.transparency != Transparency::none ? std::make_unique<OitPass>(cache, plan) : nullptr;
 #endif
-  oit_capacity = plan.transparency == Transparency::linked_list ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
-                                2ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
-                            max_oit_nodes())
-                          : 0;
+  oit_capacity = plan.transparency == Transparency::linked_list
+                     ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
+                                                   1ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
+                                               max_oit_nodes())
+                     : 0;
   // First guesses; overflow grows them and re-renders (counted in stats.retries).
   raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
   bin_capacity = 2 * raster_capacity + 4096;
@@ -216,9 +220,9 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);
   view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
   view_buffers.counters.reserve(ctx, kCounterStride * view_count());
-  if (plan.gouraud)
+  if (plan.runs_vertex_light())
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
-  if (plan.flat)
+  if (plan.runs_face_light())
     shade_buffers.tri_colors.reserve(ctx, 2 * sets * 3 * b.tri_stride);
   shade_buffers.vis.reserve(ctx, grid.count());
   if (plan.planar_shadows)
@@ -322,8 +326,7 @@ void Renderer::Impl::prepare_volumes() {
 }
 
 // After the camera's raster: each volume slot's z-fail count into its stencil plane.
-void Renderer::Impl::enqueue_volumes(Launcher& l, const clr_ViewParams& camera,
-                                     const glm::dmat4& camera_view) {
+void Renderer::Impl::enqueue_volumes(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(camera);
   p.clear.u32(l, shadow_buffers.volume_stencil.buffer(), grid.count() * std::size_t(plan.shadow_volumes), 0);
@@ -339,14 +342,13 @@ void Renderer::Impl::enqueue_volumes(Launcher& l, const clr_ViewParams& camera,
     in.reach = s.volume_reach;
     cl::Buffer plane = shadow_buffers.volume_stencil.sub(std::size_t(s.volume_plane) * grid.count(), grid.count());
     Launcher::Scope scope(l, "shadow volume: light " + std::to_string(s.emitter.scene_light));
-    volume_pass->enqueue(l, p.clear, p.bin, in, scene_buffers, view_buffers, camera, plane,
-                         shade_buffers.vis.buffer(), grid.pitch);
+    volume_pass->enqueue(l, p.clear, p.bin, in, scene_buffers, view_buffers, camera, plane, shade_buffers.vis.buffer(),
+                         grid.pitch);
   }
 }
 
 // After the camera's vertex stage: each planar slot's projected casters into planar_mask.
-void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera,
-                                    const glm::dmat4& camera_view) {
+void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera, const glm::dmat4& camera_view) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(camera);
   p.clear.u32(l, shadow_buffers.planar_mask.buffer(), grid.count(), 0);
@@ -375,8 +377,7 @@ void Renderer::Impl::enqueue_planar(Launcher& l, const clr_ViewParams& camera,
 // The transparent objects through setup and binning again, their fragments
 // shaded into the per-pixel lists (after the opaque raster: lists keep only
 // fragments in front of the opaque surface).
-void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& params,
-                                         const LightSetup& lights) {
+void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& params, const LightSetup& lights) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
   view_buffers.select_view(transparent_view_index(), scene->objects.size());
@@ -388,8 +389,8 @@ void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& para
     p.setup.enqueue(l, scene_buffers, view_buffers, params);
     p.bin.enqueue(l, p.clear, view_buffers, params);
   }
-  oit_pass->before_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
-                                     lights.params, grid, oit_capacity});
+  oit_pass->before_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params, lights.params,
+                                     grid, oit_capacity});
 }
 
 #endif
@@ -415,8 +416,8 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
   }
 }
 
-void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
-                                   const LightSetup& lights, const glm::dmat4& camera_view) {
+void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights,
+                                   const glm::dmat4& camera_view) {
   CameraPasses& p = *passes;
   SampleGrid grid = sample_grid(params);
   // Every view's counters, so views that do not run this frame (reused
@@ -446,14 +447,13 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params,
   p.shade.enqueue(l, scene_buffers, view_buffers, shade_buffers, shadow_buffers, params, lights.params, grid);
 #if CLR_WITH_TRANSPARENCY
   if (oit_pass) {
-    oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params,
-                                      lights.params, grid, oit_capacity});
+    oit_pass->after_shade(l, OitFrame{scene_buffers, shade_buffers, shadow_buffers, view_buffers, params, lights.params,
+                                      grid, oit_capacity});
   }
 #endif
   if (read_image)
     p.output.enqueue(l, shade_buffers, grid, params.samples_log2, plan.width, plan.height,
-                   options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb,
-                   options.srgb);
+                     options.format == OutputFormat::rgb8 ? PixelFormat::rgb8 : PixelFormat::float_rgb, options.srgb);
 }
 
 // Grows setup_tris / bin_tri_ids to what the views needed; true when a view overflowed.
@@ -477,9 +477,8 @@ bool Renderer::Impl::grow_after_overflow(const std::vector<clr_Counters>& counte
     std::uint32_t need = counters[transparent_view_index() * kCounterStride].oit_nodes;
     std::uint32_t cap = max_oit_nodes();
     if (need > oit_capacity && oit_capacity < cap) { // grow up to the memory cap, then drop (counted)
-      oit_capacity = std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
-                                                 std::uint64_t(need) + need / 8 + 1024, 0xFFFFFFF0u)),
-                                             cap);
+      oit_capacity = std::min<std::uint32_t>(
+          std::uint32_t(std::min<std::uint64_t>(std::uint64_t(need) + need / 8 + 1024, 0xFFFFFFF0u)), cap);
       return true;
     }
   }
@@ -520,16 +519,15 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
     const clr_Counters& c = counters.front();
     if (grow_after_overflow(counters)) {
       if (attempt >= kMaxRetries)
-        throw std::runtime_error("render: buffers still overflow after " +
-                                 std::to_string(kMaxRetries) + " retries");
+        throw std::runtime_error("render: buffers still overflow after " + std::to_string(kMaxRetries) + " retries");
       ++stats.retries;
       continue;
     }
     stats.frame_device_ms = 0;
     for (const StageTime& s : stats.stages)
       stats.frame_device_ms += s.ms;
-    stats.counters = {scene_buffers.tri_count, c.culled, c.outside, c.clipped, c.raster_tris,
-                      c.bin_entries, c.fragments};
+    stats.counters = {scene_buffers.tri_count, c.culled,      c.outside,  c.clipped,
+                      c.raster_tris,           c.bin_entries, c.fragments};
     if (plan.transparency == Transparency::linked_list) {
       const clr_Counters& t = counters[transparent_view_index() * kCounterStride];
       stats.counters.oit_stored = std::min(t.oit_nodes, oit_capacity);
@@ -545,9 +543,13 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
-void Renderer::prepare(const Scene& scene) { impl_->prepare(scene); }
+void Renderer::prepare(const Scene& scene) {
+  impl_->prepare(scene);
+}
 
-RenderResult Renderer::render_frame(const Camera* camera) { return render_frame(camera, FrameOptions{}); }
+RenderResult Renderer::render_frame(const Camera* camera) {
+  return render_frame(camera, FrameOptions{});
+}
 
 RenderResult Renderer::render_frame(const Camera* camera, const FrameOptions& frame) {
   if (!impl_->scene)
@@ -560,8 +562,12 @@ RenderResult Renderer::render(const Scene& scene) {
   return render_frame();
 }
 
-const RenderStats& Renderer::stats() const { return impl_->stats; }
-std::string Renderer::device_description() const { return impl_->device.info().describe(); }
+const RenderStats& Renderer::stats() const {
+  return impl_->stats;
+}
+std::string Renderer::device_description() const {
+  return impl_->device.info().describe();
+}
 
 std::string RenderStats::describe() const {
   std::ostringstream s;
@@ -569,8 +575,7 @@ std::string RenderStats::describe() const {
   s.precision(3);
   s << "device: " << device << "\n";
   s << "compile: " << compile.compile_ms << " ms (" << compile.built_from_source << " built, "
-    << compile.loaded_from_disk << " from disk cache, " << compile.reused_in_memory
-    << " reused in memory)\n";
+    << compile.loaded_from_disk << " from disk cache, " << compile.reused_in_memory << " reused in memory)\n";
   for (const std::string& p : compile.programs)
     s << "  program " << p << "\n";
   s << "prepare: " << prepare_ms << " ms (upload, plan, passes; includes compile)\n";
@@ -579,11 +584,10 @@ std::string RenderStats::describe() const {
     s << ", " << retries << " re-render(s) after buffer growth";
   s << "\n";
   for (const StageTime& st : stages)
-    s << "  " << st.stage << ": " << st.ms << " ms (" << st.launches << " launch"
-      << (st.launches == 1 ? "" : "es") << ")\n";
-  s << "triangles: " << counters.triangles_in << " in, " << counters.culled << " culled, "
-    << counters.outside << " outside, " << counters.clipped << " clipped, "
-    << counters.raster_triangles << " rasterised\n";
+    s << "  " << st.stage << ": " << st.ms << " ms (" << st.launches << " launch" << (st.launches == 1 ? "" : "es")
+      << ")\n";
+  s << "triangles: " << counters.triangles_in << " in, " << counters.culled << " culled, " << counters.outside
+    << " outside, " << counters.clipped << " clipped, " << counters.raster_triangles << " rasterised\n";
   s << "bin entries: " << counters.bin_entries << ", fragments tested: " << counters.fragments << "\n";
   if (counters.oit_pool_bytes)
     s << "transparency: " << counters.oit_stored << " fragments stored, " << counters.oit_dropped

@@ -25,8 +25,8 @@ glm::dvec3 up_for(const glm::dvec3& dir) {
   return std::abs(dir.y) > 0.99 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
 }
 
-ShadowFace perspective_face(const glm::dvec3& pos, const glm::dvec3& dir, const glm::dvec3& up,
-                            double half_fov_deg, int res, const Bounds& b) {
+ShadowFace perspective_face(const glm::dvec3& pos, const glm::dvec3& dir, const glm::dvec3& up, double half_fov_deg,
+                            const Bounds& b) {
   ShadowFace f;
   f.light_view = look_at(pos, pos + dir, up);
   double t = std::tan(glm::radians(half_fov_deg));
@@ -62,15 +62,15 @@ ShadowFace directional_face(const glm::dvec3& dir, const Bounds& b) {
   return f;
 }
 
-std::vector<ShadowFace> map_faces(const Emitter& e, const Light& l, int res, const Bounds& b) {
+std::vector<ShadowFace> map_faces(const Emitter& e, const Light& l, const Bounds& b) {
   if (e.type == LightType::directional)
     return {directional_face(e.direction, b)};
   if (e.type == LightType::spot && l.cutoff_deg <= kCubeCutoffDeg)
-    return {perspective_face(e.position, e.direction, up_for(e.direction), l.cutoff_deg, res, b)};
+    return {perspective_face(e.position, e.direction, up_for(e.direction), l.cutoff_deg, b)};
   static const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   std::vector<ShadowFace> faces;
   for (const glm::dvec3& a : axes)
-    faces.push_back(perspective_face(e.position, a, up_for(a), 45.0, res, b));
+    faces.push_back(perspective_face(e.position, a, up_for(a), 45.0, b));
   return faces;
 }
 
@@ -138,7 +138,7 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
     s.resolution = (l.shadow.resolution + CLR_TILE_W - 1) / CLR_TILE_W * CLR_TILE_W;
     s.pcf = l.shadow.pcf;
     s.bias = l.shadow.bias ? *l.shadow.bias : -1.0;
-    s.faces = map_faces(e, l, s.resolution, bounds);
+    s.faces = map_faces(e, l, bounds);
     for (ShadowFace& f : s.faces) {
       f.params.width = f.params.height = std::uint32_t(s.resolution);
       f.params.tiles_x = f.params.width / CLR_TILE_W;
@@ -150,8 +150,8 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
   return plan;
 }
 
-void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view,
-                    std::vector<clr_ShadowLight>& lights, std::vector<clr_ShadowView>& views) {
+void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view, std::vector<clr_ShadowLight>& lights,
+                    std::vector<clr_ShadowView>& views) {
   lights.clear();
   views.clear();
   glm::dmat4 view_to_world = glm::inverse(camera_view);

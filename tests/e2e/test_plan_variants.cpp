@@ -71,8 +71,8 @@ Scene base_scene(Models models, bool specular, Reflection reflection = Reflectio
 
 // Behind the camera (eye at z = 4.5 looking towards -z): never rasterised.
 void add_hidden_object(Scene& s, Material m, Shading shading) {
-  Object& o = add_object(s, make_sphere(0.3, 8, 4), add_material(s, m),
-                         glm::translate(glm::dmat4(1.0), {0, 2.2, 9.0}), shading);
+  Object& o = add_object(s, make_sphere(0.3, 8, 4), add_material(s, m), glm::translate(glm::dmat4(1.0), {0, 2.2, 9.0}),
+                         shading);
   o.casts_shadows = false;
 }
 
@@ -122,38 +122,48 @@ Strings sorted(Strings v) {
 std::vector<VariantCase> variant_cases() {
   auto base = [](Models m, bool specular = true) { return [m, specular] { return base_scene(m, specular); }; };
   std::vector<VariantCase> c;
-  c.push_back({"SpotCodeWithADarkSpot", base(Models::mixed), [](Scene& s) { s.lights.push_back(dark_spot()); },
+  c.push_back({"SpotCodeWithADarkSpot",
+               base(Models::mixed),
+               [](Scene& s) { s.lights.push_back(dark_spot()); },
                {"CLR_HAS_SPOT"}});
-  c.push_back({"AttenuationCodeWithADarkAttenuatedLight", base(Models::mixed),
+  c.push_back({"AttenuationCodeWithADarkAttenuatedLight",
+               base(Models::mixed),
                [](Scene& s) {
                  Light l = dark(point_light({-2, 3, 1}, 1.0f));
                  l.attenuation = {1, 0.5, 0.25};
                  s.lights.push_back(l);
                },
                {"CLR_HAS_ATTENUATION"}});
-  c.push_back({"SpecularCodeWithAHiddenShinyObject", base(Models::mixed, false),
+  c.push_back({"SpecularCodeWithAHiddenShinyObject",
+               base(Models::mixed, false),
                [](Scene& s) { add_hidden_object(s, material(glm::vec3(0.5f), true), Shading::phong); },
                {"CLR_HAS_SPECULAR"}});
   c.push_back({"BlinnSpecularCodeWithAHiddenShinyObject",
                [] { return base_scene(Models::mixed, false, Reflection::blinn_phong); },
                [](Scene& s) { add_hidden_object(s, material(glm::vec3(0.5f), true), Shading::phong); },
                {"CLR_HAS_SPECULAR", "CLR_BLINN"}});
-  c.push_back({"GouraudCodeWithAHiddenGouraudObject", base(Models::phong),
+  c.push_back({"GouraudCodeWithAHiddenGouraudObject",
+               base(Models::phong),
                [](Scene& s) { add_hidden_object(s, material(glm::vec3(0.5f), true), Shading::gouraud); },
                {"CLR_HAS_GOURAUD"}});
-  c.push_back({"FlatCodeWithAHiddenFlatObject", base(Models::phong),
+  c.push_back({"FlatCodeWithAHiddenFlatObject",
+               base(Models::phong),
                [](Scene& s) { add_hidden_object(s, material(glm::vec3(0.5f), true), Shading::flat); },
                {"CLR_HAS_FLAT"}});
-  c.push_back({"PhongCodeWithAHiddenPhongObject", base(Models::interpolated),
+  c.push_back({"PhongCodeWithAHiddenPhongObject",
+               base(Models::interpolated),
                [](Scene& s) { add_hidden_object(s, material(glm::vec3(0.5f), true), Shading::phong); },
                {"CLR_HAS_PHONG"}});
-  c.push_back({"ShadowMapCodeWithADarkShadowedLight", base(Models::mixed),
+  c.push_back({"ShadowMapCodeWithADarkShadowedLight",
+               base(Models::mixed),
                [](Scene& s) { s.lights.push_back(dark_shadowed(ShadowMethod::map)); },
                {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_MAP", "CLR_COLOR_SETS=2"}});
-  c.push_back({"ShadowVolumeCodeWithADarkShadowedLight", base(Models::mixed),
+  c.push_back({"ShadowVolumeCodeWithADarkShadowedLight",
+               base(Models::mixed),
                [](Scene& s) { s.lights.push_back(dark_shadowed(ShadowMethod::volume)); },
                {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_VOLUME", "CLR_COLOR_SETS=2"}});
-  c.push_back({"PlanarShadowCodeWithADarkShadowedLight", base(Models::mixed),
+  c.push_back({"PlanarShadowCodeWithADarkShadowedLight",
+               base(Models::mixed),
                [](Scene& s) { s.lights.push_back(dark_shadowed(ShadowMethod::planar)); },
                {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW", "CLR_COLOR_SETS=2"}});
   auto hidden_glass = [](Transparency t) {
@@ -164,11 +174,20 @@ std::vector<VariantCase> variant_cases() {
       add_hidden_object(s, m, Shading::phong);
     };
   };
-  c.push_back({"LinkedListProgramsWithHiddenGlass", base(Models::mixed), hidden_glass(Transparency::linked_list),
-               {}, {"oit_insert.cl", "resolve.cl"}});
-  c.push_back({"SortedProgramsWithHiddenGlass", base(Models::mixed), hidden_glass(Transparency::sorted), {},
+  c.push_back({"LinkedListProgramsWithHiddenGlass",
+               base(Models::mixed),
+               hidden_glass(Transparency::linked_list),
+               {},
+               {"oit_insert.cl", "resolve.cl"}});
+  c.push_back({"SortedProgramsWithHiddenGlass",
+               base(Models::mixed),
+               hidden_glass(Transparency::sorted),
+               {},
                {"oit_sorted.cl"}});
-  c.push_back({"WeightedProgramsWithHiddenGlass", base(Models::mixed), hidden_glass(Transparency::weighted), {},
+  c.push_back({"WeightedProgramsWithHiddenGlass",
+               base(Models::mixed),
+               hidden_glass(Transparency::weighted),
+               {},
                {"oit_weighted.cl"}});
   // The general variant: every light type, attenuation, specular (Blinn),
   // every shading model and shadow method, linked lists; against the phong-only,
@@ -188,13 +207,15 @@ std::vector<VariantCase> variant_cases() {
                  hidden_glass(Transparency::linked_list)(s);
                },
                {"CLR_HAS_SPOT", "CLR_HAS_ATTENUATION", "CLR_HAS_SPECULAR", "CLR_BLINN", "CLR_HAS_GOURAUD",
-                "CLR_HAS_FLAT", "CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=3", "CLR_HAS_SHADOW_MAP",
-                "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PLANAR_SHADOW", "CLR_COLOR_SETS=4"},
+                "CLR_HAS_FLAT", "CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=3", "CLR_HAS_SHADOW_MAP", "CLR_HAS_SHADOW_VOLUME",
+                "CLR_HAS_PLANAR_SHADOW", "CLR_COLOR_SETS=4"},
                {"oit_insert.cl", "resolve.cl"}});
   return c;
 }
 
-void PrintTo(const VariantCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const VariantCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 struct Rendered {
   RenderResult image;
@@ -223,8 +244,8 @@ template <class T> std::string difference(const std::vector<T>& a, const std::ve
     return "";
   std::ostringstream s;
   s.precision(9);
-  s << n << " of " << a.size() << " values differ, first at " << first << " (pixel " << first / 3 << "): "
-    << +a[first] << " vs " << +b[first];
+  s << n << " of " << a.size() << " values differ, first at " << first << " (pixel " << first / 3 << "): " << +a[first]
+    << " vs " << +b[first];
   return s.str();
 }
 
@@ -288,6 +309,60 @@ TEST(PlanVariants, BaseScenesAreLitAndSpecularMatters) {
   shadowed.lights.back().intensity = 1.0f;
   EXPECT_NE(difference(shiny.image.rgb, render_with(spot, OutputFormat::float_rgb).image.rgb), "");
   EXPECT_NE(difference(shiny.image.rgb, render_with(shadowed, OutputFormat::float_rgb).image.rgb), "");
+}
+
+// The plan is the whole truth about compilation: the renderer builds exactly
+// the programs (file and defines) the plan lists, no more and no fewer, for a
+// plain scene, one with every shadow method, transparency, and a geometric AOV.
+TEST(PlanVariants, RendererBuildsExactlyThePlannedPrograms) {
+  struct Case {
+    std::string name, aov;
+    std::function<Scene()> scene;
+  };
+  auto every_shadow = [] {
+    Scene s = base_scene(Models::mixed, true);
+    for (ShadowMethod m : {ShadowMethod::map, ShadowMethod::volume, ShadowMethod::planar}) {
+      s.lights.push_back(dark_shadowed(m));
+      s.lights.back().intensity = 0.5f;
+    }
+    return s;
+  };
+  std::vector<Case> cases = {
+      {"phong", "", [] { return base_scene(Models::phong, true); }},
+      {"every shadow method", "", every_shadow},
+      {"every shadow method, normal AOV", "normal", every_shadow},
+      {"linked-list transparency", "",
+       [] {
+         Scene s = base_scene(Models::mixed, true);
+         s.render.transparency = Transparency::linked_list;
+         Material glass = material(glm::vec3(0.4f), false);
+         glass.alpha = 0.5f;
+         add_object(s, make_sphere(0.5, 12, 6), add_material(s, glass), glm::translate(glm::dmat4(1.0), {0, 0.5, 1}));
+         return s;
+       }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Scene scene = c.scene();
+    FeaturePlan plan = make_feature_plan(scene, PlanOptions{c.aov});
+    std::set<std::string> planned, built;
+    for (const PlannedProgram& p : plan.programs) {
+      std::string label = p.file;
+      for (std::size_t k = 0; k < p.defines.size(); ++k)
+        label += (k ? " " : " [") + p.defines[k];
+      planned.insert(label + (p.defines.empty() ? "" : "]"));
+    }
+    RenderOptions o;
+    o.aov = c.aov;
+    Renderer r(o);
+    r.render(scene);
+    for (std::string line : r.stats().compile.programs) { // "LABEL built|disk-hit N ms"
+      for (int token = 0; token < 3; ++token)
+        line.erase(line.rfind(' '));
+      built.insert(line);
+    }
+    EXPECT_EQ(built, planned) << plan.describe();
+  }
 }
 
 } // namespace

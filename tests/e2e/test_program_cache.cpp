@@ -339,16 +339,11 @@ TEST(ProgramCache, DefinesArePartOfTheKey) {
   EXPECT_EQ(ProgramCache::build_options({"A", "B=2"}), "-cl-std=CL1.2 -DA -DB=2");
 }
 
-// KNOWN GAP (reported; host/cl is not this test's to change): a cache file
-// holding a valid binary of ANOTHER program is loaded and trusted, because
-// try_load_binary only checks that the device accepts the bytes. Here that
-// fails later with CL_INVALID_KERNEL_NAME; a swapped variant of the same file
-// (e.g. raster.cl [CLR_DEPTH_ONLY] under raster.cl's name, same kernel names)
-// would silently run the wrong code. Names are content hashes, so this needs
-// tampering or a hash collision, not a source edit. A fix would store the
-// key (or options + source hash) in the file and compare it on load. Enable
-// this test with that fix.
-TEST(ProgramCache, DISABLED_ForeignBinaryUnderAProgramsNameIsNotTrusted) {
+// Each cache file's header names its program's key: a file holding ANOTHER
+// program's valid binary (tampering, or a hash collision) is rebuilt, never
+// run. Without the header check this fails with CL_INVALID_KERNEL_NAME; a
+// swapped variant with the same kernel names would silently run wrong code.
+TEST(ProgramCache, ForeignBinaryUnderAProgramsNameIsNotTrusted) {
   // Two programs' binaries, then each file holds the other's: a stale or
   // foreign binary (kernel names missing) must not be used.
   fs::path dir = private_scratch("cache");
@@ -365,6 +360,8 @@ TEST(ProgramCache, DISABLED_ForeignBinaryUnderAProgramsNameIsNotTrusted) {
   ProgramCache c(device(), dir);
   EXPECT_NO_THROW(c.kernel("clear.cl", {}, "clear_u32"));
   EXPECT_NO_THROW(c.kernel("output.cl", {}, "output_rgb8"));
+  EXPECT_EQ(c.stats().loaded_from_disk, 0);
+  EXPECT_EQ(c.stats().built_from_source, 2);
 }
 
 } // namespace

@@ -8,8 +8,10 @@
 // The expected define lists are built from two sets per row: the lighting set
 // L (light types, specular, attenuation, Blinn) and the shading set S
 // (shadows, AOV, interpolation, shading models, colour sets); the plan gives
-// vertex.cl and shade.cl L+S, setup.cl S, and the transparency programs L+S
-// plus CLR_HAS_TRANSPARENCY (see expected_programs).
+// shade.cl L+S, vertex.cl L+S only when vertex_light / face_light run (else
+// none), setup.cl none, the transparency programs L+S plus
+// CLR_HAS_TRANSPARENCY, and one light-view variant per shadow method present
+// (see expected_programs). Geometric AOVs have no L and no shading-model set.
 #include "clr_shared.h"
 #include "render/feature_plan.hpp"
 #include "support/scene_builder.hpp"
@@ -103,13 +105,38 @@ Strings cat(Strings a, const Strings& b) {
 }
 
 // Program file -> expected defines, from the row's lighting and shading sets.
+bool contains(const Strings& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+// Programs are keyed "file" for the camera view and "file [variant]" for the
+// light-view specialisations.
 std::map<std::string, Strings> expected_programs(const Strings& L, const Strings& S,
-                                                 Transparency oit = Transparency::none,
-                                                 int max_layers = 16) {
+                                                 Transparency oit = Transparency::none, int max_layers = 16) {
+  // vertex.cl needs the feature defines only for vertex_light / face_light.
+  bool per_vertex_or_face = contains(S, "CLR_HAS_GOURAUD") || contains(S, "CLR_HAS_FLAT");
   std::map<std::string, Strings> p = {
-      {"clear.cl", {}}, {"vertex.cl", cat(L, S)}, {"setup.cl", S}, {"bin.cl", {}},
-      {"raster.cl", {}}, {"shade.cl", cat(L, S)}, {"output.cl", {}},
+      {"clear.cl", {}},  {"vertex.cl", per_vertex_or_face ? cat(L, S) : Strings{}},
+      {"setup.cl", {}},  {"bin.cl", {}},
+      {"raster.cl", {}}, {"shade.cl", cat(L, S)},
+      {"output.cl", {}},
   };
+  bool maps = contains(S, "CLR_HAS_SHADOW_MAP"), planar = contains(S, "CLR_HAS_PLANAR_SHADOW"),
+       volume = contains(S, "CLR_HAS_SHADOW_VOLUME");
+  if (maps) {
+    p["vertex.cl [depth-only]"] = {"CLR_DEPTH_ONLY"};
+    p["raster.cl [depth-only]"] = {"CLR_DEPTH_ONLY"};
+  }
+  if (maps || planar || volume)
+    p["setup.cl [depth-only]"] = {"CLR_DEPTH_ONLY"};
+  if (planar) {
+    p["shadow_planar.cl"] = {};
+    p["raster.cl [mask]"] = {"CLR_RASTER_MASK"};
+  }
+  if (volume) {
+    p["shadow_volume.cl"] = {};
+    p["raster.cl [stencil]"] = {"CLR_RASTER_STENCIL"};
+  }
   Strings oit_defines = cat(cat(L, S), {"CLR_HAS_TRANSPARENCY"});
   if (oit == Transparency::linked_list) {
     p["oit_insert.cl"] = oit_defines;
@@ -133,13 +160,6 @@ struct PlanCase {
   // Exact sizes of some buffers (bytes); vis and color are checked for every row.
   std::map<std::string, std::uint64_t> sizes = {};
 };
-
-// NOTE (reported, not fixed here): the plan emits CLR_COLOR_SETS=1+slots for
-// every shadowed scene, also when no object is Gouraud or flat, where no kernel
-// reads it (colour sets exist only under CLR_HAS_GOURAUD / CLR_HAS_FLAT): an
-// unneeded define that makes one more variant of vertex/setup/shade per slot
-// count. The rows record today's plan; drop unused_color_sets() once it stops.
-std::string unused_color_sets(int slots) { return "CLR_COLOR_SETS=" + std::to_string(1 + slots); }
 
 const Strings kPhong = {"CLR_HAS_PHONG"};
 const Strings kPoint = {"CLR_HAS_POINT"};
@@ -203,7 +223,8 @@ std::vector<PlanCase> plan_cases() {
                  s.lights[1].attenuation = {1, 0.2, 0.05};
                  return s;
                },
-               "", passes_with({}, {}), buffers_with(), expected_programs({"CLR_HAS_POINT", "CLR_HAS_ATTENUATION"}, kPhong)});
+               "", passes_with({}, {}), buffers_with(),
+               expected_programs({"CLR_HAS_POINT", "CLR_HAS_ATTENUATION"}, kPhong)});
 
   c.push_back({"DefaultAttenuationOnSpotAndPoint",
                [] {
@@ -230,7 +251,8 @@ std::vector<PlanCase> plan_cases() {
                  s.objects[1].material_override = add_material(s, shiny());
                  return s;
                },
-               "", passes_with({}, {}), buffers_with(), expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPECULAR"}, kPhong)});
+               "", passes_with({}, {}), buffers_with(),
+               expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPECULAR"}, kPhong)});
 
   c.push_back({"SpecularBlinnPhong",
                [] {
@@ -263,7 +285,8 @@ std::vector<PlanCase> plan_cases() {
                  o.material_override = -1;
                  return s;
                },
-               "", passes_with({}, {}), buffers_with(), expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPECULAR"}, kPhong)});
+               "", passes_with({}, {}), buffers_with(),
+               expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPECULAR"}, kPhong)});
 
   c.push_back({"Gouraud",
                [] {
@@ -335,109 +358,103 @@ std::vector<PlanCase> plan_cases() {
                passes_with({"shadow map 1 x 512^2 for light 1 (depth-only vertex, setup, bin, raster)"}, {}),
                buffers_with({"shadow_maps"}),
                expected_programs({"CLR_HAS_SPOT"},
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG",
-                                  unused_color_sets(1)}),
+                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG"}),
                0,
                {{"shadow_maps", 512ull * 512 * 4}}});
 
-  c.push_back({"ShadowMapPcfOnAPointLightIsACube",
-               [] {
-                 Scene s = base_scene();
-                 s.lights[1].shadow.method = ShadowMethod::map;
-                 s.lights[1].shadow.resolution = 256;
-                 s.lights[1].shadow.pcf = 3;
-                 return s;
-               },
-               "",
-               passes_with({"shadow map 6 x 256^2 for light 1 (depth-only vertex, setup, bin, raster)"}, {}),
-               buffers_with({"shadow_maps"}),
-               expected_programs(kPoint,
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG",
-                                  unused_color_sets(1)}),
-               0,
-               {{"shadow_maps", 6ull * 256 * 256 * 4}}});
+  c.push_back(
+      {"ShadowMapPcfOnAPointLightIsACube",
+       [] {
+         Scene s = base_scene();
+         s.lights[1].shadow.method = ShadowMethod::map;
+         s.lights[1].shadow.resolution = 256;
+         s.lights[1].shadow.pcf = 3;
+         return s;
+       },
+       "",
+       passes_with({"shadow map 6 x 256^2 for light 1 (depth-only vertex, setup, bin, raster)"}, {}),
+       buffers_with({"shadow_maps"}),
+       expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG"}),
+       0,
+       {{"shadow_maps", 6ull * 256 * 256 * 4}}});
 
-  c.push_back({"ShadowVolume",
-               [] {
-                 Scene s = base_scene();
-                 s.lights[1].shadow.method = ShadowMethod::volume;
-                 return s;
-               },
-               "",
-               passes_with({"shadow volume for light 1 (extrude, setup, bin, z-fail stencil raster)"}, {}),
-               buffers_with({"volume_stencil", "volume_vtx + volume_tris"}),
-               expected_programs(kPoint,
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG",
-                                  unused_color_sets(1)}),
-               0,
-               {{"volume_stencil", kSamples * 4}}});
+  c.push_back(
+      {"ShadowVolume",
+       [] {
+         Scene s = base_scene();
+         s.lights[1].shadow.method = ShadowMethod::volume;
+         return s;
+       },
+       "",
+       passes_with({"shadow volume for light 1 (extrude, setup, bin, z-fail stencil raster)"}, {}),
+       buffers_with({"volume_stencil", "volume_vtx + volume_tris"}),
+       expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG"}),
+       0,
+       {{"volume_stencil", kSamples * 4}}});
 
-  c.push_back({"PlanarShadow",
-               [] {
-                 Scene s = base_scene();
-                 s.lights[1].shadow.method = ShadowMethod::planar;
-                 s.lights[1].shadow.plane = {0, 1, 0, 0};
-                 return s;
-               },
-               "",
-               passes_with({"planar shadow for light 1 on 1 receiver object(s) (project, setup, bin, mask raster)"},
-                           {}),
-               buffers_with({"planar_mask", "planar_vtx + planar_tris"}),
-               expected_programs(kPoint,
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW", "CLR_HAS_PHONG",
-                                  unused_color_sets(1)}),
-               0,
-               {{"planar_mask", kSamples * 4}}});
+  c.push_back(
+      {"PlanarShadow",
+       [] {
+         Scene s = base_scene();
+         s.lights[1].shadow.method = ShadowMethod::planar;
+         s.lights[1].shadow.plane = {0, 1, 0, 0};
+         return s;
+       },
+       "",
+       passes_with({"planar shadow for light 1 on 1 receiver object(s) (project, setup, bin, mask raster)"}, {}),
+       buffers_with({"planar_mask", "planar_vtx + planar_tris"}),
+       expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW", "CLR_HAS_PHONG"}),
+       0,
+       {{"planar_mask", kSamples * 4}}});
 
-  c.push_back({"EveryShadowMethodWithGouraudCarriesColourSets",
-               [] {
-                 Scene s = base_scene();
-                 s.objects[1].shading = Shading::gouraud;
-                 s.lights[1].shadow.method = ShadowMethod::volume;
-                 s.lights.push_back(directional_light({-1, -2, -1}, 0.5f));
-                 s.lights.back().shadow.method = ShadowMethod::planar;
-                 s.lights.push_back(spot_light({0, 4, 0}, {0, -1, 0}, 30, 5.0f));
-                 s.lights.back().shadow.method = ShadowMethod::map;
-                 s.lights.back().shadow.resolution = 128;
-                 s.lights.push_back(point_light({-2, 3, 1}, 3.0f)); // unshadowed: colour set 0
-                 return s;
-               },
-               "",
-               passes_with({"shadow volume for light 1 (extrude, setup, bin, z-fail stencil raster)",
-                            "planar shadow for light 2 on 1 receiver object(s) (project, setup, bin, mask raster)",
-                            "shadow map 1 x 128^2 for light 3 (depth-only vertex, setup, bin, raster)"},
-                           {"vertex_light"}),
-               buffers_with({"shadow_maps", "volume_stencil", "volume_vtx + volume_tris", "planar_mask",
-                             "planar_vtx + planar_tris"},
-                            {"vtx_colors"}),
-               expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPOT", "CLR_HAS_DIRECTIONAL"},
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=3", "CLR_HAS_SHADOW_MAP",
-                                  "CLR_HAS_PLANAR_SHADOW", "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG",
-                                  "CLR_HAS_GOURAUD", "CLR_COLOR_SETS=4"}),
-               0,
-               {{"shadow_maps", 128ull * 128 * 4}, {"volume_stencil", kSamples * 4}, {"planar_mask", kSamples * 4}}});
+  c.push_back(
+      {"EveryShadowMethodWithGouraudCarriesColourSets",
+       [] {
+         Scene s = base_scene();
+         s.objects[1].shading = Shading::gouraud;
+         s.lights[1].shadow.method = ShadowMethod::volume;
+         s.lights.push_back(directional_light({-1, -2, -1}, 0.5f));
+         s.lights.back().shadow.method = ShadowMethod::planar;
+         s.lights.push_back(spot_light({0, 4, 0}, {0, -1, 0}, 30, 5.0f));
+         s.lights.back().shadow.method = ShadowMethod::map;
+         s.lights.back().shadow.resolution = 128;
+         s.lights.push_back(point_light({-2, 3, 1}, 3.0f)); // unshadowed: colour set 0
+         return s;
+       },
+       "",
+       passes_with({"shadow volume for light 1 (extrude, setup, bin, z-fail stencil raster)",
+                    "planar shadow for light 2 on 1 receiver object(s) (project, setup, bin, mask raster)",
+                    "shadow map 1 x 128^2 for light 3 (depth-only vertex, setup, bin, raster)"},
+                   {"vertex_light"}),
+       buffers_with(
+           {"shadow_maps", "volume_stencil", "volume_vtx + volume_tris", "planar_mask", "planar_vtx + planar_tris"},
+           {"vtx_colors"}),
+       expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPOT", "CLR_HAS_DIRECTIONAL"},
+                         {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=3", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PLANAR_SHADOW",
+                          "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG", "CLR_HAS_GOURAUD", "CLR_COLOR_SETS=4"}),
+       0,
+       {{"shadow_maps", 128ull * 128 * 4}, {"volume_stencil", kSamples * 4}, {"planar_mask", kSamples * 4}}});
 
-  c.push_back({"AreaLightShadowMapHasASlotPerSample",
-               [] {
-                 Scene s = base_scene();
-                 s.lights[1].area = AreaLight{{1, 1}, 4};
-                 s.lights[1].direction = {0, -1, 0};
-                 s.lights[1].shadow.method = ShadowMethod::map;
-                 s.lights[1].shadow.resolution = 64;
-                 return s;
-               },
-               "",
-               passes_with({"shadow map 6 x 64^2 for light 1 sample 0 (depth-only vertex, setup, bin, raster)",
-                            "shadow map 6 x 64^2 for light 1 sample 1 (depth-only vertex, setup, bin, raster)",
-                            "shadow map 6 x 64^2 for light 1 sample 2 (depth-only vertex, setup, bin, raster)",
-                            "shadow map 6 x 64^2 for light 1 sample 3 (depth-only vertex, setup, bin, raster)"},
-                           {}),
-               buffers_with({"shadow_maps"}),
-               expected_programs(kPoint,
-                                 {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=4", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG",
-                                  unused_color_sets(4)}),
-               0,
-               {{"shadow_maps", 4ull * 6 * 64 * 64 * 4}}});
+  c.push_back(
+      {"AreaLightShadowMapHasASlotPerSample",
+       [] {
+         Scene s = base_scene();
+         s.lights[1].area = AreaLight{{1, 1}, 4};
+         s.lights[1].direction = {0, -1, 0};
+         s.lights[1].shadow.method = ShadowMethod::map;
+         s.lights[1].shadow.resolution = 64;
+         return s;
+       },
+       "",
+       passes_with({"shadow map 6 x 64^2 for light 1 sample 0 (depth-only vertex, setup, bin, raster)",
+                    "shadow map 6 x 64^2 for light 1 sample 1 (depth-only vertex, setup, bin, raster)",
+                    "shadow map 6 x 64^2 for light 1 sample 2 (depth-only vertex, setup, bin, raster)",
+                    "shadow map 6 x 64^2 for light 1 sample 3 (depth-only vertex, setup, bin, raster)"},
+                   {}),
+       buffers_with({"shadow_maps"}),
+       expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=4", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PHONG"}),
+       0,
+       {{"shadow_maps", 4ull * 6 * 64 * 64 * 4}}});
 
   auto transparent = [](Transparency t, int max_layers = 16) {
     return [t, max_layers] {
@@ -449,37 +466,66 @@ std::vector<PlanCase> plan_cases() {
       return s;
     };
   };
-  c.push_back({"TransparencyLinkedList", transparent(Transparency::linked_list),
+  c.push_back(
+      {"TransparencyLinkedList",
+       transparent(Transparency::linked_list),
+       "",
+       passes_with({}, {"transparent view: setup, bin, insert into per-pixel lists"}, {"resolve (max_layers 16)"}),
+       buffers_with({"oit_heads", "oit_nodes"}),
+       expected_programs(kPoint, kPhong, Transparency::linked_list),
+       0,
+       {{"oit_heads", kSamples * 4}, {"oit_nodes", kSamples * 32}}});
+
+  c.push_back(
+      {"TransparencyLinkedListMaxLayers5", transparent(Transparency::linked_list, 5), "",
+       passes_with({}, {"transparent view: setup, bin, insert into per-pixel lists"}, {"resolve (max_layers 5)"}),
+       buffers_with({"oit_heads", "oit_nodes"}), expected_programs(kPoint, kPhong, Transparency::linked_list, 5)});
+
+  c.push_back({"TransparencySorted", transparent(Transparency::sorted), "",
+               passes_with({}, {"transparent view: setup, bin, per-tile sort; blend after shading"}), buffers_with(),
+               expected_programs(kPoint, kPhong, Transparency::sorted)});
+
+  c.push_back({"TransparencyWeighted",
+               transparent(Transparency::weighted),
                "",
-               passes_with({}, {"transparent view: setup, bin, insert into per-pixel lists"},
-                           {"resolve (max_layers 16)"}),
-               buffers_with({"oit_heads", "oit_nodes"}), expected_programs(kPoint, kPhong, Transparency::linked_list),
-               0,
-               {{"oit_heads", kSamples * 4}, {"oit_nodes", kSamples * 2 * 32}}});
-
-  c.push_back({"TransparencyLinkedListMaxLayers5", transparent(Transparency::linked_list, 5),
-               "",
-               passes_with({}, {"transparent view: setup, bin, insert into per-pixel lists"},
-                           {"resolve (max_layers 5)"}),
-               buffers_with({"oit_heads", "oit_nodes"}),
-               expected_programs(kPoint, kPhong, Transparency::linked_list, 5)});
-
-  c.push_back({"TransparencySorted", transparent(Transparency::sorted),
-               "", passes_with({}, {"transparent view: setup, bin, per-tile sort; blend after shading"}),
-               buffers_with(), expected_programs(kPoint, kPhong, Transparency::sorted)});
-
-  c.push_back({"TransparencyWeighted", transparent(Transparency::weighted),
-               "", passes_with({}, {"transparent view: setup, bin, weighted accumulate; composite after shading"}),
-               buffers_with({"oit_accum"}), expected_programs(kPoint, kPhong, Transparency::weighted),
+               passes_with({}, {"transparent view: setup, bin, weighted accumulate; composite after shading"}),
+               buffers_with({"oit_accum"}),
+               expected_programs(kPoint, kPhong, Transparency::weighted),
                0,
                {{"oit_accum", kSamples * 5 * 8}}});
 
-  c.push_back({"TransparencyMethodNone", transparent(Transparency::none),
-               "", passes_with({}, {}), buffers_with(), expected_programs(kPoint, kPhong)});
+  c.push_back({"TransparencyMethodNone", transparent(Transparency::none), "", passes_with({}, {}), buffers_with(),
+               expected_programs(kPoint, kPhong)});
 
-  c.push_back({"AovNormalTurnsTransparencyOff", transparent(Transparency::linked_list),
+  c.push_back({"AovNormalTurnsTransparencyOff", transparent(Transparency::linked_list), "normal", passes_with({}, {}),
+               buffers_with(), expected_programs({}, {"CLR_AOV=" + std::to_string(CLR_AOV_NORMAL)})});
+
+  c.push_back({"AovNormalOnAShadowedGouraudSceneHasNoLightingOrShadowPass",
+               [] {
+                 Scene s = base_scene();
+                 s.objects[1].shading = Shading::gouraud;
+                 s.objects[0].shading = Shading::flat;
+                 s.lights[1].shadow.method = ShadowMethod::map;
+                 s.lights.push_back(directional_light({-1, -2, -1}, 0.5f));
+                 s.lights.back().shadow.method = ShadowMethod::volume;
+                 return s;
+               },
                "normal", passes_with({}, {}), buffers_with(),
-               expected_programs(kPoint, {"CLR_AOV=" + std::to_string(CLR_AOV_NORMAL), "CLR_HAS_PHONG"})});
+               expected_programs({}, {"CLR_AOV=" + std::to_string(CLR_AOV_NORMAL)})});
+
+  c.push_back(
+      {"AovShadowKeepsTheShadowPasses",
+       [] {
+         Scene s = base_scene();
+         s.lights[1].shadow.method = ShadowMethod::planar;
+         s.lights[1].shadow.plane = {0, 1, 0, 0};
+         return s;
+       },
+       "shadow",
+       passes_with({"planar shadow for light 1 on 1 receiver object(s) (project, setup, bin, mask raster)"}, {}),
+       buffers_with({"planar_mask", "planar_vtx + planar_tris"}),
+       expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW",
+                                  "CLR_AOV=" + std::to_string(CLR_AOV_SHADOW), "CLR_HAS_PHONG"})});
 
   c.push_back({"AovTriangleIdUsesOneSample",
                [] {
@@ -488,7 +534,7 @@ std::vector<PlanCase> plan_cases() {
                  return s;
                },
                "triangle-id", passes_with({}, {}), buffers_with(),
-               expected_programs(kPoint, {"CLR_AOV=" + std::to_string(CLR_AOV_TRIANGLE_ID), "CLR_HAS_PHONG"})});
+               expected_programs({}, {"CLR_AOV=" + std::to_string(CLR_AOV_TRIANGLE_ID)})});
 
   c.push_back({"AovDepthKeepsTheSampleGrid",
                [] {
@@ -497,12 +543,14 @@ std::vector<PlanCase> plan_cases() {
                  return s;
                },
                "depth", passes_with({}, {}, {}, "output (box filter 4 samples)"), buffers_with(),
-               expected_programs(kPoint, {"CLR_AOV=" + std::to_string(CLR_AOV_DEPTH), "CLR_HAS_PHONG"}), 1});
+               expected_programs({}, {"CLR_AOV=" + std::to_string(CLR_AOV_DEPTH)}), 1});
 
   return c;
 }
 
-void PrintTo(const PlanCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const PlanCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 Strings sorted(Strings v) {
   std::sort(v.begin(), v.end());
@@ -533,8 +581,9 @@ TEST_P(FeaturePlanTable, PassesBuffersAndDefinesAreExactlyTheExpectedOnes) {
 
   std::map<std::string, Strings> programs;
   for (const PlannedProgram& p : plan.programs) {
-    EXPECT_EQ(programs.count(p.file), 0u) << "program planned twice: " << p.file;
-    programs[p.file] = sorted(p.defines);
+    std::string key = p.variant.empty() ? p.file : p.file + " [" + p.variant + "]";
+    EXPECT_EQ(programs.count(key), 0u) << "program planned twice: " << key;
+    programs[key] = sorted(p.defines);
   }
   std::map<std::string, Strings> expected;
   for (const auto& [file, defines] : c.programs)
