@@ -84,6 +84,8 @@ def median(v):
 BENCH_FRAMES = re.compile(r"^frames: (\d+) \(warm-up (\d+)\).*?: median ([\d.]+) ms/frame wall "
                           r"\(min ([\d.]+), max ([\d.]+)\), device ([\d.]+) ms", re.M)
 BENCH_STAGE = re.compile(r"^  (.+?)\s+median\s+([\d.]+) ms\s+\(min ([\d.]+), max ([\d.]+)\)", re.M)
+# The kernels of a scoped stage (a shadow map), printed beneath it as "      raster  N ms median (...)".
+BENCH_PART = re.compile(r"^      (\S+)\s+([\d.]+) ms median\s+\(min ([\d.]+), max ([\d.]+)\)")
 BENCH_SCENE = re.compile(r"^scene: (\S+)\s+(\d+)x(\d+)\s+(\d+) samples\s+(\d+) triangles", re.M)
 
 
@@ -96,6 +98,14 @@ def parse_bench(text):
            "stages": {}}
     for s in BENCH_STAGE.finditer(text):
         out["stages"][s.group(1).strip()] = float(s.group(2))
+    out["parts"] = {}  # scoped stage -> {kernel stage: median ms}
+    current = None
+    for line in text.splitlines():
+        stage, part = BENCH_STAGE.match(line), BENCH_PART.match(line)
+        if stage:
+            current = stage.group(1).strip()
+        elif part and current:
+            out["parts"].setdefault(current, {})[part.group(1)] = float(part.group(2))
     sc = BENCH_SCENE.search(text)
     if sc:
         out.update(width=int(sc.group(2)), height=int(sc.group(3)), samples=int(sc.group(4)),

@@ -191,9 +191,12 @@ def stage_rows(name, facts, cnt, st, bench, L):
         mb = faces * (V * 28 + T * 112) + texels * 4
         add(stage, T * faces, "triangle-faces", "triangles/s", bw * T * faces / max(mb, 1),
             "bandwidth (depth-only vertex + setup + map)", mb / bw,
-            lambda r, faces=faces: (f"{faces:.0f} face(s): each runs the whole depth-only pipeline over all "
-                                    f"{T:,} triangles (vertex, setup, bin, raster); setup and raster are compute-"
-                                    "bound like the camera view's, see those rows"))
+            lambda r, faces=faces, parts=bench.get("parts", {}).get(stage, {}): (
+                f"{faces:.0f} face(s): each runs the whole depth-only pipeline over all {T:,} triangles"
+                + (" (" + ", ".join(f"{k} {v:.1f} ms" for k, v in parts.items() if v >= 0.05) + ")" if parts
+                   else " (vertex, setup, bin, raster)")
+                + "; raster and setup are compute-bound like the camera view's (tile tests of a "
+                f"{(texels / max(faces, 1)) ** 0.5:.0f}^2 face), not bandwidth-bound"))
     # gouraud / flat lighting
     add("vertex_light", 2 * V, "vertex sides", "lit vertices/s", phong_rate, f"Phong micro-kernel, {nl} light(s)",
         2 * V / phong_rate, lambda r: "per-vertex colour sets for both sides; gathers of material per vertex")

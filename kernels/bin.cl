@@ -14,7 +14,7 @@
 #define BIN_SCATTER 1
 
 /* Walks the tiles of one raster triangle, counting or scattering. */
-inline void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
+CLR_INLINE void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
                      volatile __global uint* tile_counts, __global const uint* tile_offsets,
                      __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
   __global const clr_RasterTri* t = setup_tris + tri;
@@ -50,7 +50,7 @@ inline void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const c
     atomic_add(&counters->bin_entries, entries);
 }
 
-inline uint raster_tri_count(const clr_ViewParams* view, volatile __global clr_Counters* counters) {
+CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global clr_Counters* counters) {
   return min(counters->raster_tris, view->raster_capacity);
 }
 

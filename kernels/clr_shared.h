@@ -23,6 +23,10 @@
 typedef uint clr_u32;
 typedef int clr_i32;
 typedef float clr_f32;
+/* Kernel helpers are forced inline: PoCL's inliner leaves the larger ones
+ * (raster_row, the light loop, the shading helpers) as calls, and a call
+ * passes every float16 and long16 argument through the stack. */
+#define CLR_INLINE inline __attribute__((always_inline))
 #else
 #include <cstdint>
 typedef std::uint32_t clr_u32;

@@ -12,12 +12,12 @@
 #include "lib/shade_sample.clh"
 
 /* Farther first; equal depths by ascending triangle id (deterministic). */
-inline bool draws_before(__global const clr_RasterTri* tris, uint a, uint b) {
+CLR_INLINE bool draws_before(__global const clr_RasterTri* tris, uint a, uint b) {
   uint ka = tris[a].sort_key, kb = tris[b].sort_key;
   return ka != kb ? ka > kb : tris[a].tri_id < tris[b].tri_id;
 }
 
-inline void sift_down(__global uint* ids, __global const clr_RasterTri* tris, uint root, uint n) {
+CLR_INLINE void sift_down(__global uint* ids, __global const clr_RasterTri* tris, uint root, uint n) {
   for (;;) {
     uint child = 2 * root + 1;
     if (child >= n)

@@ -15,7 +15,7 @@
 #define WB_ONE 1048576.0f /* 2^20: fixed-point scale */
 #define WB_CHANNELS 5     /* r, g, b (c a w), a w, log2 prod (1 - a) */
 
-inline float16 wb_weight(float16 z, float16 alpha) {
+CLR_INLINE float16 wb_weight(float16 z, float16 alpha) {
   float16 a = z * 0.2f, b = z * (1.0f / 200.0f);
   float16 b3 = b * b * b;
   return alpha * clamp(10.0f / (1e-5f + a * a + b3 * b3), 1e-2f, 3e3f);

@@ -10,7 +10,7 @@
 /* Mean of the pixel's s x s samples, summed pairwise (a tree): exact for a
  * pixel whose samples are all equal, so uniform regions (the background) keep
  * their value bit for bit under supersampling. */
-inline float3 box_filter(__global const float* color, uint plane_stride, uint pitch, uint x, uint y,
+CLR_INLINE float3 box_filter(__global const float* color, uint plane_stride, uint pitch, uint x, uint y,
                          uint samples_log2) {
   uint s = 1u << samples_log2, n = s * s;
   float3 v[16];
@@ -25,7 +25,7 @@ inline float3 box_filter(__global const float* color, uint plane_stride, uint pi
   return v[0] / (float)n;
 }
 
-inline float srgb_encode(float c) {
+CLR_INLINE float srgb_encode(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
@@ -51,7 +51,7 @@ __kernel void output_float(__global const float* color, uint plane_stride, uint 
   vstore3(c, (size_t)y * width + x, out);
 }
 
-inline float16 srgb_encode16(float16 c) {
+CLR_INLINE float16 srgb_encode16(float16 c) {
   return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c,
                 c <= (float16)0.0031308f);
 }

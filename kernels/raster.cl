@@ -35,7 +35,7 @@ typedef ulong16 key16;
 /* Merges one row's nearest keys into the target: test first, atomic only
  * when nearer; or, for tiles owned by one work-group, a plain store. */
 #ifndef CLR_RASTER_SHARED_TILES
-inline void raster_store_row(__global void* dst, key16 best) {
+CLR_INLINE void raster_store_row(__global void* dst, key16 best) {
 #ifdef CLR_DEPTH_ONLY
   vstore16(best, 0, (__global uint*)dst);
 #else
@@ -44,7 +44,7 @@ inline void raster_store_row(__global void* dst, key16 best) {
 }
 #endif
 #ifdef CLR_DEPTH_ONLY
-inline void raster_merge_row(volatile __global uint* dst, key16 best) {
+CLR_INLINE void raster_merge_row(volatile __global uint* dst, key16 best) {
   uint16 cur = vload16(0, (__global uint*)dst);
   if (!any(best < cur))
     return;
@@ -55,7 +55,7 @@ inline void raster_merge_row(volatile __global uint* dst, key16 best) {
       atomic_min(dst + k, b[k]);
 }
 #else
-inline void raster_merge_row(volatile __global ulong* dst, key16 best) {
+CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
   ulong16 cur = vload16(0, (__global ulong*)dst);
   if (!any(best < cur))
     return;

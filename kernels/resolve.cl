@@ -13,10 +13,10 @@
 #endif
 #define FIXED_ONE 16777216.0f /* 2^24: fixed-point scale of the fold sums */
 
-inline ulong sort_key(__global const clr_OitNode* n) { return ((ulong)n->depth_key << 32) | n->tri_id; }
+CLR_INLINE ulong sort_key(__global const clr_OitNode* n) { return ((ulong)n->depth_key << 32) | n->tri_id; }
 
 /* Folds node n into the order-independent tail sums. */
-inline void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, long* sum_a) {
+CLR_INLINE void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, long* sum_a) {
   float a = clamp(n->alpha, 0.0f, 1.0f);
   *log_t += (long)(fmax(log2(fmax(1.0f - a, 1e-30f)), -100.0f) * FIXED_ONE);
   for (int k = 0; k < 3; ++k)

@@ -13,13 +13,13 @@
 #include "lib/precise.clh"
 #include "lib/vec16.clh"
 
-inline float4 load_clip_vertex(__global const float* vtx, uint stride, uint v) {
+CLR_INLINE float4 load_clip_vertex(__global const float* vtx, uint stride, uint v) {
   return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)],
                   vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
 }
 
 /* True when all three vertices are outside one of the view's planes. */
-inline bool outside_view(float4 v0, float4 v1, float4 v2, const clr_ViewParams* view) {
+CLR_INLINE bool outside_view(float4 v0, float4 v1, float4 v2, const clr_ViewParams* view) {
   float w = (float)view->width, h = (float)view->height;
   if (v0.w < view->near && v1.w < view->near && v2.w < view->near)
     return true;
@@ -36,16 +36,16 @@ inline bool outside_view(float4 v0, float4 v1, float4 v2, const clr_ViewParams* 
 
 /* det [X; Y; W] of the three vertices: < 0 for a front face (counter-clockwise
  * in y-up NDC is clockwise in y-down sample space), valid for any w. */
-inline real homogeneous_det(float4 v0, float4 v1, float4 v2) {
+CLR_INLINE real homogeneous_det(float4 v0, float4 v1, float4 v2) {
   real3 c0 = (real3)(v0.x, v0.y, v0.z), c1 = (real3)(v1.x, v1.y, v1.z), c2 = (real3)(v2.x, v2.y, v2.z);
   return dot(c0, cross(c1, c2));
 }
 
 /* Projects and snaps one clipped vertex; z is the depth value interpolated by the rasterizer. */
-inline int2 snap_vertex(float4 v) { return convert_int2_rte((float2)(v.x, v.y) / v.z * (float)CLR_SUBPIXEL_SIZE); }
-inline float vertex_depth(float4 v, uint orthographic) { return orthographic ? v.w : 1.0f / v.w; }
+CLR_INLINE int2 snap_vertex(float4 v) { return convert_int2_rte((float2)(v.x, v.y) / v.z * (float)CLR_SUBPIXEL_SIZE); }
+CLR_INLINE float vertex_depth(float4 v, uint orthographic) { return orthographic ? v.w : 1.0f / v.w; }
 
-inline void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
+CLR_INLINE void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
   int2 d = to - from;
   t->a[i] = -d.y;
   t->b[i] = d.x;
@@ -59,7 +59,7 @@ inline void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
 /* Writes one raster triangle if it covers any sample; `front_sign` is the
  * expected sign of the snapped area (a piece whose snapped area has the other
  * sign or is zero is a sliver that vanished in snapping). */
-inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int front_sign,
+CLR_INLINE void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int front_sign,
                             float sort_depth, const clr_ViewParams* view,
                             __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
   int2 s0 = snap_vertex(p0), s1 = snap_vertex(p1), s2 = snap_vertex(p2);
@@ -105,7 +105,7 @@ inline void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int fr
   t->sort_key = as_uint(fmax(sort_depth, 0.0f));
 }
 
-inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
+CLR_INLINE void setup_triangle_impl(uint tri_id, __global const uint4* tris,
                                 __global const clr_ObjectXform* xforms, __global const float* vtx,
                                 uint stride, const clr_ViewParams* view,
                                 __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
@@ -156,7 +156,7 @@ inline void setup_triangle_impl(uint tri_id, __global const uint4* tris,
 
 #define LANE16 ((uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 
-inline float16 gather_component(__global const float* vtx, uint stride, int comp, uint16 v) {
+CLR_INLINE float16 gather_component(__global const float* vtx, uint stride, int comp, uint16 v) {
   __global const float* a = vtx + CLR_VTX_AT(comp, 0, stride);
   uint16 idx = v * 4u;
   return CLR_GATHER16_ARRAY(a, idx);
@@ -166,14 +166,14 @@ typedef struct Verts16 {
   float16 X[3], Y[3], W[3], D[3];
 } Verts16;
 
-inline int16 inside_guard(const Verts16* v, int k, const clr_ViewParams* view) {
+CLR_INLINE int16 inside_guard(const Verts16* v, int k, const clr_ViewParams* view) {
   float w = (float)view->width, h = (float)view->height;
   return v->D[k] >= view->near && v->X[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
          (w + CLR_GUARD_PIXELS) * v->W[k] - v->X[k] >= 0.0f && v->Y[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
          (h + CLR_GUARD_PIXELS) * v->W[k] - v->Y[k] >= 0.0f;
 }
 
-inline int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
+CLR_INLINE int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
   float w = (float)view->width, h = (float)view->height;
   int16 o = v->D[0] < view->near && v->D[1] < view->near && v->D[2] < view->near;
   o |= v->D[0] > view->far && v->D[1] > view->far && v->D[2] > view->far;
@@ -184,10 +184,10 @@ inline int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
   return o;
 }
 
-inline uint popcount16(int16 m) { return (uint)clr_hsum16(m & 1); }
+CLR_INLINE uint popcount16(int16 m) { return (uint)clr_hsum16(m & 1); }
 
 /* Edge i from vertex `from` to `to`: a = -dy, b = dx, c = dy*from.x - dx*from.y. */
-inline void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c, int16* not_top_left) {
+CLR_INLINE void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c, int16* not_top_left) {
   int16 dx = tx - fx, dy = ty - fy;
   *a = -dy;
   *b = dx;

@@ -15,12 +15,12 @@
 
 #define PLANAR_MAX_VERTS 5 /* a triangle clipped by two planes */
 
-inline float3 view_pos(__global const float* vtx, uint stride, uint v) {
+CLR_INLINE float3 view_pos(__global const float* vtx, uint stride, uint v) {
   return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 
 /* Keeps the part of polygon poly[0..n) where f(p) = dot(q.xyz, p) + q.w >= 0. */
-inline int clip_keep(float3* poly, int n, float4 q) {
+CLR_INLINE int clip_keep(float3* poly, int n, float4 q) {
   float3 out[PLANAR_MAX_VERTS + 1];
   int m = 0;
   for (int i = 0; i < n; ++i) {
@@ -39,14 +39,14 @@ inline int clip_keep(float3* poly, int n, float4 q) {
 }
 
 /* Camera view space -> homogeneous sample space (as vertex_transform). */
-inline float4 to_sample_space(float3 p, const clr_ViewParams* view) {
+CLR_INLINE float4 to_sample_space(float3 p, const clr_ViewParams* view) {
   float d = -p.z, w = view->orthographic ? 1.0f : d;
   float X = (p.x * view->proj_x + w) * (0.5f * (float)view->width);
   float Y = (w - p.y * view->proj_y) * (0.5f * (float)view->height);
   return (float4)(X, Y, w, d);
 }
 
-inline void store_vertex(__global float* out, uint stride, uint v, float4 c) {
+CLR_INLINE void store_vertex(__global float* out, uint stride, uint v, float4 c) {
   out[CLR_VTX_AT(CLR_VTX_X, v, stride)] = c.x;
   out[CLR_VTX_AT(CLR_VTX_Y, v, stride)] = c.y;
   out[CLR_VTX_AT(CLR_VTX_W, v, stride)] = c.z;

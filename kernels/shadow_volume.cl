@@ -20,37 +20,37 @@
 
 #define VOL_TRIS 8 /* per input triangle: 2 caps + 3 quads x 2 */
 
-inline float3 view_pos(__global const float* vtx, uint stride, uint v) {
+CLR_INLINE float3 view_pos(__global const float* vtx, uint stride, uint v) {
   return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
-inline float4 clip_vertex(__global const float* vtx, uint stride, uint v) {
+CLR_INLINE float4 clip_vertex(__global const float* vtx, uint stride, uint v) {
   return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)],
                   vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
 }
 
 /* Camera view space -> homogeneous sample space (as vertex_transform). */
-inline float4 to_sample_space(float3 p, const clr_ViewParams* view) {
+CLR_INLINE float4 to_sample_space(float3 p, const clr_ViewParams* view) {
   float d = -p.z, w = view->orthographic ? 1.0f : d;
   return (float4)((p.x * view->proj_x + w) * (0.5f * (float)view->width),
                   (w - p.y * view->proj_y) * (0.5f * (float)view->height), w, d);
 }
 
 /* Does the triangle face away from the light (so it is flipped to face it)? */
-inline bool faces_away(float3 p0, float3 p1, float3 p2, float4 light) {
+CLR_INLINE bool faces_away(float3 p0, float3 p1, float3 p2, float4 light) {
   float3 n = cross(p1 - p0, p2 - p0);
   float3 to_light = light.w != 0.0f ? light.xyz - p0 : -light.xyz;
   return dot(n, to_light) < 0.0f;
 }
 
 /* The point beyond every receiver on the light's ray through p. */
-inline float3 extrude(float3 p, float4 light, float reach) {
+CLR_INLINE float3 extrude(float3 p, float4 light, float reach) {
   if (light.w == 0.0f)
     return p + light.xyz * reach;
   float3 d = p - light.xyz;
   return light.xyz + d * (reach / fmax(length(d), 1e-30f));
 }
 
-inline void store_tri(__global float* out, uint stride, uint slot, float4 a, float4 b, float4 c) {
+CLR_INLINE void store_tri(__global float* out, uint stride, uint slot, float4 a, float4 b, float4 c) {
   float4 v[3] = {a, b, c};
   for (int j = 0; j < 3; ++j) {
     uint i = 3 * slot + j;

@@ -7,20 +7,20 @@
 #include "clr_shared.h"
 #include "lib/vec16.clh"
 
-inline clr_v3 xform_point(__global const float* m, clr_v3 p) {
+CLR_INLINE clr_v3 xform_point(__global const float* m, clr_v3 p) {
   return v3(mad(m[0], p.x, mad(m[1], p.y, mad(m[2], p.z, m[3]))),
             mad(m[4], p.x, mad(m[5], p.y, mad(m[6], p.z, m[7]))),
             mad(m[8], p.x, mad(m[9], p.y, mad(m[10], p.z, m[11]))));
 }
 
-inline clr_v3 xform_dir(__global const float* m, clr_v3 d) {
+CLR_INLINE clr_v3 xform_dir(__global const float* m, clr_v3 d) {
   return v3(mad(m[0], d.x, mad(m[1], d.y, m[2] * d.z)), mad(m[4], d.x, mad(m[5], d.y, m[6] * d.z)),
             mad(m[8], d.x, mad(m[9], d.y, m[10] * d.z)));
 }
 
 /* 16 records of 4 floats (lanes a, b, c, d) for block `block`: the 64 floats
  * are contiguous, so four 16-float stores after a 4-way interleave. */
-inline void store_records(__global float* dst, uint block, float16 a, float16 b, float16 c, float16 d) {
+CLR_INLINE void store_records(__global float* dst, uint block, float16 a, float16 b, float16 c, float16 d) {
   float16 ab_lo = shuffle2(a, b, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
   float16 ab_hi = shuffle2(a, b, (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
   float16 cd_lo = shuffle2(c, d, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
@@ -36,7 +36,7 @@ inline void store_records(__global float* dst, uint block, float16 a, float16 b,
 }
 
 /* Lanes of 16 consecutive records (component `k` of each). */
-inline float16 load_record_lane(__global const float* src, uint block, int k) {
+CLR_INLINE float16 load_record_lane(__global const float* src, uint block, int k) {
   float16 r0 = vload16(0, src + (size_t)block * 64), r1 = vload16(1, src + (size_t)block * 64);
   float16 r2 = vload16(2, src + (size_t)block * 64), r3 = vload16(3, src + (size_t)block * 64);
   uint16 m = (uint16)(0, 4, 8, 12, 16, 20, 24, 28, 0, 4, 8, 12, 16, 20, 24, 28) + (uint)k;
@@ -44,7 +44,7 @@ inline float16 load_record_lane(__global const float* src, uint block, int k) {
   return shuffle2(lo, hi, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
 }
 
-inline void vertex_transform_impl(uint block, __global const float* mesh_pos,
+CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos,
                                   __global const float* mesh_nrm, uint mesh_stride,
                                   __global const uint* block_object,
                                   __global const clr_ObjectXform* xforms, clr_ViewParams view,
@@ -84,7 +84,7 @@ __kernel void vertex_transform(__global const float* mesh_pos, __global const fl
 #include "lib/lighting.clh"
 
 /* Writes the colour sets of one side for 16 items (vertices or triangles). */
-inline void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p,
+CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p,
                              clr_v3 n, clr_v3 v, const clr_Mat16* m, uint side, uint block,
                              __global float* colors, uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
@@ -98,7 +98,7 @@ inline void store_color_sets(__global const clr_Light* lights, const clr_ShadePa
   }
 }
 
-inline clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint block) {
+CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint block) {
   __global const float* rec = vtx + CLR_VTX_AT(first, 0, stride);
   return v3(load_record_lane(rec, block, 0), load_record_lane(rec, block, 1), load_record_lane(rec, block, 2));
 }

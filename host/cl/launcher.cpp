@@ -21,31 +21,43 @@ cl::NDRange round_up(const cl::NDRange& global, const cl::NDRange& local) {
 
 } // namespace
 
-void Launcher::launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global,
-                      cl::NDRange local) {
+void Launcher::launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local) {
   for (cl_uint i = 0; i < global.dimensions(); ++i)
     if (global.get()[i] == 0)
       return; // nothing to do (an empty view or list)
   cl::Event event;
   std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
-  cl_call("clEnqueueNDRangeKernel(" + stage + ": " + name + ")", [&] {
-    queue_.enqueueNDRangeKernel(kernel, cl::NullRange, round_up(global, local), local, nullptr,
-                                &event);
-  });
-  events_.emplace_back(scope_.empty() ? stage : scope_, event);
+  cl_call("clEnqueueNDRangeKernel(" + stage + ": " + name + ")",
+          [&] { queue_.enqueueNDRangeKernel(kernel, cl::NullRange, round_up(global, local), local, nullptr, &event); });
+  events_.push_back({scope_, stage, event});
 }
+
+namespace {
+
+StageTime& entry(std::vector<StageTime>& list, const std::string& stage) {
+  auto it = std::find_if(list.begin(), list.end(), [&](const StageTime& s) { return s.stage == stage; });
+  if (it == list.end())
+    it = list.insert(list.end(), StageTime{stage, 0, 0, {}});
+  return *it;
+}
+
+} // namespace
 
 std::vector<StageTime> Launcher::collect() {
   cl_call("clFinish", [&] { queue_.finish(); });
   std::vector<StageTime> out;
-  for (auto& [stage, event] : events_) {
+  for (auto& [scope, stage, event] : events_) {
     cl_ulong start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
     cl_ulong end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
-    auto it = std::find_if(out.begin(), out.end(), [&](const StageTime& s) { return s.stage == stage; });
-    if (it == out.end())
-      it = out.insert(out.end(), StageTime{stage, 0, 0});
-    it->ms += double(end - start) * 1e-6;
-    ++it->launches;
+    double ms = double(end - start) * 1e-6;
+    StageTime& top = entry(out, scope.empty() ? stage : scope);
+    top.ms += ms;
+    ++top.launches;
+    if (!scope.empty()) {
+      StageTime& part = entry(top.parts, stage);
+      part.ms += ms;
+      ++part.launches;
+    }
   }
   events_.clear();
   return out;

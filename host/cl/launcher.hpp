@@ -16,6 +16,9 @@ struct StageTime {
   std::string stage;
   double ms = 0;
   int launches = 0;
+  // For a scoped stage (a shadow map, a transparency pass): its launches by
+  // their own stage name (vertex, setup, bin, raster...), in first-launch order.
+  std::vector<StageTime> parts;
 };
 
 class Launcher {
@@ -46,16 +49,18 @@ public:
 private:
   std::string scope_;
   cl::CommandQueue& queue_;
-  std::vector<std::pair<std::string, cl::Event>> events_;
+  struct Timed {
+    std::string scope, stage; // scope empty when none was open
+    cl::Event event;
+  };
+  std::vector<Timed> events_;
 };
 
 // Sets kernel arguments first..first+n-1 in order, naming the kernel in errors.
 template <class... Args> void set_args_from(cl::Kernel& kernel, cl_uint first, const Args&... args) {
   cl_uint index = first;
   std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
-  (cl_call("clSetKernelArg(" + name + ", " + std::to_string(index) + ")",
-           [&] { kernel.setArg(index++, args); }),
-   ...);
+  (cl_call("clSetKernelArg(" + name + ", " + std::to_string(index) + ")", [&] { kernel.setArg(index++, args); }), ...);
 }
 
 // Sets kernel arguments 0..n-1 in order.

@@ -90,6 +90,8 @@ int run_bench(const BenchArgs& a) {
   std::vector<double> wall, device;
   std::map<std::string, std::vector<double>> per_stage;
   std::vector<std::string> stage_order;
+  std::map<std::string, std::vector<double>> per_part;        // "stage\npart" -> ms per frame
+  std::map<std::string, std::vector<std::string>> part_order; // stage -> its parts in order
   double first_frame_ms = 0;
   for (int i = 0; i < a.warmup + a.frames; ++i) {
     clr::Camera cam = a.orbit ? orbit_camera(scene.camera, i, a.frames) : scene.camera;
@@ -108,6 +110,12 @@ int run_bench(const BenchArgs& a) {
       if (!per_stage.count(s.stage))
         stage_order.push_back(s.stage);
       per_stage[s.stage].push_back(s.ms);
+      for (const clr::StageTime& part : s.parts) {
+        std::vector<std::string>& order = part_order[s.stage];
+        if (std::find(order.begin(), order.end(), part.stage) == order.end())
+          order.push_back(part.stage);
+        per_part[s.stage + "\n" + part.stage].push_back(part.ms);
+      }
     }
   }
   const clr::RenderStats& st = renderer.stats();
@@ -126,6 +134,13 @@ int run_bench(const BenchArgs& a) {
   for (const std::string& name : stage_order) {
     auto [smin, smax] = mm(per_stage[name]);
     std::printf("  %-14s median %8.3f ms  (min %.3f, max %.3f)\n", name.c_str(), median(per_stage[name]), smin, smax);
+    // The kernels of a scoped stage, worded so that "median N ms" parsers of
+    // the stage lines (bench/*.py) do not count them twice.
+    for (const std::string& part : part_order[name]) {
+      const std::vector<double>& v = per_part[name + "\n" + part];
+      auto [pmin, pmax] = mm(v);
+      std::printf("      %-12s %8.3f ms median  (min %.3f, max %.3f)\n", part.c_str(), median(v), pmin, pmax);
+    }
   }
   return 0;
 }

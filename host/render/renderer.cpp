@@ -583,9 +583,15 @@ std::string RenderStats::describe() const {
   if (retries)
     s << ", " << retries << " re-render(s) after buffer growth";
   s << "\n";
-  for (const StageTime& st : stages)
-    s << "  " << st.stage << ": " << st.ms << " ms (" << st.launches << " launch" << (st.launches == 1 ? "" : "es")
+  auto line = [&s](const StageTime& st, const char* indent) {
+    s << indent << st.stage << ": " << st.ms << " ms (" << st.launches << " launch" << (st.launches == 1 ? "" : "es")
       << ")\n";
+  };
+  for (const StageTime& st : stages) {
+    line(st, "  ");
+    for (const StageTime& part : st.parts)
+      line(part, "    ");
+  }
   s << "triangles: " << counters.triangles_in << " in, " << counters.culled << " culled, " << counters.outside
     << " outside, " << counters.clipped << " clipped, " << counters.raster_triangles << " rasterised\n";
   s << "bin entries: " << counters.bin_entries << ", fragments tested: " << counters.fragments << "\n";

@@ -96,8 +96,7 @@ MaskCompare compare_mask(const Scene& s, int receiver, int band) {
           int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
           // The shadow boundary, or the receiver's silhouette (a shadow edge
           // hidden under its caster still aliases next to it).
-          near_boundary |= (vis_ref(xx, yy) < 0.5f) != (vr < 0.5f) ||
-                           obj[std::size_t(yy) * w + xx] != receiver;
+          near_boundary |= (vis_ref(xx, yy) < 0.5f) != (vr < 0.5f) || obj[std::size_t(yy) * w + xx] != receiver;
         }
       r.far_mismatches += !near_boundary;
     }
@@ -366,8 +365,7 @@ TEST(SoftShadows, AreaLightHasUmbraAndPenumbraLikeTheReference) {
   // A 1 x 1 area light of 16 samples: each sample its own volume (or map);
   // the mean visibility must match the reference's (same sample pattern).
   for (ShadowMethod method : {ShadowMethod::volume, ShadowMethod::map}) {
-    Light l = point_with(method == ShadowMethod::volume ? volume_shadow() : map_shadow(1024),
-                         {0.3, 3.0, 0.2});
+    Light l = point_with(method == ShadowMethod::volume ? volume_shadow() : map_shadow(1024), {0.3, 3.0, 0.2});
     l.direction = {0, -1, 0};
     l.area = AreaLight{{1.0, 1.0}, 16};
     Scene s = box_over_plane(l);
@@ -397,6 +395,35 @@ bool has_stage(const RenderStats& st, const std::string& prefix) {
     if (t.stage.rfind(prefix, 0) == 0)
       return true;
   return false;
+}
+
+// A shadow map's stage is one line of --stats with its kernels beneath it:
+// the parts are the depth-only stages and add up to the stage.
+TEST(Shadows, ShadowMapStageListsItsKernelsAsParts) {
+  Scene m = box_over_plane(point_with(map_shadow(256)));
+  Renderer r;
+  r.render(m);
+  const StageTime* map = nullptr;
+  for (const StageTime& t : r.stats().stages) {
+    if (t.stage == "shadow map: light 1")
+      map = &t;
+    else
+      EXPECT_TRUE(t.parts.empty()) << t.stage;
+  }
+  ASSERT_NE(map, nullptr);
+  std::vector<std::string> names;
+  double sum = 0;
+  int launches = 0;
+  for (const StageTime& p : map->parts) {
+    names.push_back(p.stage);
+    sum += p.ms;
+    launches += p.launches;
+  }
+  for (const char* stage : {"vertex", "setup", "bin", "raster"})
+    EXPECT_NE(std::find(names.begin(), names.end(), stage), names.end()) << stage;
+  EXPECT_EQ(launches, map->launches);
+  EXPECT_NEAR(sum, map->ms, 1e-9 * std::max(1.0, map->ms));
+  EXPECT_NE(r.stats().describe().find("\n    raster: "), std::string::npos);
 }
 
 TEST(Shadows, MethodNoneRunsNoShadowPass) {
