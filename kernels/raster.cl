@@ -1,11 +1,12 @@
 /* raster.cl - coverage and depth per tile.
- * One work-group per tile, one work-item per tile row, 16 samples of the row
- * in vector lanes (pocl-notes: 22x over one sample per work-item). Each
- * work-item walks the tile's triangle list (bin.cl) keeping the minimum 64-bit
- * depth|id key per lane, so the nearest fragment wins, equal depths go to the
- * lower triangle id, and no result depends on thread timing or list order.
- * The row is then merged into the visibility buffer. A tile belongs to one
- * work-group, so by default its rows are stored whole (every sample written:
+ * One work-item per tile, 16 samples of a row in vector lanes (pocl-notes:
+ * 22x over one sample per work-item), the tile's rows in private arrays. Each
+ * work-item walks the tile's triangle list (bin.cl), each triangle over the
+ * rows of its bounding box only, keeping the minimum 64-bit depth|id key per
+ * sample, so the nearest fragment wins, equal depths go to the lower triangle
+ * id, and no result depends on thread timing or list order. The rows are
+ * then merged into the visibility buffer. A tile belongs to one work-item,
+ * so by default its rows are stored whole (every sample written:
  * no clear needed, no lock: measured faster, see docs/performance.md);
  * -DCLR_RASTER_SHARED_TILES instead merges with a test and an atomic min on
  * the key (the path for tiles whose list is split across work-groups; tested
@@ -67,6 +68,7 @@ CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
 }
 #endif
 
+
 __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                            __global const uint* tile_offsets, __global const uint* bin_tri_ids,
 #if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
@@ -78,85 +80,95 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #endif
                            uint pitch, volatile __global clr_Counters* counters,
                            __global const ulong* scene_vis) {
-  uint tile = get_group_id(0);
+  uint tile = get_global_id(0);
+  if (tile >= view.tiles_x * view.tiles_y)
+    return;
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
-  int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
+  int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
-  long ys = sample_subpixel(y);
   long16 xs = row_sample_x(x0);
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
   int16 covered = 0;
+  /* One work-item per tile, its rows in private arrays: a triangle visits
+     only the rows of its bounding box (small triangles span a few). */
 #if defined(CLR_RASTER_MASK)
-  int16 any_cover = 0;
+  int16 any_cover[CLR_TILE_H];
+  for (int r = 0; r < CLR_TILE_H; ++r)
+    any_cover[r] = 0;
 #elif defined(CLR_RASTER_STENCIL)
-  int16 count = 0;
+  int16 count[CLR_TILE_H];
   /* The visible surface's distance key per lane; volume faces at or behind it count. */
-  uint16 scene_hi = convert_uint16(vload16(0, scene_vis + (size_t)y * pitch + x0) >> 32);
+  uint16 scene_hi[CLR_TILE_H];
+  for (int r = 0; r < CLR_TILE_H; ++r) {
+    count[r] = 0;
+    scene_hi[r] = convert_uint16(vload16(0, scene_vis + (size_t)(y0 + r) * pitch + x0) >> 32);
+  }
 #elif !defined(CLR_RASTER_COUNT)
-  key16 best = KEY_CLEAR;
+  key16 best[CLR_TILE_H];
+  for (int r = 0; r < CLR_TILE_H; ++r)
+    best[r] = KEY_CLEAR;
 #endif
   for (uint i = begin; i < end; ++i) {
-    uint tri = bin_tri_ids[i];
-    __global const clr_RasterTri* t = setup_tris + tri;
-    if (y < t->min_y || y > t->max_y)
-      continue;
-    float16 z_row = 0.0f;
-    long16 mask = raster_row(t, x0, xs, ys, &z_row);
-    if (!any(mask))
-      continue;
-#if defined(CLR_RASTER_COUNT)
-    int c[16];
-    vstore16(convert_int16(mask), 0, c);
-    for (int k = 0; k < 16; ++k)
-      if (c[k])
-        atomic_inc(target + (size_t)y * pitch + x0 + k);
-#elif defined(CLR_RASTER_MASK)
-    any_cover |= convert_int16(mask);
-#elif defined(CLR_RASTER_STENCIL)
-    /* No far plane here: back caps lie beyond everything by construction. */
-    uint16 hi = depth_key_hi(z_row, view.orthographic);
-    int16 counted = convert_int16(mask) & (hi >= scene_hi);
-    count += select((int16)0, (t->bias & CLR_RASTER_BACK) ? (int16)1 : (int16)-1, counted);
-#else
-    float16 z = z_row;
-    mask &= depth_within_far(z, &view);
-#ifdef CLR_DEPTH_ONLY
-    key16 key = depth_key_hi(z, view.orthographic);
-#else
+    __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
+    int r0 = max(t->min_y - y0, 0), r1 = min(t->max_y - y0, CLR_TILE_H - 1);
+#if !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) && !defined(CLR_RASTER_STENCIL) && !defined(CLR_DEPTH_ONLY)
     ulong id = (ulong)(t->tri_id | ((t->bias & CLR_RASTER_BACK) ? CLR_KEY_BACK_BIT : 0u));
-    key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)id;
 #endif
-    best = select(best, key, KEY_TAKE(mask & convert_long16(key < best)));
-#endif
-    covered -= convert_int16(mask);
-  }
-#if defined(CLR_RASTER_STENCIL)
-  /* The tile's rows belong to this work-group: a plain add (integer, so the
-     count is the same in any order). */
-  if (any(count != 0)) {
-    __global int* row = (__global int*)(target + (size_t)y * pitch + x0);
-    vstore16(vload16(0, row) + count, 0, row);
-  }
+    for (int r = r0; r <= r1; ++r) {
+      int y = y0 + r;
+      float16 z_row = 0.0f;
+      long16 mask = raster_row(t, x0, xs, sample_subpixel(y), &z_row);
+      if (!any(mask))
+        continue;
+#if defined(CLR_RASTER_COUNT)
+      int c[16];
+      vstore16(convert_int16(mask), 0, c);
+      for (int k = 0; k < 16; ++k)
+        if (c[k])
+          atomic_inc(target + (size_t)y * pitch + x0 + k);
 #elif defined(CLR_RASTER_MASK)
-  if (any(any_cover)) {
-    __global uint* row = (__global uint*)(target + (size_t)y * pitch + x0);
-    vstore16(vload16(0, row) | (as_uint16(any_cover) & (uint16)view.mask_bit), 0, row);
-  }
-#elif defined(CLR_RASTER_SHARED_TILES)
-  raster_merge_row(target + (size_t)y * pitch + x0, best);
-#elif !defined(CLR_RASTER_COUNT)
-  raster_store_row((__global void*)(target + (size_t)y * pitch + x0), best);
+      any_cover[r] |= convert_int16(mask);
+#elif defined(CLR_RASTER_STENCIL)
+      /* No far plane here: back caps lie beyond everything by construction. */
+      uint16 hi = depth_key_hi(z_row, view.orthographic);
+      int16 counted = convert_int16(mask) & (hi >= scene_hi[r]);
+      count[r] += select((int16)0, (t->bias & CLR_RASTER_BACK) ? (int16)1 : (int16)-1, counted);
+#else
+      float16 z = z_row;
+      mask &= depth_within_far(z, &view);
+#ifdef CLR_DEPTH_ONLY
+      key16 key = depth_key_hi(z, view.orthographic);
+#else
+      key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)id;
 #endif
-  /* Fragments tested: one atomic per work-group, not per work-item. */
-  __local uint row_counts[CLR_TILE_H];
-  row_counts[get_local_id(0)] = (uint)clr_hsum16(covered);
-  barrier(CLK_LOCAL_MEM_FENCE);
-  if (get_local_id(0) == 0) {
-    uint sum = 0;
-    for (int r = 0; r < CLR_TILE_H; ++r)
-      sum += row_counts[r];
-    if (sum)
-      atomic_add(&counters->fragments, sum);
+      best[r] = select(best[r], key, KEY_TAKE(mask & convert_long16(key < best[r])));
+#endif
+      covered -= convert_int16(mask);
+    }
   }
+  for (int r = 0; r < CLR_TILE_H; ++r) {
+    size_t row = (size_t)(y0 + r) * pitch + x0;
+#if defined(CLR_RASTER_STENCIL)
+    /* The tile belongs to this work-item: a plain add (integer, so the count
+       is the same in any order). */
+    if (any(count[r] != 0)) {
+      __global int* dst = (__global int*)(target + row);
+      vstore16(vload16(0, dst) + count[r], 0, dst);
+    }
+#elif defined(CLR_RASTER_MASK)
+    if (any(any_cover[r])) {
+      __global uint* dst = (__global uint*)(target + row);
+      vstore16(vload16(0, dst) | (as_uint16(any_cover[r]) & (uint16)view.mask_bit), 0, dst);
+    }
+#elif defined(CLR_RASTER_SHARED_TILES)
+    raster_merge_row(target + row, best[r]);
+#elif !defined(CLR_RASTER_COUNT)
+    raster_store_row((__global void*)(target + row), best[r]);
+#endif
+  }
+  /* Fragments tested: one atomic per tile. */
+  int sum = clr_hsum16(covered);
+  if (sum)
+    atomic_add(&counters->fragments, (uint)sum);
 }
