@@ -76,7 +76,7 @@ std::vector<fs::path> lecture_scenes() {
 
 TEST(Gallery, SmallGalleryRendersEverySceneIntoTheContactSheet) {
   const std::vector<fs::path> scenes = lecture_scenes();
-  ASSERT_GE(scenes.size(), 19u) << "scenes/lecture/ lost figures";
+  ASSERT_GE(scenes.size(), 30u) << "scenes/lecture/ lost figures";
   const fs::path out = scratch_dir("gallery");
   const fs::path log = out / "gallery.log";
   const std::string command = "bash " + quoted(source_dir() / "scripts" / "gallery.sh") + " " +
