@@ -93,8 +93,7 @@ TEST(Transparency, SortedAndWeightedApproximateTheReference) {
 }
 
 // Coplanar transparent quads, one per colour, all facing the camera at z = 0.
-Scene coplanar_quads(const std::vector<glm::vec3>& colours, float alpha, int max_layers = 16,
-                     double spacing = 0.0) {
+Scene coplanar_quads(const std::vector<glm::vec3>& colours, float alpha, int max_layers = 16, double spacing = 0.0) {
   Scene s = empty_scene(32, 32);
   s.camera.projection = Projection::orthographic;
   s.camera.ortho_height = 4;
@@ -155,6 +154,34 @@ TEST(Transparency, MaxLayersKeepsTheNearestAndFoldsTheRest) {
   glm::vec3 exact = blend_front_to_back_order(colours, a, glm::vec3(0.0f));
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(all.at(16, 16)[k], exact[k], 1e-5f) << k;
+}
+
+TEST(Transparency, ThousandCoplanarLayersOnOnePixelAreDeterministicAndCounted) {
+  // 1,000 coplanar full-screen quads: 1,000 fragments on every sample at one
+  // depth. The 16 lowest triangle ids (ties go to the lower id) blend
+  // exactly, the other 984 fold into one layer; every fragment is stored
+  // (the pool grows), none dropped, and the image is the same every run.
+  const glm::vec3 palette[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<glm::vec3> colours;
+  for (int i = 0; i < 1000; ++i)
+    colours.push_back(palette[i % 3]);
+  const float a = 0.01f;
+  Scene s = coplanar_quads(colours, a, 16, 0.0);
+  Renderer r;
+  RenderResult first = r.render(s);
+  EXPECT_EQ(r.stats().counters.oit_dropped, 0u);
+  EXPECT_EQ(r.stats().counters.oit_stored, 1000u * 32u * 32u);
+  glm::vec3 tail(0.0f);
+  for (std::size_t i = 16; i < colours.size(); ++i)
+    tail += colours[i] / 984.0f;
+  float a_tail = 1.0f - std::pow(1.0f - a, 984.0f);
+  glm::vec3 want = blend_front_to_back_order({colours.begin(), colours.begin() + 16}, a, a_tail * tail);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(first.rgb[3 * (16 * 32 + 16) + k], want[k], 1e-4f) << k;
+  for (float v : first.rgb)
+    ASSERT_TRUE(std::isfinite(v));
+  for (int run = 0; run < 2; ++run)
+    ASSERT_EQ(Renderer().render(s).rgb, first.rgb) << "run " << run + 2;
 }
 
 TEST(Transparency, PoolGrowsAndRendersAgainOnOverflow) {
