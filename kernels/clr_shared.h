@@ -252,7 +252,7 @@ typedef struct clr_Counters {
   clr_u32 bin_entries;     /* 0: (triangle, tile) pairs (may exceed capacity) */
   clr_u32 fragments;       /* 0: covered samples tested against depth */
   clr_u32 oit_nodes;       /* 0: transparent fragments to store (may exceed the pool) */
-  clr_u32 pad_;
+  clr_u32 oit_max_list;    /* 0: longest per-sample transparent list the resolve walked */
 } clr_Counters;            /* 32 bytes */
 
 #endif /* CLR_SHARED_H */

@@ -26,7 +26,7 @@ CLR_INLINE void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, lo
 
 __kernel void resolve_sort_blend(__global const uint* heads, __global const clr_OitNode* nodes,
                                  uint node_capacity, uint pitch, uint rows, __global float* color,
-                                 uint plane_stride) {
+                                 uint plane_stride, volatile __global clr_Counters* counters) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= pitch || y >= rows)
     return;
@@ -37,9 +37,11 @@ __kernel void resolve_sort_blend(__global const uint* heads, __global const clr_
   ulong key[CLR_MAX_LAYERS];
   uint idx[CLR_MAX_LAYERS];
   int count = 0;
+  uint walked = 0; /* the list's length, for --stats */
   long log_t = 0, sum_c[3] = {0, 0, 0}, sum_a = 0;
   for (uint n = head; n != CLR_OIT_END && n < node_capacity; n = nodes[n].next) {
     ulong k = sort_key(nodes + n);
+    ++walked;
     if (count == CLR_MAX_LAYERS) {
       if (k >= key[count - 1]) { /* farther than every kept fragment */
         fold(nodes + n, &log_t, sum_c, &sum_a);
@@ -56,6 +58,8 @@ __kernel void resolve_sort_blend(__global const uint* heads, __global const clr_
     key[i] = k;
     idx[i] = n;
   }
+  if (walked > counters->oit_max_list) /* test first: most lists are not the longest */
+    atomic_max(&counters->oit_max_list, walked);
   float3 c = (float3)(color[s], color[plane_stride + s], color[2 * plane_stride + s]);
   if (sum_a > 0) {
     float a_tail = 1.0f - exp2((float)log_t / FIXED_ONE);

@@ -36,6 +36,7 @@ static_assert(offsetof(clr_ShadowLight, method_index) == 88);
 static_assert(offsetof(clr_ShadeParams, point_count) == 32);
 static_assert(sizeof(clr_Counters) == 32);
 static_assert(offsetof(clr_Counters, oit_nodes) == 24);
+static_assert(offsetof(clr_Counters, oit_max_list) == 28);
 static_assert(sizeof(clr_OitNode) == 32);
 static_assert(offsetof(clr_OitNode, depth_key) == 16);
 static_assert(offsetof(clr_OitNode, next) == 24);

@@ -35,8 +35,8 @@ void OitPass::before_shade(Launcher& l, const OitFrame& f) {
   cl_uint next = 0;
   if (method_ == Transparency::linked_list) {
     set_tile_args(insert_, f, next);
-    set_args_from(insert_, next, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(),
-                  cl_uint(f.node_capacity), f.view.view_counters);
+    set_args_from(insert_, next, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(), cl_uint(f.node_capacity),
+                  f.view.view_counters);
     l.launch("transparency insert", insert_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
   } else if (method_ == Transparency::sorted) {
     set_args(sort_, f.view.setup_tris.buffer(), f.params, f.view.bin_offsets.buffer(), f.view.bin_tri_ids.buffer());
@@ -53,7 +53,8 @@ void OitPass::after_shade(Launcher& l, const OitFrame& f) {
   cl_uint next = 0;
   if (method_ == Transparency::linked_list) {
     set_args(resolve_, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(), cl_uint(f.node_capacity),
-             cl_uint(f.grid.pitch), cl_uint(f.grid.rows), f.shade.color.buffer(), cl_uint(f.grid.count()));
+             cl_uint(f.grid.pitch), cl_uint(f.grid.rows), f.shade.color.buffer(), cl_uint(f.grid.count()),
+             f.view.view_counters);
     l.launch("transparency resolve", resolve_, cl::NDRange(f.grid.pitch, f.grid.rows), cl::NDRange(64, 1));
   } else if (method_ == Transparency::sorted) {
     set_tile_args(blend_, f, next);

@@ -532,6 +532,8 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
       const clr_Counters& t = counters[transparent_view_index() * kCounterStride];
       stats.counters.oit_stored = std::min(t.oit_nodes, oit_capacity);
       stats.counters.oit_dropped = t.oit_nodes - stats.counters.oit_stored;
+      stats.counters.oit_max_list = t.oit_max_list;
+      stats.counters.image_samples = std::uint64_t(plan.sample_width) * plan.sample_height;
       stats.counters.oit_pool_bytes = std::uint64_t(oit_capacity) * sizeof(clr_OitNode);
     }
     stats.compile = cache.stats();
@@ -596,7 +598,9 @@ std::string RenderStats::describe() const {
     << " outside, " << counters.clipped << " clipped, " << counters.raster_triangles << " rasterised\n";
   s << "bin entries: " << counters.bin_entries << ", fragments tested: " << counters.fragments << "\n";
   if (counters.oit_pool_bytes)
-    s << "transparency: " << counters.oit_stored << " fragments stored, " << counters.oit_dropped
+    s << "transparency: " << counters.oit_stored << " fragments stored ("
+      << double(counters.oit_stored) / double(std::max<std::uint64_t>(1, counters.image_samples))
+      << " per sample, at most " << counters.oit_max_list << " at one), " << counters.oit_dropped
       << " dropped (memory cap), pool " << counters.oit_pool_bytes / (1024 * 1024) << " MiB\n";
   return s.str();
 }

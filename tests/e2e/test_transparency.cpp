@@ -171,6 +171,8 @@ TEST(Transparency, ThousandCoplanarLayersOnOnePixelAreDeterministicAndCounted) {
   RenderResult first = r.render(s);
   EXPECT_EQ(r.stats().counters.oit_dropped, 0u);
   EXPECT_EQ(r.stats().counters.oit_stored, 1000u * 32u * 32u);
+  EXPECT_EQ(r.stats().counters.oit_max_list, 1000u);
+  EXPECT_EQ(r.stats().counters.image_samples, 32u * 32u);
   glm::vec3 tail(0.0f);
   for (std::size_t i = 16; i < colours.size(); ++i)
     tail += colours[i] / 984.0f;
@@ -194,6 +196,7 @@ TEST(Transparency, PoolGrowsAndRendersAgainOnOverflow) {
   EXPECT_GE(r.stats().retries, 1);
   EXPECT_EQ(r.stats().counters.oit_dropped, 0u);
   EXPECT_EQ(r.stats().counters.oit_stored, 40u * 32u * 32u);
+  EXPECT_EQ(r.stats().counters.oit_max_list, 40u) << "the longest list, counted by the resolve after the re-render";
   glm::vec3 exact = blend_front_to_back_order(colours, 0.05f, glm::vec3(0.0f));
   EXPECT_NEAR(out.rgb[3 * (16 * 32 + 16)], exact.r, 1e-5f);
 }
