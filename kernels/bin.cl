@@ -13,8 +13,9 @@
 #define BIN_COUNT 0
 #define BIN_SCATTER 1
 
-/* Walks the tiles of one raster triangle, counting or scattering. */
-CLR_INLINE void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
+/* Walks the tiles of one raster triangle, counting or scattering; returns
+ * the number of tiles it entered. */
+CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
                      volatile __global uint* tile_counts, __global const uint* tile_offsets,
                      __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
   __global const clr_RasterTri* t = setup_tris + tri;
@@ -46,8 +47,7 @@ CLR_INLINE void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, con
       }
     }
   }
-  if (mode == BIN_COUNT && entries)
-    atomic_add(&counters->bin_entries, entries);
+  return entries;
 }
 
 CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global clr_Counters* counters) {
@@ -57,8 +57,20 @@ CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global c
 __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                         volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
   uint tri = get_global_id(0);
+  uint entries = 0;
   if (tri < raster_tri_count(&view, counters))
-    bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+    entries = bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+  /* The entry count: one atomic per work-group on the shared counter, not one
+     per triangle (all work-items contend for that one address). */
+  __local uint group_entries;
+  if (get_local_id(0) == 0)
+    group_entries = 0;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (entries)
+    atomic_add(&group_entries, entries);
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (get_local_id(0) == 0 && group_entries)
+    atomic_add(&counters->bin_entries, group_entries);
 }
 
 /* One work-item: tile_offsets[i] = sum of counts before i; counts become fill counters (0). */
