@@ -124,7 +124,7 @@ STATS_FRAME = re.compile(r"^frame: ([\d.]+) ms device, ([\d.]+) ms wall", re.M)
 STATS_STAGE = re.compile(r"^  (.+?): ([\d.]+) ms \((\d+) launch", re.M)
 STATS_TRIS = re.compile(r"^triangles: (\d+) in, (\d+) culled, (\d+) outside, (\d+) clipped, (\d+) rasterised", re.M)
 STATS_FRAGS = re.compile(r"^bin entries: (\d+), fragments tested: (\d+)", re.M)
-STATS_OIT = re.compile(r"^transparency: (\d+) fragments stored, (\d+) dropped.*pool (\d+) MiB", re.M)
+STATS_OIT = re.compile(r"^transparency: (\d+) fragments stored(?: \([^)]*\))?, (\d+) dropped.*pool (\d+) MiB", re.M)
 
 
 def clraster_stats(exe, scene, sets=(), timeout=1800):
