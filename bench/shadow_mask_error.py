@@ -9,12 +9,14 @@ and each setting's time.
 For each setting, `clraster render --aov shadow` writes the light's visibility
 (docs/aov.md) and `clraster reference --aov shadow` the exact one (shadow rays
 at the sample centres). A pixel is shadowed when its visibility is below 0.5.
-The table gives the pixels whose mask differs from the exact mask, split into
+Area lights (N point samples over 1 x 1, each sample with its own map or
+volume) are compared with the reference's exact visibility for the same N
+samples. The table gives the pixels whose mask differs from the exact mask, split into
 those within 2 pixels of the exact shadow boundary and those farther away (a
 wrong shadow, acne or a light leak), the exact boundary length in pixels, and
 `clraster bench --rebuild-shadow-maps` median ms per frame and the shadow
 pass's median device ms (the spot light's shadow is switched off, so the
-frame has this one shadow method). Needs ../shared/models, numpy and oiiotool.
+frame has this one shadow method), and the RMSE of the visibility itself. Needs ../shared/models, numpy and oiiotool.
 """
 import argparse
 import os
@@ -37,7 +39,16 @@ def settings(quick):
             out.append((f"map {res} pcf {pcf}", ["lights[1].shadow.method=map", f"lights[1].shadow.resolution={res}",
                                                  f"lights[1].shadow.pcf={pcf}"]))
     out.append(("volume", ["lights[1].shadow.method=volume"]))
+    for n in ([4] if quick else [4, 16]):
+        area = f'lights[1].shadow.area={{"size":[1,1],"samples":{n}}}'
+        out.append((f"area {n} map 1024", ["lights[1].shadow.method=map", "lights[1].shadow.resolution=1024", area]))
+        out.append((f"area {n} volume", ["lights[1].shadow.method=volume", area]))
     return out
+
+
+def reference_sets(sets):
+    """The settings that change the exact shadow: the area light's samples."""
+    return [x for x in sets if ".area=" in x]
 
 
 def run(cmd):
@@ -93,26 +104,38 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         out = a.out or tmp
         os.makedirs(out, exist_ok=True)
-        ref_exr = os.path.join(out, "reference-shadow.exr")
-        run([a.clraster, "reference", SCENE, "--aov", "shadow", "-o", ref_exr] + sets_args([]))
-        ref = read_exr_r(ref_exr, 1920, 1080, tmp) < 0.5
-        edge = boundary(ref)
-        near = dilate(edge, 2)
+        refs = {}
+
+        def exact(sets):  # (visibility, mask, boundary, near-boundary) of the reference, per area setting
+            key = tuple(reference_sets(sets))
+            if key not in refs:
+                ref_exr = os.path.join(out, "reference-shadow-%d.exr" % len(refs))
+                run([a.clraster, "reference", SCENE, "--aov", "shadow", "-o", ref_exr] + sets_args(list(key)))
+                vis = read_exr_r(ref_exr, 1920, 1080, tmp)
+                edge = boundary(vis < 0.5)
+                refs[key] = (vis, vis < 0.5, edge, dilate(edge, 2))
+            return refs[key]
+
+        _, ref, edge, _ = exact([])
         print(f"# bunny-shadow 1920x1080, point light's visibility mask vs the exact ray-cast mask; "
-              f"exact boundary {int(edge.sum()):,} pixels, exact shadow {int(ref.sum()):,} pixels")
-        print(f"{'setting':<16} {'ms/frame':>9} {'shadow ms':>10} {'wrong px':>9} {'near edge':>10} "
-              f"{'elsewhere':>10} {'wrong/edge':>11}")
+              f"exact boundary {int(edge.sum()):,} pixels, exact shadow {int(ref.sum()):,} pixels (hard light)")
+        print(f"{'setting':<18} {'ms/frame':>9} {'shadow ms':>10} {'wrong px':>9} {'near edge':>10} "
+              f"{'elsewhere':>10} {'wrong/edge':>11} {'vis RMSE':>9}")
         for name, sets in settings(a.quick):
+            ref_vis, ref, edge, near = exact(sets)
             exr = os.path.join(out, name.replace(" ", "-") + ".exr")
             run([a.clraster, "render", SCENE, "--aov", "shadow", "-o", exr] + sets_args(sets))
-            mask = read_exr_r(exr, 1920, 1080, tmp) < 0.5
+            vis = read_exr_r(exr, 1920, 1080, tmp)
+            mask = vis < 0.5
             wrong = mask != ref
+            rmse = float(np.sqrt(np.mean((vis - ref_vis) ** 2)))
             bench = run([a.clraster, "bench", SCENE, "--frames", str(a.frames), "--warmup", "1",
                          "--rebuild-shadow-maps"] + sets_args(sets))
             frame = float(re.search(r"^frames: .*?median ([\d.]+) ms/frame", bench, re.M).group(1))
             shadow = sum(float(m.group(1)) for m in re.finditer(r"^  (?=\S)[^\n]*shadow[^\n]*?median\s+([\d.]+) ms", bench, re.M))
             n, nn = int(wrong.sum()), int((wrong & near).sum())
-            print(f"{name:<16} {frame:9.2f} {shadow:10.2f} {n:9,} {nn:10,} {n - nn:10,} {n / max(1, edge.sum()):11.3f}")
+            print(f"{name:<18} {frame:9.2f} {shadow:10.2f} {n:9,} {nn:10,} {n - nn:10,} {n / max(1, edge.sum()):11.3f} "
+                  f"{rmse:9.4f}")
     return 0
 
 

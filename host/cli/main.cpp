@@ -23,6 +23,7 @@ namespace {
 struct RenderArgs {
   std::string scene, out, device, aov, quality;
   int width = 0, height = 0;
+  double oit_memory_mib = 2048; // the transparency node pool's cap
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
 };
@@ -44,6 +45,7 @@ int run_render(const RenderArgs& a) {
   options.aov = a.aov;
   options.srgb = a.srgb;
   options.disk_cache = !a.no_cache;
+  options.oit_memory_cap = std::size_t(a.oit_memory_mib * 1024.0 * 1024.0);
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
   clr::Renderer renderer(options);
   clr::RenderResult image = renderer.render(scene);
@@ -179,6 +181,11 @@ int main(int argc, char** argv) {
   cmd_render->add_flag("--stats", render.stats, "print the feature plan, per-stage device times and counters");
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
+  cmd_render
+      ->add_option("--oit-memory", render.oit_memory_mib,
+                   "cap of the transparency node pool in MiB (default 2048); fragments beyond it are "
+                   "dropped and counted in --stats")
+      ->check(CLI::Range(0.001, 1048576.0));
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
   std::string plan_scene, plan_aov, plan_quality;
   std::vector<std::string> plan_overrides;

@@ -5,10 +5,13 @@
 #include "clr_shared.h"
 #include "support/reference_compare.hpp"
 #include "support/scene_builder.hpp"
+#include "support/test_paths.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <random>
+#include <regex>
 
 namespace clr::test {
 namespace {
@@ -212,6 +215,35 @@ TEST(Transparency, SmallMemoryCapDropsCountedFragments) {
   EXPECT_EQ(r.stats().counters.oit_dropped, 40u * 32u * 32u - 10000u);
   for (float v : out.rgb)
     ASSERT_TRUE(std::isfinite(v));
+}
+
+// The CLI's --oit-memory sets the pool cap: the gallery's glass spheres at
+// 64 x 48 with a 10 KiB cap store 320 fragments and count the rest as dropped.
+std::string render_stats(const std::string& extra) {
+  std::string cmd = "\"" + clraster_binary().string() + "\" render \"" +
+                    (source_dir() / "scenes" / "lecture" / "26-glass-spheres.json").string() +
+                    "\" --width 64 --height 48 --stats " + extra + " 2>&1";
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p))
+      out += buf;
+    pclose(p);
+  }
+  return out;
+}
+
+TEST(Transparency, CliMemoryCapDropsAndCountsFragments) {
+  std::smatch m;
+  std::string capped = render_stats("--oit-memory 0.009765625 -o " +
+                                    (std::filesystem::temp_directory_path() / "clraster-oit-cap.png").string());
+  const std::regex line(R"(transparency: (\d+) fragments stored .*, (\d+) dropped \(memory cap\))");
+  ASSERT_TRUE(std::regex_search(capped, m, line)) << capped;
+  EXPECT_EQ(std::stoul(m[1]), 10240u / sizeof(clr_OitNode));
+  EXPECT_GT(std::stoul(m[2]), 0u);
+  std::string full = render_stats("-o " + (std::filesystem::temp_directory_path() / "clraster-oit-full.png").string());
+  ASSERT_TRUE(std::regex_search(full, m, line)) << full;
+  EXPECT_EQ(std::stoul(m[2]), 0u);
 }
 
 TEST(Transparency, OpaqueSceneAllocatesNoTransparencyBuffers) {
