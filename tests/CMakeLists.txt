@@ -46,4 +46,10 @@ if(NOT CLRASTER_SANITIZE)
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/sanitize.sh" "${PROJECT_SOURCE_DIR}"
                    "${CMAKE_BINARY_DIR}/ci-sanitize" test_host test_kernels)
   set_tests_properties(ci.sanitize_host_kernels PROPERTIES TIMEOUT 2400 COST 2000)
+  # Out-of-bounds accesses inside the kernels: Valgrind memcheck on renders
+  # of unoptimised kernels (tests/ci/kernel_memcheck.sh; skipped without valgrind).
+  add_test(NAME ci.kernel_memcheck
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/kernel_memcheck.sh" "${PROJECT_SOURCE_DIR}"
+                   "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-memcheck")
+  set_tests_properties(ci.kernel_memcheck PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 COST 1500)
 endif()

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# ctest entry ci.kernel_memcheck: out-of-bounds accesses inside the kernels.
+# PoCL's CPU device runs kernels as native code in the process and allocates
+# every buffer on the heap, so Valgrind's memcheck sees the kernels' loads and
+# stores: a read or write outside a buffer (beyond memcheck's 16-byte red zones
+# around each allocation, or into freed or unallocated memory) is reported
+# with the kernel's source line. The kernels are built unoptimised with debug
+# information (POCL_EXTRA_BUILD_FLAGS="-g -cl-opt-disable", so no access is
+# optimised away), once outside Valgrind to fill a private PoCL cache (LLVM
+# under Valgrind would take minutes per program), then each scene is rendered
+# under memcheck at 64 x 48; any error fails.
+#   kernel_memcheck.sh SOURCE_DIR CLRASTER WORK_DIR [all]
+# Exit 77 (skipped) without valgrind. With `all` the scenes cover every kernel
+# of the pipeline: vertex, per-vertex and per-face lighting, setup, bin,
+# raster, shade, both output paths (PNG and EXR, with and without
+# supersampling), shadow maps (cube, spot, area light), planar shadows,
+# shadow volumes, and the three transparency methods (about 1.5-2 minutes a
+# render on 2 cores: 20 minutes). Without it (the ctest entry) a subset of
+# four that still runs every stage kernel, planar shadows, shadow volumes and
+# linked lists.
+set -euo pipefail
+src=$1 clraster=$2 work=$3
+command -v valgrind > /dev/null || { echo "kernel_memcheck: valgrind not installed: skipped"; exit 77; }
+mkdir -p "$work"
+export POCL_CACHE_DIR="$work/pocl" CLRASTER_CACHE_DIR=off POCL_MAX_PTHREAD_COUNT=1
+export POCL_EXTRA_BUILD_FLAGS="-g -cl-opt-disable"
+lecture="$src/scenes/lecture"
+# scene|format|overrides (shadow maps shrunk to 64^2 texels and the area
+# light to 4 samples: memcheck runs the unoptimised kernels ~50x slower)
+small_map='lights[1].shadow.resolution=64'
+renders=(
+  "$src/scenes/default.json|png|"
+  "$src/scenes/default.json|exr|"
+  "$lecture/08-shading-fine.json|png|"
+  "$lecture/18-perspective-correct.json|exr|"
+  "$lecture/20-shadow-hard-point.json|png|$small_map"
+  "$lecture/21-shadow-soft-area.json|png|$small_map;lights[1].shadow.area={\"size\":[1.6,1.6],\"samples\":4}"
+  "$lecture/22-shadow-planar.json|png|"
+  "$lecture/25-shadow-volume-camera-inside.json|png|"
+  "$lecture/26-glass-spheres.json|png|"
+  "$lecture/29-crossing-panes-sorted.json|png|"
+  "$lecture/30-crossing-panes-weighted.json|png|"
+)
+if [ "${4:-}" != all ]; then
+  renders=("${renders[0]}" "${renders[6]}" "${renders[7]}" "${renders[8]}")
+fi
+status=0
+for r in "${renders[@]}"; do
+  IFS='|' read -r scene ext overrides <<< "$r"
+  args=(--width 64 --height 48)
+  if [ -n "$overrides" ]; then
+    IFS=';' read -r -a sets <<< "$overrides"
+    for s in "${sets[@]}"; do args+=(--set "$s"); done
+  fi
+  name="$(basename "$scene" .json).$ext"
+  out="$work/$name"
+  "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/warm.log" 2>&1 || { cat "$work/warm.log"; exit 1; }
+  if valgrind -q --error-exitcode=99 --suppressions="$src/tests/ci/valgrind.supp" \
+      "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/$name.log" 2>&1; then
+    echo "kernel_memcheck: $name: no error"
+  else
+    echo "kernel_memcheck: $name: memcheck reported errors (or the render failed):"
+    grep -A12 -E "Invalid|uninitialised|error" "$work/$name.log" | head -60
+    status=1
+  fi
+done
+exit $status
