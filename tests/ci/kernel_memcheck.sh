@@ -60,7 +60,7 @@ for r in "${renders[@]}"; do
     echo "kernel_memcheck: $name: no error"
   else
     echo "kernel_memcheck: $name: memcheck reported errors (or the render failed):"
-    grep -A12 -E "Invalid|uninitialised|error" "$work/$name.log" | head -60
+    { grep -A12 -E "Invalid|uninitialised|error" "$work/$name.log" | head -60; } || true
     status=1
   fi
 done
