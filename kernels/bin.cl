@@ -54,23 +54,17 @@ CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global c
   return min(counters->raster_tris, view->raster_capacity);
 }
 
+/* CLR_BIN_COUNT_TRIS consecutive triangles per work-item, so the shared
+ * entry counter takes one atomic per work-item, not one per triangle (all
+ * work-items contend for that one address: 14 of heavy's 22 ms of binning). */
 __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                         volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
-  uint tri = get_global_id(0);
-  uint entries = 0;
-  if (tri < raster_tri_count(&view, counters))
-    entries = bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
-  /* The entry count: one atomic per work-group on the shared counter, not one
-     per triangle (all work-items contend for that one address). */
-  __local uint group_entries;
-  if (get_local_id(0) == 0)
-    group_entries = 0;
-  barrier(CLK_LOCAL_MEM_FENCE);
+  uint first = get_global_id(0) * CLR_BIN_COUNT_TRIS;
+  uint n = raster_tri_count(&view, counters), entries = 0;
+  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri)
+    entries += bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
   if (entries)
-    atomic_add(&group_entries, entries);
-  barrier(CLK_LOCAL_MEM_FENCE);
-  if (get_local_id(0) == 0 && group_entries)
-    atomic_add(&counters->bin_entries, group_entries);
+    atomic_add(&counters->bin_entries, entries);
 }
 
 /* One work-item: tile_offsets[i] = sum of counts before i; counts become fill counters (0). */

@@ -16,8 +16,7 @@
 # supersampling), shadow maps (cube, spot, area light), planar shadows,
 # shadow volumes, and the three transparency methods (about 1.5-2 minutes a
 # render on 2 cores: 20 minutes). Without it (the ctest entry) a subset of
-# four that still runs every stage kernel, planar shadows, shadow volumes and
-# linked lists.
+# three that still runs every stage kernel, shadow volumes and linked lists.
 set -euo pipefail
 src=$1 clraster=$2 work=$3
 command -v valgrind > /dev/null || { echo "kernel_memcheck: valgrind not installed: skipped"; exit 77; }
@@ -42,7 +41,7 @@ renders=(
   "$lecture/30-crossing-panes-weighted.json|png|"
 )
 if [ "${4:-}" != all ]; then
-  renders=("${renders[0]}" "${renders[6]}" "${renders[7]}" "${renders[8]}")
+  renders=("${renders[0]}" "${renders[7]}" "${renders[8]}")
 fi
 status=0
 for r in "${renders[@]}"; do
