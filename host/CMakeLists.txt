@@ -20,7 +20,8 @@ target_include_directories(clraster_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "$
 target_compile_definitions(clraster_core PUBLIC CL_HPP_TARGET_OPENCL_VERSION=300
                            CL_HPP_MINIMUM_OPENCL_VERSION=200 CL_HPP_ENABLE_EXCEPTIONS
                            CLR_WITH_SHADOWS=$<BOOL:${CLRASTER_WITH_SHADOWS}>
-                           CLR_WITH_TRANSPARENCY=$<BOOL:${CLRASTER_WITH_TRANSPARENCY}>)
+                           CLR_WITH_TRANSPARENCY=$<BOOL:${CLRASTER_WITH_TRANSPARENCY}>
+                           CLR_TILE_H_LOG2=${CLRASTER_TILE_H_LOG2})
 target_link_libraries(clraster_core PUBLIC OpenCL::OpenCL glm::glm clraster_oiio
                       nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader Threads::Threads
                       PRIVATE clraster_warnings embree)

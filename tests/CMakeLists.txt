@@ -52,4 +52,10 @@ if(NOT CLRASTER_SANITIZE)
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/kernel_memcheck.sh" "${PROJECT_SOURCE_DIR}"
                    "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-memcheck")
   set_tests_properties(ci.kernel_memcheck PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 COST 1500)
+  # Tile-size independence: a 16 x 8 tile build must render every scene
+  # bit-identically to this one (tests/ci/tile_size.sh).
+  add_test(NAME ci.tile_size_16x8
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/tile_size.sh" "${PROJECT_SOURCE_DIR}"
+                   "${PROJECT_SOURCE_DIR}/../shared" "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-tile-size")
+  set_tests_properties(ci.tile_size_16x8 PROPERTIES TIMEOUT 1800 COST 900)
 endif()

@@ -19,9 +19,32 @@ cl::NDRange round_up(const cl::NDRange& global, const cl::NDRange& local) {
   return cl::NDRange(g[0], g[1], g[2]);
 }
 
+cl::NDRange resized(const cl::NDRange& local, WorkGroupSizes sizes) {
+  if (sizes == WorkGroupSizes::standard)
+    return local;
+  std::size_t l[3] = {1, 1, 1};
+  if (sizes == WorkGroupSizes::quadrupled)
+    for (cl_uint i = 0; i < local.dimensions(); ++i)
+      l[i] = local.get()[i] * (i == 0 ? 4 : 1);
+  if (local.dimensions() == 1)
+    return cl::NDRange(l[0]);
+  if (local.dimensions() == 2)
+    return cl::NDRange(l[0], l[1]);
+  return cl::NDRange(l[0], l[1], l[2]);
+}
+
 } // namespace
 
 void Launcher::launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local) {
+  enqueue(stage, kernel, global, resized(local, sizes_));
+}
+
+void Launcher::launch_fixed_group(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local) {
+  enqueue(stage, kernel, global, local);
+}
+
+void Launcher::enqueue(const std::string& stage, cl::Kernel& kernel, const cl::NDRange& global,
+                       const cl::NDRange& local) {
   for (cl_uint i = 0; i < global.dimensions(); ++i)
     if (global.get()[i] == 0)
       return; // nothing to do (an empty view or list)

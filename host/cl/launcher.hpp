@@ -21,13 +21,23 @@ struct StageTime {
   std::vector<StageTime> parts;
 };
 
+// Work-group sizes of the launches whose kernels do not read their group or
+// local ids (all but the transparency kernels, whose work-group is one tile's
+// rows). The images must not depend on them: the determinism tests render
+// with each. `standard` is what the bench chose.
+enum class WorkGroupSizes { standard, single_item, quadrupled };
+
 class Launcher {
 public:
-  explicit Launcher(cl::CommandQueue& queue) : queue_(queue) {}
+  explicit Launcher(cl::CommandQueue& queue, WorkGroupSizes sizes = WorkGroupSizes::standard)
+      : queue_(queue), sizes_(sizes) {}
 
   // `global` is rounded up to a multiple of `local` (PoCL rejects non-uniform
-  // work-groups); kernels bound-check their ids.
+  // work-groups); kernels bound-check their ids. `local` is resized by the
+  // WorkGroupSizes policy.
   void launch(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local);
+  // For kernels that read get_group_id/get_local_id: `local` is kept as given.
+  void launch_fixed_group(const std::string& stage, cl::Kernel& kernel, cl::NDRange global, cl::NDRange local);
   // Waits for the queue, then returns per-stage device times in first-launch order.
   std::vector<StageTime> collect();
   cl::CommandQueue& queue() { return queue_; }
@@ -47,8 +57,11 @@ public:
   };
 
 private:
+  void enqueue(const std::string& stage, cl::Kernel& kernel, const cl::NDRange& global, const cl::NDRange& local);
+
   std::string scope_;
   cl::CommandQueue& queue_;
+  WorkGroupSizes sizes_;
   struct Timed {
     std::string scope, stage; // scope empty when none was open
     cl::Event event;

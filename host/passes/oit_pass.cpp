@@ -37,14 +37,15 @@ void OitPass::before_shade(Launcher& l, const OitFrame& f) {
     set_tile_args(insert_, f, next);
     set_args_from(insert_, next, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(), cl_uint(f.node_capacity),
                   f.view.view_counters);
-    l.launch("transparency insert", insert_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+    l.launch_fixed_group("transparency insert", insert_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
   } else if (method_ == Transparency::sorted) {
     set_args(sort_, f.view.setup_tris.buffer(), f.params, f.view.bin_offsets.buffer(), f.view.bin_tri_ids.buffer());
     l.launch("transparency sort", sort_, cl::NDRange(tiles), cl::NDRange(16));
   } else if (method_ == Transparency::weighted) {
     set_tile_args(accumulate_, f, next);
     set_args_from(accumulate_, next, f.shade.oit_accum.buffer());
-    l.launch("transparency accumulate", accumulate_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+    l.launch_fixed_group("transparency accumulate", accumulate_, cl::NDRange(tiles * CLR_TILE_H),
+                         cl::NDRange(CLR_TILE_H));
   }
 }
 
@@ -59,7 +60,7 @@ void OitPass::after_shade(Launcher& l, const OitFrame& f) {
   } else if (method_ == Transparency::sorted) {
     set_tile_args(blend_, f, next);
     set_args_from(blend_, next, f.shade.color.buffer());
-    l.launch("transparency blend", blend_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+    l.launch_fixed_group("transparency blend", blend_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
   } else if (method_ == Transparency::weighted) {
     set_args(composite_, f.shade.oit_accum.buffer(), cl_uint(f.grid.count()), cl_uint(f.grid.pitch),
              cl_uint(f.grid.rows), f.shade.color.buffer());

@@ -503,7 +503,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
     auto t0 = std::chrono::steady_clock::now();
     clr_ViewParams params = camera_params(camera);
     reserve_frame_buffers(params);
-    Launcher launcher(q);
+    Launcher launcher(q, options.work_groups);
     enqueue_frame(launcher, params, lights, view);
     std::vector<clr_Counters> counters = view_buffers.counters.download(q, kCounterStride * view_count());
     std::size_t pixels = std::size_t(plan.width) * plan.height;

@@ -29,10 +29,11 @@ struct RenderOptions {
   std::string device; // "" = CLRASTER_DEVICE or the first CPU device
   std::string aov;    // "" = final colour (see docs/aov.md)
   OutputFormat format = OutputFormat::float_rgb;
-  bool srgb = false;                                 // rgb8 only: sRGB-encode
-  bool disk_cache = true;                            // program binaries under ProgramCache::default_disk_dir()
-  std::size_t oit_memory_cap = std::size_t(2) << 30; // transparency node pool limit, bytes
-  std::filesystem::path cache_dir;                   // overrides the default cache directory
+  bool srgb = false;                                     // rgb8 only: sRGB-encode
+  bool disk_cache = true;                                // program binaries under ProgramCache::default_disk_dir()
+  std::size_t oit_memory_cap = std::size_t(2) << 30;     // transparency node pool limit, bytes
+  std::filesystem::path cache_dir;                       // overrides the default cache directory
+  WorkGroupSizes work_groups = WorkGroupSizes::standard; // see cl/launcher.hpp (for determinism tests)
 };
 
 struct RenderResult {

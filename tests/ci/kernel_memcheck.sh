@@ -9,6 +9,13 @@
 # optimised away), once outside Valgrind to fill a private PoCL cache (LLVM
 # under Valgrind would take minutes per program), then each scene is rendered
 # under memcheck at 64 x 48; any error fails.
+# --max-stackframe: unoptimised, a kernel's work-group function keeps every
+# work-item's private values in one stack frame (sorted_blend's is 1.09 MB,
+# long16 row temporaries for 16 work-items); without the flag memcheck does not
+# treat that stack-pointer move as an allocation and reports each store into
+# the frame as an invalid write on the thread's stack (1,000+ false reports,
+# gone with the flag; heap buffers, where the kernels' arguments live, are
+# checked either way).
 #   kernel_memcheck.sh SOURCE_DIR CLRASTER WORK_DIR [all]
 # Exit 77 (skipped) without valgrind. With `all` the scenes cover every kernel
 # of the pipeline: vertex, per-vertex and per-face lighting, setup, bin,
@@ -54,7 +61,7 @@ for r in "${renders[@]}"; do
   name="$(basename "$scene" .json).$ext"
   out="$work/$name"
   "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/warm.log" 2>&1 || { cat "$work/warm.log"; exit 1; }
-  if valgrind -q --error-exitcode=99 --suppressions="$src/tests/ci/valgrind.supp" \
+  if valgrind -q --error-exitcode=99 --max-stackframe=16000000 --suppressions="$src/tests/ci/valgrind.supp" \
       "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/$name.log" 2>&1; then
     echo "kernel_memcheck: $name: no error"
   else

@@ -6,15 +6,16 @@
 //    so it needs a new process) writes byte-identical PNGs, and EXRs whose
 //    pixels are bit-identical to the in-process float render (the EXR bytes
 //    differ only in the capDate header).
+//  - across work-group sizes: every launch whose kernel does not read its
+//    group or local id with one work-item per group and with 4x the standard
+//    group (cl/launcher.hpp, WorkGroupSizes),
 // Scenes are rendered at 160 x 90 (overrides image.width/height) to keep the
 // 1080p benchmark scenes fast. A scene that does not load (missing models) or
 // uses a feature this build rejects ("not implemented") is skipped with the
 // reason.
-//
-// Not covered, reported: the tile height CLR_TILE_H_LOG2 (kernels/clr_shared.h)
-// is a compile-time constant of host and kernels alike, and the renderer does
-// not expose it, so tile-size independence cannot be tested without renderer
-// changes.
+// The tile height is a build option of host and kernels alike (CMake
+// CLRASTER_TILE_H_LOG2): ci.tile_size_16x8 (tests/ci/tile_size.sh) renders the
+// scenes with a 16 x 8 build and compares them with this build's images.
 #include "image/image_write.hpp"
 #include "scene/scene_error.hpp"
 #include "stability_support.hpp"
@@ -31,8 +32,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> determinism_scenes() {
   std::vector<fs::path> out;
-  for (const fs::path& dir : {source_dir() / "scenes", source_dir() / "scenes" / "lecture",
-                              shared_dir() / "bench-scenes"}) {
+  for (const fs::path& dir :
+       {source_dir() / "scenes", source_dir() / "scenes" / "lecture", shared_dir() / "bench-scenes"}) {
     if (!fs::is_directory(dir))
       continue;
     std::vector<fs::path> files;
@@ -88,6 +89,13 @@ TEST_P(Determinism, SceneRendersBitIdentically) {
     Renderer fresh(o);
     ASSERT_TRUE(same_bits(fresh.render(scene).rgb, first.rgb)) << "a fresh Renderer differs";
   }
+  for (WorkGroupSizes sizes : {WorkGroupSizes::single_item, WorkGroupSizes::quadrupled}) {
+    RenderOptions resized = o;
+    resized.work_groups = sizes;
+    Renderer other(resized);
+    ASSERT_TRUE(same_bits(other.render(scene).rgb, first.rgb))
+        << (sizes == WorkGroupSizes::single_item ? "one-item" : "4x") << " work-groups give another image";
+  }
 
   fs::path dir = stability_scratch();
   std::string pngs[2];
@@ -103,7 +111,8 @@ TEST_P(Determinism, SceneRendersBitIdentically) {
     pngs[threads - 1] = read_bytes(png);
     // EXR files carry a capDate header (the write time): compare their pixels.
     FloatImage img = read_image(exr);
-    EXPECT_TRUE(same_bits(img.pixels, first.rgb)) << threads << " PoCL thread(s): EXR pixels differ from the in-process render";
+    EXPECT_TRUE(same_bits(img.pixels, first.rgb))
+        << threads << " PoCL thread(s): EXR pixels differ from the in-process render";
   }
   EXPECT_FALSE(pngs[0].empty());
   EXPECT_TRUE(pngs[0] == pngs[1]) << "PNG bytes differ between 1 and 2 PoCL threads";

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# ctest entry ci.tile_size_16x8: the image does not depend on the tile size.
+# Configures a build of its own with 16 x 8 tiles (-DCLRASTER_TILE_H_LOG2=3:
+# host buffers, binning, raster work-groups and the transparency passes all
+# change shape), builds only the clraster CLI, renders every project scene
+# (scenes/, scenes/lecture/) and every benchmark scene whose models are
+# present at 160 x 90 to float EXR with both builds, and requires
+# `clraster compare` to report max abs 0 for each pair.
+#   tile_size.sh SOURCE_DIR SHARED_DIR CLRASTER WORK_DIR
+set -euo pipefail
+src=$1 shared=$2 clraster=$3 work=$4
+gen=()
+command -v ninja > /dev/null && gen=(-G Ninja)
+if [ ! -f "$work/build/CMakeCache.txt" ]; then
+  mkdir -p "$work"
+  cmake -S "$src" -B "$work/build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCLRASTER_TILE_H_LOG2=3 \
+    -DCLRASTER_BUILD_TESTS=OFF -DCLRASTER_BUILD_BENCH=OFF > "$work/configure.log" 2>&1 ||
+    { cat "$work/configure.log"; exit 1; }
+fi
+cmake --build "$work/build" --target clraster -j 2
+tile8="$work/build/clraster"
+status=0 compared=0
+for scene in "$src"/scenes/*.json "$src"/scenes/lecture/*.json "$shared"/bench-scenes/*.json; do
+  [ -f "$scene" ] || continue
+  name=$(basename "$scene" .json)
+  a="$work/$name.16x16.exr" b="$work/$name.16x8.exr"
+  if ! "$clraster" render "$scene" -o "$a" --width 160 --height 90 > "$work/$name.log" 2>&1; then
+    if [[ "$scene" == "$shared"/* ]] && grep -q "not found" "$work/$name.log"; then
+      echo "tile_size: $name: skipped, $(tail -1 "$work/$name.log")"
+      continue
+    fi
+    echo "tile_size: $name: the 16 x 16 build failed:"; cat "$work/$name.log"; status=1; continue
+  fi
+  "$tile8" render "$scene" -o "$b" --width 160 --height 90 > "$work/$name.log" 2>&1 ||
+    { echo "tile_size: $name: the 16 x 8 build failed:"; cat "$work/$name.log"; status=1; continue; }
+  result=$("$clraster" compare "$a" "$b" | grep "max abs")
+  compared=$((compared + 1))
+  if [ "$result" != "max abs: 0" ]; then
+    echo "tile_size: $name: 16 x 16 and 16 x 8 tiles differ ($result)"
+    status=1
+  fi
+done
+echo "tile_size: $compared scenes compared, status $status"
+[ "$compared" -gt 0 ] || { echo "tile_size: no scene rendered"; exit 1; }
+exit $status
