@@ -1,5 +1,5 @@
-// Randomized differential tests of the rasterizer, for a bounded time (20 s in
-// CI, split over the two tests below; CLRASTER_FUZZ_SECONDS=N runs each for N
+// Randomized differential tests of the rasterizer, for a bounded time (a
+// minute in CI, 30 s for each of the two tests below; CLRASTER_FUZZ_SECONDS=N runs each for N
 // seconds; CLRASTER_FUZZ_SEED=S starts at another seed). Every round is a
 // fixed function of its seed, printed on failure, so a failing round can be
 // replayed with CLRASTER_FUZZ_SEED.
@@ -129,10 +129,12 @@ double exact_z(const ExactTri& t, int sx, int sy) {
   return z;
 }
 
-bool same_vertices(const HarnessTri& a, const HarnessTri& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_vertices(const HarnessTri& a, const HarnessTri& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST(Differential, RandomTrianglesCoverageAndDepthVsExactReference) {
-  Clock clock(budget_seconds(10));
+  Clock clock(budget_seconds(30));
   std::uint64_t seed = first_seed();
   int rounds = 0;
   std::uint64_t samples_checked = 0, depth_checked = 0;
@@ -174,16 +176,19 @@ TEST(Differential, RandomTrianglesCoverageAndDepthVsExactReference) {
           continue;
         }
         ASSERT_NE(key, CLR_KEY_CLEAR) << "seed " << seed << " at " << x << "," << y;
-        std::uint32_t id = std::uint32_t(key) & CLR_KEY_ID_MASK, hi = std::uint32_t(key >> 32); // low word: id | back-face bit
+        std::uint32_t id = std::uint32_t(key) & CLR_KEY_ID_MASK,
+                      hi = std::uint32_t(key >> 32); // low word: id | back-face bit
         ASSERT_LT(id, exact.size());
         SnappedTri st{exact[id].x, exact[id].y};
-        ASSERT_TRUE(ref_covers(st, x, y)) << "seed " << seed << ": winner " << id << " does not cover " << x << "," << y;
+        ASSERT_TRUE(ref_covers(st, x, y))
+            << "seed " << seed << ": winner " << id << " does not cover " << x << "," << y;
         std::uint32_t zbits = ~hi;
         float z;
         std::memcpy(&z, &zbits, 4);
         double ze = exact_z(exact[id], x, y);
         ASSERT_NEAR(z, ze, 1e-6 * ze) << "seed " << seed << " depth of " << id << " at " << x << "," << y;
-        ASSERT_GE(ze, best - 2e-6 * best) << "seed " << seed << ": " << id << " is not the nearest at " << x << "," << y;
+        ASSERT_GE(ze, best - 2e-6 * best)
+            << "seed " << seed << ": " << id << " is not the nearest at " << x << "," << y;
         for (std::uint32_t j = 0; j < id; ++j)
           ASSERT_FALSE(same_vertices(tris[j], tris[id]) && ref_covers(SnappedTri{exact[j].x, exact[j].y}, x, y))
               << "seed " << seed << ": duplicate " << id << " won over the lower id " << j;
@@ -202,7 +207,7 @@ TEST(Differential, RandomTrianglesCoverageAndDepthVsExactReference) {
 // ---------------------------------------------------------------- scene level
 
 TEST(Differential, RandomSoupsThroughTheVertexStageVsRayCast) {
-  Clock clock(budget_seconds(10));
+  Clock clock(budget_seconds(30));
   std::uint64_t seed = first_seed() + 1000000;
   int rounds = 0, ids_checked = 0;
   while (clock.running() || rounds < 3) {
@@ -296,8 +301,8 @@ TEST(Differential, RandomSoupsThroughTheVertexStageVsRayCast) {
         }
         if (second.d - nearest.d <= nearest.slack + second.slack)
           continue; // a near tie (or an intersection line) within snapping: either may win
-        ASSERT_EQ(got, nearest.id) << "seed " << seed << " at " << x << "," << y << " depth " << nearest.d
-                                   << " next " << second.d << " (slack " << nearest.slack + second.slack << ")";
+        ASSERT_EQ(got, nearest.id) << "seed " << seed << " at " << x << "," << y << " depth " << nearest.d << " next "
+                                   << second.d << " (slack " << nearest.slack + second.slack << ")";
         ++ids_checked;
       }
     ++rounds;

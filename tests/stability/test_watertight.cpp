@@ -23,6 +23,8 @@
 #include "stability_support.hpp"
 #include "support/scene_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <map>
 #include <random>
@@ -75,8 +77,7 @@ std::uint64_t expect_closed_mesh_counts(const Scene& s, int max_front, const std
         ++bad;
       }
       if (!rt.ambiguous && t != std::uint32_t(rt.front + rt.back)) {
-        ADD_FAILURE() << what << ": sample " << x << "," << y << " total " << t << ", exact "
-                      << rt.front + rt.back;
+        ADD_FAILURE() << what << ": sample " << x << "," << y << " total " << t << ", exact " << rt.front + rt.back;
         ++bad;
       }
     }
@@ -91,14 +92,26 @@ struct MeshCase {
   int max_front; // 1 for convex meshes
 };
 
-Mesh sphere() { return make_sphere(1.0, 24, 12); }
-Mesh fine_sphere() { return make_sphere(1.0, 96, 48); }
-Mesh torus() { return make_torus(0.75, 0.25, 32, 12); }
-Mesh cube() { return make_cube({1.6, 1.2, 1.9}); }
-Mesh cylinder() { return make_cylinder(0.8, 1.7, 20); }
+Mesh sphere() {
+  return make_sphere(1.0, 24, 12);
+}
+Mesh fine_sphere() {
+  return make_sphere(1.0, 96, 48);
+}
+Mesh torus() {
+  return make_torus(0.75, 0.25, 32, 12);
+}
+Mesh cube() {
+  return make_cube({1.6, 1.2, 1.9});
+}
+Mesh cylinder() {
+  return make_cylinder(0.8, 1.7, 20);
+}
 
-const MeshCase kMeshes[] = {{"sphere", sphere, 1},     {"fine_sphere", fine_sphere, 1},
-                            {"torus", torus, 2},       {"cube", cube, 1},
+const MeshCase kMeshes[] = {{"sphere", sphere, 1},
+                            {"fine_sphere", fine_sphere, 1},
+                            {"torus", torus, 2},
+                            {"cube", cube, 1},
                             {"cylinder", cylinder, 1}};
 
 // Closed meshes from random directions and distances, through a perspective
@@ -159,16 +172,13 @@ Mesh grid_box(int nx, int ny, int nz, double sx, double sy, double sz) {
     glm::dvec3 origin, u, v; // u x v points outwards
     int nu, nv;
   };
-  const Face faces[6] = {
-      {{0, 0, sz}, {sx, 0, 0}, {0, sy, 0}, nx, ny},  {{sx, 0, 0}, {-sx, 0, 0}, {0, sy, 0}, nx, ny},
-      {{sx, 0, sz}, {0, 0, -sz}, {0, sy, 0}, nz, ny}, {{0, 0, 0}, {0, 0, sz}, {0, sy, 0}, nz, ny},
-      {{0, sy, sz}, {sx, 0, 0}, {0, 0, -sz}, nx, nz}, {{0, 0, 0}, {sx, 0, 0}, {0, 0, sz}, nx, nz}};
+  const Face faces[6] = {{{0, 0, sz}, {sx, 0, 0}, {0, sy, 0}, nx, ny},   {{sx, 0, 0}, {-sx, 0, 0}, {0, sy, 0}, nx, ny},
+                         {{sx, 0, sz}, {0, 0, -sz}, {0, sy, 0}, nz, ny}, {{0, 0, 0}, {0, 0, sz}, {0, sy, 0}, nz, ny},
+                         {{0, sy, sz}, {sx, 0, 0}, {0, 0, -sz}, nx, nz}, {{0, 0, 0}, {sx, 0, 0}, {0, 0, sz}, nx, nz}};
   for (const Face& f : faces)
     for (int j = 0; j < f.nv; ++j)
       for (int i = 0; i < f.nu; ++i) {
-        auto p = [&](int a, int b) {
-          return vertex(f.origin + f.u * (double(a) / f.nu) + f.v * (double(b) / f.nv));
-        };
+        auto p = [&](int a, int b) { return vertex(f.origin + f.u * (double(a) / f.nu) + f.v * (double(b) / f.nv)); };
         std::uint32_t a = p(i, j), b = p(i + 1, j), c = p(i + 1, j + 1), d = p(i, j + 1);
         if ((i + j) % 2) {
           m.triangles.push_back({a, b, c});
@@ -299,7 +309,7 @@ TEST(Watertight, CameraInsideTorusTube) {
         ++matched;
       }
     }
-  EXPECT_GT(odd, 0);         // some rays see the far side of the ring
+  EXPECT_GT(odd, 0); // some rays see the far side of the ring
   EXPECT_GT(matched, 80 * 60 / 2);
 }
 
@@ -349,6 +359,95 @@ TEST(Watertight, NearPlaneCutsClosedMesh) {
       EXPECT_GT(disc, 200) << cut.name << ": the near plane should cut a disc";
       EXPECT_GT(both, 50) << cut.name << ": and leave a ring of both layers";
     }
+  }
+}
+
+// Transparent surfaces: a crack or a double-covered sample would blend one
+// layer too few or too many, so the transparency path must see exactly the
+// raster stage's coverage. Every object becomes emissive white with alpha
+// 1/2 over black (cull none, exact linked lists): a sample under n layers is
+// exactly 1 - 2^-n in float, so the image gives n back at every sample, which
+// must equal the coverage count of the same scene (itself checked watertight
+// above), silhouettes, shared edges, vertices on sample centres and
+// near-plane cuts included.
+Scene transparent_white(Scene s) {
+  Material m;
+  m.name = "half-transparent white";
+  m.ka = m.kd = m.ks = glm::vec3(0.0f);
+  m.ke = glm::vec3(1.0f);
+  m.alpha = 0.5f;
+  int mat = add_material(s, m);
+  for (Object& o : s.objects) {
+    o.material_override = mat;
+    o.transparent = true;
+    o.cull = Cull::none;
+  }
+  s.lights.clear();
+  s.image.background = glm::vec3(0.0f);
+  s.render.transparency = Transparency::linked_list;
+  s.render.max_layers = 16;
+  return s;
+}
+
+void expect_layers_equal_coverage(const Scene& opaque, const std::string& what) {
+  Scene s = transparent_white(opaque);
+  SceneCoverage cov = scene_coverage(with_cull(opaque, Cull::none));
+  RenderResult img = render_float(s);
+  ASSERT_EQ(img.width, cov.width) << what;
+  ASSERT_EQ(img.height, cov.height) << what;
+  int bad = 0;
+  std::uint64_t layers = 0;
+  for (int y = 0; y < img.height && bad < 10; ++y)
+    for (int x = 0; x < img.width && bad < 10; ++x) {
+      float v = img.rgb[(std::size_t(y) * img.width + x) * 3];
+      int n = int(std::lround(-std::log2(std::max(1.0 - double(v), 1e-12))));
+      bool whole = std::fabs(double(v) - (1.0 - std::ldexp(1.0, -n))) <= 1e-6;
+      if (!whole || std::uint32_t(n) != cov.at(x, y)) {
+        ADD_FAILURE() << what << ": sample " << x << "," << y << " value " << v << " (" << n
+                      << " layers), coverage count " << cov.at(x, y);
+        ++bad;
+      }
+      layers += std::uint32_t(n);
+    }
+  EXPECT_GT(layers, 100u) << what;
+}
+
+TEST(Watertight, TransparentLayersEqualTheCoverageCount) {
+  {
+    Scene s = empty_scene(72, 56);
+    s.camera.eye = {1.3, 1.9, 2.4};
+    add_object(s, make_sphere(1.0, 48, 24), 1);
+    expect_layers_equal_coverage(s, "sphere");
+  }
+  {
+    Scene s = empty_scene(72, 56);
+    s.camera.eye = {0.4, 1.5, 3.2};
+    add_object(s, make_torus(0.75, 0.25, 32, 12), 1);
+    expect_layers_equal_coverage(s, "torus");
+  }
+  {
+    // 97 slivers meeting at a pole vertex on a sample centre.
+    Scene s = empty_scene(65, 65);
+    s.camera.eye = {0, 5, 0};
+    s.camera.up = {0, 0, -1};
+    s.camera.projection = Projection::orthographic;
+    s.camera.ortho_height = 2.6;
+    add_object(s, make_sphere(1.0, 97, 7), 1);
+    expect_layers_equal_coverage(s, "pole on a sample centre");
+  }
+  {
+    // Edges along sample rows and columns, vertices on sample centres.
+    Scene s = pixel_aligned_scene(64, 64);
+    add_object(s, grid_box(8, 8, 4, 32, 48, 20), 1, glm::translate(glm::dmat4(1.0), {8.5 - 32, 32 - 55.5, -10}));
+    expect_layers_equal_coverage(s, "pixel-aligned grid box");
+  }
+  {
+    // The near plane cuts the sphere: clipped triangles.
+    Scene s = empty_scene(96, 72);
+    s.camera.eye = {0.05, 0.1, 3.0};
+    s.camera.near = 2.3;
+    add_object(s, make_sphere(1.0, 64, 32), 1, glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 0.3, 0)));
+    expect_layers_equal_coverage(s, "near plane through the sphere");
   }
 }
 
