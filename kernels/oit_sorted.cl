@@ -1,7 +1,8 @@
 /* oit_sorted.cl - transparency `sorted`: primitives blended back to front.
  * tile_sort: each tile's list of transparent triangles (bin.cl) sorted by the
- * original triangle's centroid view depth, farthest first (ties: lower
- * triangle id first), with a heap sort per tile (one work-item per tile).
+ * original triangle's centroid view depth, farthest first (ties: higher
+ * triangle id first, so the lower id ends in front, as in the visibility
+ * buffer and the linked lists), with a heap sort per tile (one work-item per tile).
  * sorted_blend: one work-group per tile, one work-item per row, walks that
  * order and blends each fragment in front of the opaque surface over the
  * shaded opaque colour, c = a*c_src + (1-a)*c_dst. Exact for geometry that
@@ -11,10 +12,11 @@
 #include "lib/raster_row.clh"
 #include "lib/shade_sample.clh"
 
-/* Farther first; equal depths by ascending triangle id (deterministic). */
+/* Farther first; equal depths by descending triangle id (deterministic: the
+ * lower id is drawn last, in front). */
 CLR_INLINE bool draws_before(__global const clr_RasterTri* tris, uint a, uint b) {
   uint ka = tris[a].sort_key, kb = tris[b].sort_key;
-  return ka != kb ? ka > kb : tris[a].tri_id < tris[b].tri_id;
+  return ka != kb ? ka > kb : tris[a].tri_id > tris[b].tri_id;
 }
 
 CLR_INLINE void sift_down(__global uint* ids, __global const clr_RasterTri* tris, uint root, uint n) {

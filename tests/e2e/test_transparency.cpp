@@ -125,15 +125,21 @@ glm::vec3 blend_front_to_back_order(const std::vector<glm::vec3>& nearest_first,
 }
 
 TEST(Transparency, EqualDepthsResolveByTriangleId) {
-  // At exactly equal depth the lower triangle id is in front, every run.
+  // At exactly equal depth the lower triangle id is in front, every run, in
+  // the linked lists (resolve.cl) and in the sorted method (oit_sorted.cl),
+  // as in the opaque visibility buffer.
   std::vector<glm::vec3> colours = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  Scene s = coplanar_quads(colours, 0.5f);
-  Image first = render(s);
-  glm::vec3 want = blend_front_to_back_order(colours, 0.5f, glm::vec3(0.0f));
-  for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(first.at(16, 16)[k], want[k], 1e-6f);
-  for (int run = 0; run < 4; ++run)
-    ASSERT_EQ(render(s).rgb, first.rgb);
+  for (Transparency method : {Transparency::linked_list, Transparency::sorted}) {
+    SCOPED_TRACE(method == Transparency::sorted ? "sorted" : "linked-list");
+    Scene s = coplanar_quads(colours, 0.5f);
+    s.render.transparency = method;
+    Image first = render(s);
+    glm::vec3 want = blend_front_to_back_order(colours, 0.5f, glm::vec3(0.0f));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(first.at(16, 16)[k], want[k], 1e-6f);
+    for (int run = 0; run < 4; ++run)
+      ASSERT_EQ(render(s).rgb, first.rgb);
+  }
 }
 
 TEST(Transparency, MaxLayersKeepsTheNearestAndFoldsTheRest) {

@@ -4,8 +4,8 @@
 #include "support/raster_harness.hpp"
 #include "support/ref_raster.hpp"
 
-#include <gtest/gtest.h>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <random>
 
 namespace clr::test {
@@ -68,9 +68,14 @@ TEST(Raster, RandomTrianglesMatchExactTopLeftCoverage) {
       double x1 = grid_coord(rng, kW), y1 = grid_coord(rng, kH);
       double x2 = grid_coord(rng, kW), y2 = grid_coord(rng, kH);
       switch (rng() % 4) { // axis-aligned edges are where fill rules go wrong
-      case 0: y1 = y0; break;
-      case 1: x1 = x0; break;
-      default: break;
+      case 0:
+        y1 = y0;
+        break;
+      case 1:
+        x1 = x0;
+        break;
+      default:
+        break;
       }
       tris.push_back(tri2d(x0, y0, x1, y1, x2, y2));
     }
@@ -164,15 +169,14 @@ TEST(Raster, NearestDepthWinsAndTiesGoToLowerTriangleId) {
   o.width = 32;
   o.height = 32;
   // Three full-screen triangles: id 0 at depth 5, id 1 at depth 2, id 2 at depth 2.
-  std::vector<HarnessTri> tris = {tri2d(-40, -40, 200, -40, -40, 200, 5.0),
-                                  tri2d(-40, -40, 200, -40, -40, 200, 2.0),
+  std::vector<HarnessTri> tris = {tri2d(-40, -40, 200, -40, -40, 200, 5.0), tri2d(-40, -40, 200, -40, -40, 200, 2.0),
                                   tri2d(-40, -40, 200, -40, -40, 200, 2.0)};
-  // Reverse order too: the result must not depend on submission order.
+  // The raster kernel meets a tile's triangles in bin order, which the
+  // scatter's atomics leave to thread timing: ascending and reversed, the
+  // lower id wins.
   for (bool reversed : {false, true}) {
-    std::vector<HarnessTri> in = tris;
-    if (reversed)
-      std::swap(in[1], in[2]); // ids swap; the lower id still wins
-    HarnessResult r = run_raster(in, RasterMode::visibility, o);
+    o.reverse_bin_order = reversed;
+    HarnessResult r = run_raster(tris, RasterMode::visibility, o);
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) {
         std::uint64_t k = r.key(x, y);

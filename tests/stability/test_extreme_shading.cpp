@@ -286,9 +286,13 @@ TEST(ExtremeShading, SpotExactlyAtTheCutoff) {
 // Colours far above 1 reach a float output unclamped: background [5, 10, 100]
 // and an emissive + strongly lit quad, rendered to .exr by the CLI and read
 // back, equal the float render; the PNG of the same scene saturates at 255.
+// 1 sample per pixel (output_float_row) and 16 (output_float's box filter):
+// both output paths keep values far above 1.
 TEST(ExtremeShading, HdrValuesSurviveInExr) {
-  auto dir = stability_scratch();
-  write_text(dir / "hdr.json", R"({
+  for (int samples : {1, 16}) {
+    SCOPED_TRACE("samples " + std::to_string(samples));
+    auto dir = stability_scratch();
+    write_text(dir / "hdr.json", R"({
   "format": "clraster-scene/1",
   "image": { "width": 48, "height": 32, "background": [5, 10, 100] },
   "camera": { "eye": [0, 0, 3], "target": [0, 0, 0], "fov_y": 40 },
@@ -297,23 +301,25 @@ TEST(ExtremeShading, HdrValuesSurviveInExr) {
               { "type": "directional", "direction": [0, 0, -1], "intensity": 1000 } ],
   "objects": [ { "primitive": "plane", "size": [1, 1], "material": "hot", "shading": "flat",
                  "transform": { "rotate": [1, 0, 0, 90] } } ],
-  "render": { "transparency": { "method": "none" } }
+  "render": { "transparency": { "method": "none" }, "samples": )" +
+                                     std::to_string(samples) + R"( }
 })");
-  std::string exe = "\"" + clraster_binary().string() + "\" render \"" + (dir / "hdr.json").string() + "\" -o ";
-  ASSERT_EQ(run_command(exe + "\"" + (dir / "hdr.exr").string() + "\" > /dev/null"), 0);
-  ASSERT_EQ(run_command(exe + "\"" + (dir / "hdr.png").string() + "\" > /dev/null"), 0);
-  FloatImage exr = read_image(dir / "hdr.exr"), png = read_image(dir / "hdr.png");
-  RenderResult direct = render_float(load_scene_file(dir / "hdr.json"));
-  EXPECT_EQ(exr.pixels, direct.rgb);
-  // Background corner and the quad's centre: ke + ka * Ia + kd * I (n.l = 1).
-  EXPECT_EQ(exr.at(0, 0, 0), 5.0f);
-  EXPECT_EQ(exr.at(0, 0, 1), 10.0f);
-  EXPECT_EQ(exr.at(0, 0, 2), 100.0f);
-  EXPECT_NEAR(exr.at(24, 16, 0), 1 + 200 + 1000, 1e-2);
-  EXPECT_NEAR(exr.at(24, 16, 1), 0.5 + 300 + 1000, 1e-2);
-  EXPECT_NEAR(exr.at(24, 16, 2), 0 + 400 + 1000, 1e-2);
-  for (float v : png.pixels)
-    ASSERT_EQ(v, 1.0f); // everything saturates
+    std::string exe = "\"" + clraster_binary().string() + "\" render \"" + (dir / "hdr.json").string() + "\" -o ";
+    ASSERT_EQ(run_command(exe + "\"" + (dir / "hdr.exr").string() + "\" > /dev/null"), 0);
+    ASSERT_EQ(run_command(exe + "\"" + (dir / "hdr.png").string() + "\" > /dev/null"), 0);
+    FloatImage exr = read_image(dir / "hdr.exr"), png = read_image(dir / "hdr.png");
+    RenderResult direct = render_float(load_scene_file(dir / "hdr.json"));
+    EXPECT_EQ(exr.pixels, direct.rgb);
+    // Background corner and the quad's centre: ke + ka * Ia + kd * I (n.l = 1).
+    EXPECT_EQ(exr.at(0, 0, 0), 5.0f);
+    EXPECT_EQ(exr.at(0, 0, 1), 10.0f);
+    EXPECT_EQ(exr.at(0, 0, 2), 100.0f);
+    EXPECT_NEAR(exr.at(24, 16, 0), 1 + 200 + 1000, 1e-2);
+    EXPECT_NEAR(exr.at(24, 16, 1), 0.5 + 300 + 1000, 1e-2);
+    EXPECT_NEAR(exr.at(24, 16, 2), 0 + 400 + 1000, 1e-2);
+    for (float v : png.pixels)
+      ASSERT_EQ(v, 1.0f); // everything saturates
+  }
 }
 
 // Alpha exactly 0 and 1. With transparency "none" alpha is ignored: alpha 0

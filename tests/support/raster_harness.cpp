@@ -1,5 +1,7 @@
 #include "support/raster_harness.hpp"
 
+#include <algorithm>
+
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
 #include "passes/setup_pass.hpp"
@@ -9,8 +11,8 @@ namespace clr::test {
 namespace {
 
 // Fills the view buffers as if vertex_transform had produced the given vertices.
-void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers& scene,
-                   ViewBuffers& view, const HarnessOptions& o) {
+void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers& scene, ViewBuffers& view,
+                   const HarnessOptions& o) {
   std::uint32_t n = std::uint32_t(tris.size() * 3);
   std::uint32_t stride = (n + 15) / 16 * 16;
   std::vector<float> vtx(std::size_t(CLR_VTX_FLOATS) * stride, 0.0f);
@@ -59,8 +61,21 @@ clr_ViewParams harness_view(const HarnessOptions& o, std::uint32_t tri_count) {
 
 } // namespace
 
-HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
-                         const HarnessOptions& o) {
+// Waits for binning, reverses each tile's range of bin_tri_ids on the host and
+// writes it back (test-only: the render path never reads bins back).
+static void reverse_tile_lists(Launcher& l, ViewBuffers& view, std::size_t tiles, std::uint32_t capacity) {
+  cl::CommandQueue& q = l.queue();
+  l.collect();
+  std::vector<std::uint32_t> offsets = view.bin_offsets.download(q, tiles + 1);
+  std::vector<std::uint32_t> ids = view.bin_tri_ids.download(q, capacity);
+  for (std::size_t t = 0; t < tiles; ++t) {
+    std::uint32_t b = std::min(offsets[t], capacity), e = std::min(offsets[t + 1], capacity);
+    std::reverse(ids.begin() + b, ids.begin() + e);
+  }
+  view.bin_tri_ids.upload(cl_env().device.context(), q, ids);
+}
+
+HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, const HarnessOptions& o) {
   ClEnv& env = cl_env();
   cl::Context& ctx = env.device.context();
   cl::CommandQueue& q = env.device.queue();
@@ -97,6 +112,8 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
       clear.u32(l, target.buffer(), grid.count(), mode == RasterMode::depth_only ? CLR_DEPTH_CLEAR : 0);
     setup.enqueue(l, scene, view, params);
     bin.enqueue(l, clear, view, params);
+    if (o.reverse_bin_order)
+      reverse_tile_lists(l, view, tiles, params.bin_capacity);
     raster.enqueue(l, view, params, target.buffer(), grid.pitch);
     l.collect();
     r.counters = view.counters.download(q, 1).front();

@@ -33,6 +33,11 @@ struct HarnessOptions {
   bool orthographic = true; // depth interpolated as D (else as 1/D)
   bool cull_back = false;
   float near = 1e-3f, far = 1e9f;
+  // Reverse every tile's bin list between binning and rasterisation: the
+  // scatter's order within a tile depends on thread timing, so results must
+  // not depend on it (on PoCL it comes out ascending, which hides a
+  // first-wins bug).
+  bool reverse_bin_order = false;
 };
 
 // A vertex at sample-space position (x, y) with depth d, w = 1.
@@ -40,7 +45,6 @@ inline HarnessVertex screen_vertex(double x, double y, double d = 1.0) {
   return {float(x), float(y), 1.0f, float(d)};
 }
 
-HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode,
-                         const HarnessOptions& options = {});
+HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, const HarnessOptions& options = {});
 
 } // namespace clr::test
