@@ -20,9 +20,9 @@ option(CLRASTER_WITH_TRANSPARENCY "Build the transparency methods" ON)
 # Tile height (log2 pixels) of host and kernels alike; 16 x 16 tiles by
 # measurement (docs/performance.md). Another value builds a renderer whose
 # images must be bit-identical (tests/ci/tile_size.sh checks 16 x 8).
-set(CLRASTER_TILE_H_LOG2 4 CACHE STRING "Tile height, log2 pixels (3, 4 or 5)")
-if(NOT CLRASTER_TILE_H_LOG2 MATCHES "^[345]$")
-  message(FATAL_ERROR "CLRASTER_TILE_H_LOG2 must be 3, 4 or 5 (got '${CLRASTER_TILE_H_LOG2}')")
+set(CLRASTER_TILE_H_LOG2 4 CACHE STRING "Tile height, log2 pixels (3 or 4: the values tested)")
+if(NOT CLRASTER_TILE_H_LOG2 MATCHES "^[34]$")
+  message(FATAL_ERROR "CLRASTER_TILE_H_LOG2 must be 3 or 4 (got '${CLRASTER_TILE_H_LOG2}')")
 endif()
 
 find_package(OpenCL REQUIRED)

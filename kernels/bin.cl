@@ -4,6 +4,7 @@
  * bin_offsets: exclusive prefix sum of the counts (one work-item, serial: it
  *              is ~1 ns per tile, pocl-notes rule 5) and reset of the fill counters.
  * bin_scatter: the same walk, writing triangle indices into each tile's range.
+ * Both take runs of consecutive single-tile triangles with one atomic a run.
  * The order inside a tile depends on thread timing; nothing downstream cares
  * (depth|id keys and (depth, id) sorts make every result order independent).
  */
@@ -54,15 +55,43 @@ CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global c
   return min(counters->raster_tris, view->raster_capacity);
 }
 
-/* CLR_BIN_COUNT_TRIS consecutive triangles per work-item, so the shared
- * entry counter takes one atomic per work-item, not one per triangle (all
- * work-items contend for that one address: 14 of heavy's 22 ms of binning). */
+/* The one tile of a triangle that lies in a single tile, else CLR_NO_TILE. */
+#define CLR_NO_TILE 0xffffffffu
+CLR_INLINE uint single_tile(__global const clr_RasterTri* t, const clr_ViewParams* view) {
+  int tx0 = t->min_x >> CLR_TILE_W_LOG2, tx1 = t->max_x >> CLR_TILE_W_LOG2;
+  int ty0 = t->min_y >> CLR_TILE_H_LOG2, ty1 = t->max_y >> CLR_TILE_H_LOG2;
+  return tx0 == tx1 && ty0 == ty1 ? (uint)ty0 * view->tiles_x + (uint)tx0 : CLR_NO_TILE;
+}
+
+/* Both kernels take CLR_BIN_COUNT_TRIS consecutive triangles per work-item.
+ * Consecutive triangles of a mesh mostly fall into the same tile when they
+ * are small (a shadow map of a big mesh: nearly all of them), so a run of
+ * single-tile triangles in one tile takes one atomic on that tile's counter
+ * for the whole run instead of one per triangle; larger triangles walk their
+ * tiles one atomic per entry. The shared entry counter takes one atomic per
+ * work-item (all work-items contend for that one address). */
 __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                         volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
   uint first = get_global_id(0) * CLR_BIN_COUNT_TRIS;
   uint n = raster_tri_count(&view, counters), entries = 0;
-  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri)
-    entries += bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+  uint run_tile = CLR_NO_TILE, run_len = 0;
+  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri) {
+    uint tile = single_tile(setup_tris + tri, &view);
+    if (tile != run_tile && run_len) {
+      atomic_add(&tile_counts[run_tile], run_len);
+      run_len = 0;
+    }
+    if (tile != CLR_NO_TILE) {
+      run_tile = tile;
+      ++run_len;
+      ++entries;
+    } else {
+      run_tile = CLR_NO_TILE;
+      entries += bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+    }
+  }
+  if (run_len)
+    atomic_add(&tile_counts[run_tile], run_len);
   if (entries)
     atomic_add(&counters->bin_entries, entries);
 }
@@ -81,10 +110,39 @@ __kernel void bin_offsets(clr_ViewParams view, __global uint* tile_counts, __glo
   tile_offsets[n] = sum;
 }
 
+/* Scatter: a run of consecutive single-tile triangles in one tile reserves
+ * its slots with one atomic and writes the run's (consecutive) ids. */
+CLR_INLINE void scatter_run(uint run_tile, uint run_first, uint run_len, const clr_ViewParams* view,
+                            volatile __global uint* tile_fill, __global const uint* tile_offsets,
+                            __global uint* bin_tri_ids) {
+  uint slot = tile_offsets[run_tile] + atomic_add(&tile_fill[run_tile], run_len);
+  for (uint k = 0; k < run_len; ++k)
+    if (slot + k < view->bin_capacity)
+      bin_tri_ids[slot + k] = run_first + k;
+}
+
 __kernel void bin_scatter(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                           volatile __global uint* tile_fill, __global const uint* tile_offsets,
                           __global uint* bin_tri_ids, volatile __global clr_Counters* counters) {
-  uint tri = get_global_id(0);
-  if (tri < raster_tri_count(&view, counters))
-    bin_walk(tri, setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, counters, BIN_SCATTER);
+  uint first = get_global_id(0) * CLR_BIN_COUNT_TRIS;
+  uint n = raster_tri_count(&view, counters);
+  uint run_tile = CLR_NO_TILE, run_first = 0, run_len = 0;
+  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri) {
+    uint tile = single_tile(setup_tris + tri, &view);
+    if (tile != run_tile && run_len) {
+      scatter_run(run_tile, run_first, run_len, &view, tile_fill, tile_offsets, bin_tri_ids);
+      run_len = 0;
+    }
+    if (tile != CLR_NO_TILE) {
+      if (!run_len)
+        run_first = tri;
+      run_tile = tile;
+      ++run_len;
+    } else {
+      run_tile = CLR_NO_TILE;
+      bin_walk(tri, setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, counters, BIN_SCATTER);
+    }
+  }
+  if (run_len)
+    scatter_run(run_tile, run_first, run_len, &view, tile_fill, tile_offsets, bin_tri_ids);
 }

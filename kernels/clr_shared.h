@@ -39,7 +39,7 @@ typedef float clr_f32;
 #define CLR_SUBPIXEL_SIZE (1 << CLR_SUBPIXEL_LOG2)
 #define CLR_TILE_W_LOG2 4 /* tile width in pixels = lanes of one raster work-item (float16) */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
-#define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count */
+#define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
 #ifndef CLR_TILE_H_LOG2
 #define CLR_TILE_H_LOG2 4 /* tile height in pixels = work-items of one raster work-group */
 #endif

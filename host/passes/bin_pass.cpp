@@ -18,7 +18,8 @@ void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const cl
   l.launch("bin", offsets_, cl::NDRange(1), cl::NDRange(1));
   set_args(scatter_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.bin_offsets.buffer(),
            view.bin_tri_ids.buffer(), view.view_counters);
-  l.launch("bin", scatter_, cl::NDRange(params.raster_capacity), cl::NDRange(64));
+  l.launch("bin", scatter_, cl::NDRange((params.raster_capacity + CLR_BIN_COUNT_TRIS - 1) / CLR_BIN_COUNT_TRIS),
+           cl::NDRange(64));
 }
 
 } // namespace clr
