@@ -27,6 +27,7 @@ __kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParam
   float16 sx = lane_sample_x((uint)x0), sy = (float16)((float)y + 0.5f);
   uint begin = tile_offsets[tile], end = min(tile_offsets[tile + 1], view.bin_capacity);
   for (uint i = begin; i < end; ++i) {
+    prefetch_ahead(setup_tris, bin_tri_ids, i, end);
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     if (y < t->min_y || y > t->max_y)
       continue;

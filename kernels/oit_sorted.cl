@@ -72,6 +72,7 @@ __kernel void sorted_blend(__global const clr_RasterTri* setup_tris, clr_ViewPar
   uint begin = tile_offsets[tile], end = min(tile_offsets[tile + 1], view.bin_capacity);
   bool changed = false;
   for (uint i = begin; i < end; ++i) {
+    prefetch_ahead(setup_tris, bin_tri_ids, i, end);
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     if (y < t->min_y || y > t->max_y)
       continue;

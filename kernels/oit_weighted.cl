@@ -37,6 +37,7 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
   long16 acc[WB_CHANNELS] = {0, 0, 0, 0, 0};
   uint begin = tile_offsets[tile], end = min(tile_offsets[tile + 1], view.bin_capacity);
   for (uint i = begin; i < end; ++i) {
+    prefetch_ahead(setup_tris, bin_tri_ids, i, end);
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     if (y < t->min_y || y > t->max_y)
       continue;

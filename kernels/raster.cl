@@ -110,6 +110,7 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     best[r] = KEY_CLEAR;
 #endif
   for (uint i = begin; i < end; ++i) {
+    prefetch_ahead(setup_tris, bin_tri_ids, i, end);
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     int r0 = max(t->min_y - y0, 0), r1 = min(t->max_y - y0, CLR_TILE_H - 1);
 #if !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) && !defined(CLR_RASTER_STENCIL) && !defined(CLR_DEPTH_ONLY)

@@ -148,6 +148,16 @@ std::vector<Case> mirror_cases(const glm::vec3& light_pos) {
   return cases;
 }
 
+// The same cases with one material per block of 16, as where every sample of
+// a block lies on one object: the specular power then takes the repeated-
+// squaring path (lib/fastmath.clh clr_powr_uniform) for integer ns up to
+// CLR_POW_SQUARING_MAX = 4096, and exp2/log2 for fractions and above it.
+std::vector<Case> one_material_per_block(std::vector<Case> cases, std::size_t material_count) {
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    cases[i].material = std::uint32_t((i / 16) % material_count);
+  return cases;
+}
+
 TEST_F(LightingTest, PointLightInverseSquare) {
   Light l;
   l.type = LightType::point;
@@ -157,6 +167,31 @@ TEST_F(LightingTest, PointLightInverseSquare) {
   for (bool blinn : {false, true}) {
     check(l, blinn, materials(), random_cases(400, 1));
     check(l, blinn, materials(), mirror_cases(glm::vec3(l.position)));
+  }
+}
+
+TEST_F(LightingTest, OneMaterialPerBlockAgreesOnEveryExponentPath) {
+  std::vector<Material> mats = materials(); // 0 .. 500 squared, 1e4 and 1e6 by exp2/log2
+  for (float ns : {12.5f, 48.0f, 4096.0f, 4097.0f}) {
+    Material m = mats[1];
+    m.ns = ns;
+    mats.push_back(m);
+  }
+  Light l;
+  l.type = LightType::point;
+  l.position = {0.5, 3.0, 1.0};
+  l.intensity = 7;
+  std::vector<Case> mirror;
+  std::vector<Case> peaks = mirror_cases(glm::vec3(l.position)); // materials 0 .. 6
+  for (std::uint32_t m = 0; m < mats.size(); ++m)
+    for (int k = 0; k < 16; ++k) {
+      Case c = peaks[0];
+      c.material = m;
+      mirror.push_back(c);
+    }
+  for (bool blinn : {false, true}) {
+    check(l, blinn, mats, one_material_per_block(random_cases(int(64 * mats.size()), 11), mats.size()));
+    check(l, blinn, mats, mirror); // 16 copies per material: uniform blocks at the peak of each exponent
   }
 }
 
