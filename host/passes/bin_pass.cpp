@@ -14,7 +14,7 @@ void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const cl
   set_args(count_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.view_counters);
   l.launch("bin", count_, cl::NDRange((params.raster_capacity + CLR_BIN_COUNT_TRIS - 1) / CLR_BIN_COUNT_TRIS),
            cl::NDRange(64));
-  set_args(offsets_, params, view.bin_counts.buffer(), view.bin_offsets.buffer());
+  set_args(offsets_, params, view.bin_counts.buffer(), view.bin_offsets.buffer(), view.view_counters);
   l.launch("bin", offsets_, cl::NDRange(1), cl::NDRange(1));
   set_args(scatter_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.bin_offsets.buffer(),
            view.bin_tri_ids.buffer(), view.view_counters);
