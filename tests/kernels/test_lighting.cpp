@@ -151,7 +151,7 @@ std::vector<Case> mirror_cases(const glm::vec3& light_pos) {
 // The same cases with one material per block of 16, as where every sample of
 // a block lies on one object: the specular power then takes the repeated-
 // squaring path (lib/fastmath.clh clr_powr_uniform) for integer ns up to
-// CLR_POW_SQUARING_MAX = 4096, and exp2/log2 for fractions and above it.
+// CLR_POW_SQUARING_MAX = 128, and exp2/log2 for fractions and above it.
 std::vector<Case> one_material_per_block(std::vector<Case> cases, std::size_t material_count) {
   for (std::size_t i = 0; i < cases.size(); ++i)
     cases[i].material = std::uint32_t((i / 16) % material_count);
@@ -171,8 +171,8 @@ TEST_F(LightingTest, PointLightInverseSquare) {
 }
 
 TEST_F(LightingTest, OneMaterialPerBlockAgreesOnEveryExponentPath) {
-  std::vector<Material> mats = materials(); // 0 .. 500 squared, 1e4 and 1e6 by exp2/log2
-  for (float ns : {12.5f, 48.0f, 4096.0f, 4097.0f}) {
+  std::vector<Material> mats = materials(); // 0 .. 32 squared; 500, 1e4, 1e6 by exp2/log2
+  for (float ns : {12.5f, 48.0f, 128.0f, 129.0f}) {
     Material m = mats[1];
     m.ns = ns;
     mats.push_back(m);
