@@ -250,7 +250,7 @@ __kernel void setup_triangles(__global const uint4* tris, __global const clr_Obj
   min_y = max(min_y, 0);
   max_x = min(max_x, (int)view.width - 1);
   max_y = min(max_y, (int)view.height - 1);
-  int16 emit = drawn & min_x <= max_x & min_y <= max_y;
+  int16 emit = drawn & (min_x <= max_x) & (min_y <= max_y);
   int16 ea[3], eb[3], ntl[3];
   long16 ec[3];
   edge16(ox1, oy1, ox2, oy2, &ea[0], &eb[0], &ec[0], &ntl[0]);
