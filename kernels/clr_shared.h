@@ -27,6 +27,16 @@ typedef float clr_f32;
  * (raster_row, the light loop, the shading helpers) as calls, and a call
  * passes every float16 and long16 argument through the stack. */
 #define CLR_INLINE inline __attribute__((always_inline))
+/* any()/all() of a vector mask (the sign bit of each lane, as OpenCL's).
+ * PoCL's library versions test lane after lane with a branch each (about 40
+ * instructions for 16 lanes); clang's reductions compile to one mask test. */
+#if defined(__clang__) && __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#define clr_any(m) (__builtin_reduce_or(m) < 0)
+#define clr_all(m) (__builtin_reduce_and(m) < 0)
+#else
+#define clr_any(m) any(m)
+#define clr_all(m) all(m)
+#endif
 #else
 #include <cstdint>
 typedef std::uint32_t clr_u32;
@@ -44,6 +54,11 @@ typedef float clr_f32;
 #define CLR_TILE_H_LOG2 4 /* tile height in pixels = work-items of one raster work-group */
 #endif
 #define CLR_TILE_H (1 << CLR_TILE_H_LOG2)
+#define CLR_SETUP_GROUP 8  /* work-items (16 triangles each) per setup work-group */
+#define CLR_RASTER_GROUP 8 /* tiles (work-items) per raster work-group: 1, 4, 16 and 32 within noise of 8 */
+/* Most work-items a group of setup or raster may have: they sum their counts
+ * in local memory (the determinism tests launch 1 and 4x the sizes above). */
+#define CLR_COUNT_GROUP_MAX 64
 /* Guard band: snapped coordinates stay within +-CLR_GUARD_PIXELS of the
  * viewport, so float pixel coordinates keep >= 9 fraction bits before the snap
  * and 64-bit edge functions cannot overflow (|x|,|y| < 2^23 subpixels gives

@@ -33,12 +33,12 @@ __kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParam
       continue;
     float16 z = 0.0f;
     long16 cover = raster_row(t, x0, xs, ys, &z);
-    if (!any(cover))
+    if (!clr_any(cover))
       continue;
     uint16 hi = depth_key_hi(z, view.orthographic);
     /* In front of the nearest opaque surface (strictly: at equal depth the opaque one wins). */
     int16 keep = convert_int16(cover & depth_within_far(z, &view)) & (hi < opaque);
-    if (!any(keep))
+    if (!clr_any(keep))
       continue;
     uint16 tri = (uint16)t->tri_id;
     int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);

@@ -43,10 +43,10 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
       continue;
     float16 z = 0.0f;
     long16 cover = raster_row(t, x0, xs, ys, &z);
-    if (!any(cover))
+    if (!clr_any(cover))
       continue;
     long16 keep = cover & depth_within_far(z, &view) & convert_long16(depth_key_hi(z, view.orthographic) < opaque);
-    if (!any(keep))
+    if (!clr_any(keep))
       continue;
     uint16 tri = (uint16)t->tri_id;
     int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);

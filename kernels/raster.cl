@@ -47,7 +47,7 @@ CLR_INLINE void raster_store_row(__global void* dst, key16 best) {
 #ifdef CLR_DEPTH_ONLY
 CLR_INLINE void raster_merge_row(volatile __global uint* dst, key16 best) {
   uint16 cur = vload16(0, (__global uint*)dst);
-  if (!any(best < cur))
+  if (!clr_any(best < cur))
     return;
   uint b[16];
   vstore16(best, 0, b);
@@ -58,7 +58,7 @@ CLR_INLINE void raster_merge_row(volatile __global uint* dst, key16 best) {
 #else
 CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
   ulong16 cur = vload16(0, (__global ulong*)dst);
-  if (!any(best < cur))
+  if (!clr_any(best < cur))
     return;
   ulong b[16];
   vstore16(best, 0, b);
@@ -69,20 +69,18 @@ CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
 #endif
 
 
-__kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                           __global const uint* tile_offsets, __global const uint* bin_tri_ids,
+/* Rasterises tile `tile`: its rows stored whole (or merged, counted,
+ * masked); returns how many covered samples were tested. */
+CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris, clr_ViewParams view,
+                            __global const uint* tile_offsets, __global const uint* bin_tri_ids,
 #if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
-                           volatile __global uint* target,
+                            volatile __global uint* target,
 #elif defined(CLR_RASTER_STENCIL)
-                           volatile __global int* target,
+                            volatile __global int* target,
 #else
-                           volatile __global ulong* target,
+                            volatile __global ulong* target,
 #endif
-                           uint pitch, volatile __global clr_Counters* counters,
-                           __global const ulong* scene_vis) {
-  uint tile = get_global_id(0);
-  if (tile >= view.tiles_x * view.tiles_y)
-    return;
+                            uint pitch, __global const ulong* scene_vis) {
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
@@ -120,7 +118,7 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
       int y = y0 + r;
       float16 z_row = 0.0f;
       long16 mask = raster_row(t, x0, xs, sample_subpixel(y), &z_row);
-      if (!any(mask))
+      if (!clr_any(mask))
         continue;
 #if defined(CLR_RASTER_COUNT)
       int c[16];
@@ -153,12 +151,12 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #if defined(CLR_RASTER_STENCIL)
     /* The tile belongs to this work-item: a plain add (integer, so the count
        is the same in any order). */
-    if (any(count[r] != 0)) {
+    if (clr_any(count[r] != 0)) {
       __global int* dst = (__global int*)(target + row);
       vstore16(vload16(0, dst) + count[r], 0, dst);
     }
 #elif defined(CLR_RASTER_MASK)
-    if (any(any_cover[r])) {
+    if (clr_any(any_cover[r])) {
       __global uint* dst = (__global uint*)(target + row);
       vstore16(vload16(0, dst) | (as_uint16(any_cover[r]) & (uint16)view.mask_bit), 0, dst);
     }
@@ -168,8 +166,40 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
     raster_store_row((__global void*)(target + row), best[r]);
 #endif
   }
-  /* Fragments tested: one atomic per tile. */
-  int sum = clr_hsum16(covered);
-  if (sum)
-    atomic_add(&counters->fragments, (uint)sum);
+  return (uint)clr_hsum16(covered);
+}
+
+/* Fragments tested: one atomic per work-group. A locked add waits until every
+ * store before it has drained, so one per tile stalled each work-item on its
+ * tile's 16 freshly written rows (a fifth of a shadow map's raster time). */
+CLR_INLINE void count_fragments(volatile __global clr_Counters* counters, __local uint* part, uint n) {
+  part[get_local_id(0)] = n;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (get_local_id(0) == 0) {
+    uint sum = 0;
+    for (uint i = 0; i < get_local_size(0); ++i)
+      sum += part[i];
+    if (sum)
+      atomic_add(&counters->fragments, sum);
+  }
+}
+
+__kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
+                           __global const uint* tile_offsets, __global const uint* bin_tri_ids,
+#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
+                           volatile __global uint* target,
+#elif defined(CLR_RASTER_STENCIL)
+                           volatile __global int* target,
+#else
+                           volatile __global ulong* target,
+#endif
+                           uint pitch, volatile __global clr_Counters* counters,
+                           __global const ulong* scene_vis) {
+  __local uint part[CLR_COUNT_GROUP_MAX];
+  uint tile = get_global_id(0);
+  /* The grid is rounded up to whole work-groups: items past the last tile count 0. */
+  uint n = tile < view.tiles_x * view.tiles_y
+               ? raster_tile(tile, setup_tris, view, tile_offsets, bin_tri_ids, target, pitch, scene_vis)
+               : 0u;
+  count_fragments(counters, part, n);
 }

@@ -195,15 +195,52 @@ CLR_INLINE void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* 
   *not_top_left = !(*a > 0 || (*a == 0 && *b > 0));
 }
 
+/* The work-group's counts, added to the counters by its first work-item: one
+ * locked add per kind and work-group instead of per work-item (a locked add
+ * waits for every store before it to drain: the previous records). */
+typedef struct GroupCounts {
+  uint outside[CLR_COUNT_GROUP_MAX], culled[CLR_COUNT_GROUP_MAX], emit[CLR_COUNT_GROUP_MAX];
+  uint base; /* the group's first setup_tris slot */
+} GroupCounts;
+
+/* Slot of this work-item's first record, after the group's one allocation. */
+CLR_INLINE uint group_slots(__local GroupCounts* g, uint n_out, uint n_cull, uint n_emit,
+                            volatile __global clr_Counters* counters) {
+  uint lid = get_local_id(0);
+  g->outside[lid] = n_out;
+  g->culled[lid] = n_cull;
+  g->emit[lid] = n_emit;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (lid == 0) {
+    uint o = 0, c = 0, e = 0;
+    for (uint i = 0; i < get_local_size(0); ++i) {
+      o += g->outside[i];
+      c += g->culled[i];
+      e += g->emit[i];
+    }
+    if (o)
+      atomic_add(&counters->outside, o);
+    if (c)
+      atomic_add(&counters->culled, c);
+    g->base = e ? atomic_add(&counters->raster_tris, e) : 0u;
+  }
+  barrier(CLK_LOCAL_MEM_FENCE);
+  uint slot = g->base;
+  for (uint i = 0; i < lid; ++i)
+    slot += g->emit[i];
+  return slot;
+}
+
 __kernel void setup_triangles(__global const uint4* tris, __global const clr_ObjectXform* xforms,
                               __global const float* vtx, uint stride, clr_ViewParams view,
                               __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
+  __local GroupCounts group;
   uint first = get_global_id(0) * 16;
-  if (first >= view.tri_count)
-    return;
+  /* Items past the last triangle (the grid is whole work-groups) take part
+     in the group's counting with no lanes. */
   uint16 tid = first + LANE16;
   int16 valid = tid < (uint16)view.tri_count;
-  uint16 tc = min(tid, (uint16)(view.tri_count - 1));
+  uint16 tc = min(tid, (uint16)(max(view.tri_count, 1u) - 1));
   uint16 i0 = CLR_GATHER16_U(tris, tc, x), i1 = CLR_GATHER16_U(tris, tc, y), i2 = CLR_GATHER16_U(tris, tc, z);
   uint16 obj = CLR_GATHER16_U(tris, tc, w);
   int16 skip = CLR_GATHER16_U(xforms, obj, skip) != 0u;
@@ -265,14 +302,9 @@ __kernel void setup_triangles(__global const uint4* tris, __global const clr_Obj
                 (as_uint16(back) & CLR_RASTER_BACK) | (as_uint16(small) & CLR_RASTER_SMALL);
   float16 inv_area = 1.0f / convert_float16(area);
   float16 sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
-  /* Counters: one atomic per kind per work-item. */
   uint n_out = popcount16(outside), n_cull = popcount16(culled), n_emit = popcount16(emit);
-  if (n_out)
-    atomic_add(&counters->outside, n_out);
-  if (n_cull)
-    atomic_add(&counters->culled, n_cull);
+  uint slot = group_slots(&group, n_out, n_cull, n_emit, counters);
   if (n_emit) {
-    uint slot = atomic_add(&counters->raster_tris, n_emit);
     int m[16];
     vstore16(emit, 0, m);
     uint w[24][16];
@@ -299,7 +331,7 @@ __kernel void setup_triangles(__global const uint4* tris, __global const clr_Obj
       r[23] = 0u;
     }
   }
-  if (any(to_clip)) {
+  if (clr_any(to_clip)) {
     int c[16];
     vstore16(to_clip, 0, c);
     for (int k = 0; k < 16; ++k)

@@ -18,7 +18,7 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
 #else
   clr_v3 c = v3s(sp.background[0], sp.background[1], sp.background[2]);
 #endif
-  if (!all(background)) {
+  if (!clr_all(background)) {
     uint16 low = convert_uint16(key & 0xffffffffUL);
     uint16 tri = low & CLR_KEY_ID_MASK;
     int16 back = (low & CLR_KEY_BACK_BIT) != 0u;

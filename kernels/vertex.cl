@@ -138,7 +138,7 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
   uint16 lane = (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   uint16 ti = min(block * CLR_VERTEX_BLOCK + lane, (uint16)(tri_count - 1));
   uint16 obj = CLR_GATHER16_U(tris, ti, w);
-  if (!any(CLR_GATHER16_U(xforms, obj, shading) == (uint16)CLR_SHADING_FLAT))
+  if (!clr_any(CLR_GATHER16_U(xforms, obj, shading) == (uint16)CLR_SHADING_FLAT))
     return;
   uint16 i0 = CLR_GATHER16_U(tris, ti, x), i1 = CLR_GATHER16_U(tris, ti, y), i2 = CLR_GATHER16_U(tris, ti, z);
   __global const float4* pos = (__global const float4*)(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, stride));

@@ -5,6 +5,9 @@
 
 #include <cstddef>
 
+// Setup and raster sum their counts per group in arrays of CLR_COUNT_GROUP_MAX,
+// also under the determinism tests' quadrupled group sizes.
+static_assert(4 * CLR_SETUP_GROUP <= CLR_COUNT_GROUP_MAX && 4 * CLR_RASTER_GROUP <= CLR_COUNT_GROUP_MAX);
 static_assert(sizeof(clr_ObjectXform) == 128);
 static_assert(offsetof(clr_ObjectXform, normal) == 48);
 static_assert(offsetof(clr_ObjectXform, first_vertex) == 96);

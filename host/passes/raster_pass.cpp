@@ -28,9 +28,9 @@ void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& p
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
   set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), target,
            cl_uint(pitch), view.view_counters, scene_vis ? *scene_vis : target);
-  // One work-item per tile (its rows in private arrays), 8 tiles per
-  // work-group: 1, 4, 16 and 32 measured within noise of 8 (bunny-shadow).
-  l.launch("raster", raster_, cl::NDRange(tiles), cl::NDRange(8));
+  // One work-item per tile (its rows in private arrays), CLR_RASTER_GROUP
+  // tiles per work-group (the kernel adds the group's fragment count once).
+  l.launch("raster", raster_, cl::NDRange(tiles), cl::NDRange(CLR_RASTER_GROUP));
 }
 
 } // namespace clr

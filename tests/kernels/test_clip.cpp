@@ -70,10 +70,12 @@ TEST(Clip, FloorThroughNearPlaneIsWatertightAndComplete) {
       // Exactly-known samples: clearly inside or clearly outside the clipped floor.
       bool inside = hit && d > 0.5 * 1.02 && std::abs(px) < 10 * 0.98 && pz > -30 * 0.98;
       bool outside = !hit || d < 0.5 * 0.98 || std::abs(px) > 10 * 1.02 || pz < -30 * 1.02;
-      if (inside)
+      if (inside) {
         ASSERT_EQ(r.at(x, y), 1u) << "crack at " << x << "," << y;
-      if (outside)
+      }
+      if (outside) {
         ASSERT_EQ(r.at(x, y), 0u) << "drawn outside at " << x << "," << y;
+      }
       covered += int(r.at(x, y));
     }
   EXPECT_GT(covered, kW * kH / 4);

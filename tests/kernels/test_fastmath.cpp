@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 #include <random>
 
 namespace clr::test {
@@ -35,7 +36,8 @@ protected:
 TEST_F(FastMathTest, PowerBySquaringMatchesDoubleOnEveryExponentPath) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  std::vector<float> xs = {0.0f, 1.0f, 1e-30f, 0.5f, std::nextafter(1.0f, 0.0f), 1.0f - 1e-7f};
+  std::vector<float> xs = {0.0f,   1.0f,   1e-30f, 0.5f,  std::nextafter(1.0f, 0.0f), 1.0f - 1e-7f, 1e-3f,
+                           1e-10f, 1e-20f, 1e-37f, 1e-40f /* denormal */};
   for (int i = 0; i < 4000; ++i)
     xs.push_back(i % 2 ? u(rng) : 1.0f - 1e-3f * u(rng)); // near 1, where large exponents are not tiny
   // Integers 0..128 square; 12.5, 129, 4096 and 1e6 take exp2/log2.
@@ -48,8 +50,13 @@ TEST_F(FastMathTest, PowerBySquaringMatchesDoubleOnEveryExponentPath) {
       // times e, plus exp2's 1e-7.
       bool squared = e <= 128.0f && e == std::floor(e);
       double tol = squared ? 2e-7 + 6e-8 * e : 1.5e-6 + 4e-8 * e;
-      ASSERT_NEAR(got[i], want, tol * std::max(want, 1e-19) + 2e-19) << "x = " << xs[i] << " e = " << e;
+      // Squaring flushes bases whose power is below 2^-60 to 0 (so no step
+      // is denormal): an absolute 2^-60 on top.
+      double flushed = squared ? std::ldexp(1.0, -60) : 2e-19;
+      ASSERT_NEAR(got[i], want, tol * want + flushed) << "x = " << xs[i] << " e = " << e;
       ASSERT_TRUE(std::isfinite(got[i]));
+      ASSERT_TRUE(got[i] == 0.0f || got[i] >= std::numeric_limits<float>::min())
+          << "denormal result at x = " << xs[i] << " e = " << e;
     }
   }
 }
