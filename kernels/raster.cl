@@ -20,6 +20,12 @@
 #include "lib/depth.clh"
 #include "lib/raster_row.clh"
 #include "lib/vec16.clh"
+/* Depth-only maps keep a word per tile (tile_state): 0 when the tile's rows
+ * in the target hold only CLEAR, 1 when they may hold depths (the host sets
+ * 1 for every tile of a new or re-laid-out atlas). Other views store every tile. */
+#if defined(CLR_DEPTH_ONLY) && !defined(CLR_RASTER_SHARED_TILES)
+#define CLR_MAP_TILE_STATE 1
+#endif
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
 
@@ -80,13 +86,20 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
 #else
                             volatile __global ulong* target,
 #endif
-                            uint pitch, __global const ulong* scene_vis) {
+                            uint pitch, __global const ulong* scene_vis, __global uint* tile_state) {
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
   long16 xs = row_sample_x(x0);
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
+#ifdef CLR_MAP_TILE_STATE
+  /* An empty tile whose rows already hold only CLEAR (from the last build of
+     this face) is left as it is: a map's empty tiles (the sky half of a cube
+     map's faces) were most of its raster time, 1 KiB of stores each. */
+  if (begin >= end && tile_state[tile] == 0u)
+    return 0u;
+#endif
   int16 covered = 0;
   /* One work-item per tile, its rows in private arrays: a triangle visits
      only the rows of its bounding box (small triangles span a few). */
@@ -166,6 +179,9 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
     raster_store_row((__global void*)(target + row), best[r]);
 #endif
   }
+#ifdef CLR_MAP_TILE_STATE
+  tile_state[tile] = clr_any(covered != 0) ? 1u : 0u; /* 0: every row stored CLEAR */
+#endif
   return (uint)clr_hsum16(covered);
 }
 
@@ -194,12 +210,12 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
                            volatile __global ulong* target,
 #endif
                            uint pitch, volatile __global clr_Counters* counters,
-                           __global const ulong* scene_vis) {
+                           __global const ulong* scene_vis, __global uint* tile_state) {
   __local uint part[CLR_COUNT_GROUP_MAX];
   uint tile = get_global_id(0);
   /* The grid is rounded up to whole work-groups: items past the last tile count 0. */
   uint n = tile < view.tiles_x * view.tiles_y
-               ? raster_tile(tile, setup_tris, view, tile_offsets, bin_tri_ids, target, pitch, scene_vis)
+               ? raster_tile(tile, setup_tris, view, tile_offsets, bin_tri_ids, target, pitch, scene_vis, tile_state)
                : 0u;
   count_fragments(counters, part, n);
 }

@@ -14,12 +14,15 @@ enum class RasterMode { visibility, depth_only, coverage_count, mask, stencil };
 class RasterPass {
 public:
   RasterPass(ProgramCache& cache, RasterMode mode);
-  // `scene_vis`: the camera's visibility buffer (stencil mode only).
-  void enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params,
-               const cl::Buffer& target, std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr);
+  // `scene_vis`: the camera's visibility buffer (stencil mode only);
+  // `tile_state`: a word per tile of the target (depth-only mode only:
+  // kernels/raster.cl keeps it; 1 where the target's content is unknown).
+  void enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params, const cl::Buffer& target,
+               std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr, const cl::Buffer* tile_state = nullptr);
 
 private:
   cl::Kernel raster_;
+  RasterMode mode_;
 };
 
 } // namespace clr

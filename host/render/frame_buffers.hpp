@@ -63,6 +63,10 @@ struct ShadowBuffers {
   DeviceBuffer<clr_ShadowLight> lights{"shadow_lights"}; // per slot
   DeviceBuffer<clr_ShadowView> views{"shadow_views"};    // per shadow-map face
   DeviceBuffer<std::uint32_t> maps{"shadow_maps"};       // every face's depth keys
+  // Per tile of every face: 0 when its rows in `maps` hold only CLEAR (raster.cl
+  // skips storing an empty one again); faces at map_tile_offsets.
+  DeviceBuffer<std::uint32_t> map_tile_state{"shadow_map_tile_state"};
+  std::vector<std::size_t> map_tile_offsets;
   DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"}; // per camera sample: bit per planar slot
   DeviceBuffer<std::uint32_t> object_receivers{"object_receivers"}; // per object: planar slots it receives
   DeviceBuffer<std::int32_t> volume_stencil{"volume_stencil"};      // per volume slot, per camera sample

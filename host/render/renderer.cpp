@@ -139,6 +139,7 @@ struct Renderer::Impl {
   void reserve_frame_buffers(const clr_ViewParams& params);
   void upload_view_data(const glm::dmat4& camera_view, const LightSetup& lights);
   void enqueue_shadow_maps(Launcher& l);
+  void prepare_map_tile_state(cl::Context& ctx);
   void enqueue_frame(Launcher& l, const clr_ViewParams& params, const LightSetup& lights,
                      const glm::dmat4& camera_view);
   bool grow_after_overflow(const std::vector<clr_Counters>& counters);
@@ -169,8 +170,10 @@ void Renderer::Impl::prepare(const Scene& s) {
   passes = std::make_unique<CameraPasses>(cache, plan);
   depth_passes = plan.shadow_maps ? std::make_unique<DepthPasses>(cache, plan) : nullptr;
   shadow_maps_valid = false;
-  if (plan.shadows.map_texels)
+  if (plan.shadows.map_texels) {
     shadow_buffers.maps.reserve(ctx, plan.shadows.map_texels);
+    prepare_map_tile_state(ctx);
+  }
 #if CLR_WITH_SHADOWS
   prepare_planar();
   prepare_volumes();
@@ -395,10 +398,24 @@ void Renderer::Impl::enqueue_transparent(Launcher& l, const clr_ViewParams& para
 
 #endif
 
+// Every face's tile states, at 128-byte-aligned offsets (sub-buffers), all 1:
+// the atlas's content is not known after a (re)allocation or a new layout.
+void Renderer::Impl::prepare_map_tile_state(cl::Context& ctx) {
+  std::vector<std::size_t>& offsets = shadow_buffers.map_tile_offsets;
+  offsets.clear();
+  std::size_t total = 0;
+  for (const ShadowSlot& s : plan.shadows.slots)
+    for (const ShadowFace& f : s.faces) {
+      offsets.push_back(total);
+      total += (std::size_t(f.params.tiles_x) * f.params.tiles_y + 31) / 32 * 32;
+    }
+  shadow_buffers.map_tile_state.upload(ctx, device.queue(), std::vector<std::uint32_t>(std::max<std::size_t>(total, 1), 1u));
+}
+
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
 void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
   CameraPasses& p = *passes;
-  std::size_t view = 1, objects = scene->objects.size();
+  std::size_t view = 1, objects = scene->objects.size(), face_index = 0;
   for (const ShadowSlot& s : plan.shadows.slots) {
     std::string stage = shadow_stage_name(*scene, s);
     for (const ShadowFace& f : s.faces) {
@@ -406,12 +423,14 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
       clr_ViewParams params = with_capacities(f.params);
       std::size_t texels = std::size_t(f.params.width) * f.params.tiles_y * CLR_TILE_H;
       cl::Buffer face = shadow_buffers.maps.sub(f.map_offset, texels);
+      cl::Buffer tile_state = shadow_buffers.map_tile_state.sub(shadow_buffers.map_tile_offsets[face_index++],
+                                                                std::size_t(f.params.tiles_x) * f.params.tiles_y);
       Launcher::Scope scope(l, stage);
       p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
       depth_passes->vertex.transform(l, scene_buffers, view_buffers, params);
       depth_passes->setup.enqueue(l, scene_buffers, view_buffers, params);
       p.bin.enqueue(l, p.clear, view_buffers, params);
-      depth_passes->raster.enqueue(l, view_buffers, params, face, f.params.width);
+      depth_passes->raster.enqueue(l, view_buffers, params, face, f.params.width, nullptr, &tile_state);
     }
   }
 }

@@ -450,5 +450,26 @@ TEST(Shadows, StaticLightMapIsBuiltOnceAcrossFrames) {
   EXPECT_EQ(first.rgb, again.rgb); // the reused map gives the same image
 }
 
+// Rebuilding maps every frame skips storing empty map tiles that already hold
+// only CLEAR (raster.cl's tile state): the same renderer, after a scene whose
+// caster filled other tiles of the same atlas, must give a fresh renderer's
+// image on every rebuilt frame.
+TEST(Shadows, RebuiltMapsForgetTheCastersOfAnEarlierScene) {
+  Scene tall = box_over_plane(point_with(map_shadow(512)), 2.2); // near the light: a big footprint
+  Scene low = box_over_plane(point_with(map_shadow(512)), 0.8);
+  Renderer fresh;
+  RenderResult want = fresh.render(low);
+  Renderer reused;
+  reused.render(tall);
+  reused.prepare(low);
+  Renderer::FrameOptions rebuild;
+  rebuild.rebuild_shadow_maps = true;
+  for (int frame = 0; frame < 3; ++frame) {
+    RenderResult got = reused.render_frame(nullptr, rebuild);
+    ASSERT_TRUE(has_stage(reused.stats(), "shadow map"));
+    ASSERT_EQ(got.rgb, want.rgb) << "frame " << frame;
+  }
+}
+
 } // namespace
 } // namespace clr::test

@@ -209,5 +209,36 @@ TEST(Raster, DepthInterpolationIsExactAtVerticesAndOrdered) {
     }
 }
 
+// A rebuilt shadow map is rastered into the atlas without a clear: empty
+// tiles whose rows already hold only CLEAR are skipped (raster.cl's tile
+// state). Tiles the earlier build covered must come out CLEAR all the same.
+TEST(Raster, DepthOnlyRebuildLeavesNothingOfTheEarlierMap) {
+  HarnessOptions o;
+  o.width = kW;
+  o.height = kH;
+  // The earlier build: the whole view covered, at two depths.
+  o.earlier = {tri2d(-4, -4, kW + 60, -4, -4, kH + 60, 0.5), tri2d(kW + 4, kH + 4, -60, kH + 4, kW + 4, -60, 0.7)};
+  // Now: one small triangle in the lower right (most tiles empty).
+  std::vector<HarnessTri> now = {tri2d(40.3, 30.2, 60.7, 33.9, 47.1, 45.6, 0.25)};
+  HarnessResult rebuilt = run_raster(now, RasterMode::depth_only, o);
+  HarnessOptions fresh_options = o;
+  fresh_options.earlier.clear();
+  HarnessResult fresh = run_raster(now, RasterMode::depth_only, fresh_options);
+  int drawn = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      std::size_t i = std::size_t(y) * rebuilt.pitch + x;
+      ASSERT_EQ(rebuilt.depth[i], fresh.depth[i]) << "sample " << x << "," << y;
+      drawn += fresh.depth[i] != CLR_DEPTH_CLEAR;
+    }
+  EXPECT_GT(drawn, 50);                          // the small triangle is there
+  EXPECT_LT(drawn, kW * kH / 4);                 // and most of the map is empty
+  // And the earlier build itself came out whole (every tile stored).
+  HarnessResult earlier = run_raster(o.earlier, RasterMode::depth_only, fresh_options);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      ASSERT_NE(earlier.depth[std::size_t(y) * earlier.pitch + x], CLR_DEPTH_CLEAR) << x << "," << y;
+}
+
 } // namespace
 } // namespace clr::test

@@ -75,13 +75,16 @@ static void reverse_tile_lists(Launcher& l, ViewBuffers& view, std::size_t tiles
   view.bin_tri_ids.upload(cl_env().device.context(), q, ids);
 }
 
-HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, const HarnessOptions& o) {
+// One pass of setup, bin and raster over `tris` into `target` (cleared first
+// unless `keep_target`); depth-only mode keeps `tile_state` as the map path does.
+static HarnessResult raster_pass(const std::vector<HarnessTri>& tris, RasterMode mode, const HarnessOptions& o,
+                                 DeviceBuffer<std::uint64_t>& target, DeviceBuffer<std::uint32_t>& tile_state,
+                                 bool keep_target) {
   ClEnv& env = cl_env();
   cl::Context& ctx = env.device.context();
   cl::CommandQueue& q = env.device.queue();
-  SceneBuffers scene;
   ViewBuffers view;
-  ShadeBuffers shade;
+  SceneBuffers scene;
   load_vertices(env, tris, scene, view, o);
   clr_ViewParams params = harness_view(o, scene.tri_count);
   SampleGrid grid = sample_grid(params);
@@ -101,20 +104,22 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, c
     view.bin_offsets.reserve(ctx, tiles + 1);
     view.bin_tri_ids.reserve(ctx, params.bin_capacity);
     view.counters.reserve(ctx, 1);
-    DeviceBuffer<std::uint64_t> target("target");
-    target.reserve(ctx, grid.count());
     Launcher l(q);
     view.select_view(0, 1);
     clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
-    if (mode == RasterMode::visibility)
-      clear.u64(l, target.buffer(), grid.count(), CLR_KEY_CLEAR);
-    else
-      clear.u32(l, target.buffer(), grid.count(), mode == RasterMode::depth_only ? CLR_DEPTH_CLEAR : 0);
+    if (!keep_target) {
+      if (mode == RasterMode::visibility)
+        clear.u64(l, target.buffer(), grid.count(), CLR_KEY_CLEAR);
+      else
+        clear.u32(l, target.buffer(), grid.count(), mode == RasterMode::depth_only ? CLR_DEPTH_CLEAR : 0);
+      // A cleared target: every tile holds only CLEAR.
+      clear.u32(l, tile_state.buffer(), tiles, 0);
+    }
     setup.enqueue(l, scene, view, params);
     bin.enqueue(l, clear, view, params);
     if (o.reverse_bin_order)
       reverse_tile_lists(l, view, tiles, params.bin_capacity);
-    raster.enqueue(l, view, params, target.buffer(), grid.pitch);
+    raster.enqueue(l, view, params, target.buffer(), grid.pitch, nullptr, &tile_state.buffer());
     l.collect();
     r.counters = view.counters.download(q, 1).front();
     if (r.counters.bin_entries > params.bin_capacity) {
@@ -130,6 +135,18 @@ HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, c
     }
     return r;
   }
+}
+
+HarnessResult run_raster(const std::vector<HarnessTri>& tris, RasterMode mode, const HarnessOptions& o) {
+  cl::Context& ctx = cl_env().device.context();
+  clr_ViewParams params = harness_view(o, std::uint32_t(tris.size()));
+  DeviceBuffer<std::uint64_t> target("target");
+  target.reserve(ctx, sample_grid(params).count());
+  DeviceBuffer<std::uint32_t> tile_state("tile_state");
+  tile_state.reserve(ctx, std::size_t(params.tiles_x) * params.tiles_y);
+  if (!o.earlier.empty()) // a previous build of the map, into the same target and state
+    raster_pass(o.earlier, mode, o, target, tile_state, false);
+  return raster_pass(tris, mode, o, target, tile_state, !o.earlier.empty());
 }
 
 } // namespace clr::test

@@ -38,6 +38,10 @@ struct HarnessOptions {
   // not depend on it (on PoCL it comes out ascending, which hides a
   // first-wins bug).
   bool reverse_bin_order = false;
+  // Depth-only: raster these first into the same target and tile state (a
+  // previous build of the map), then the triangles under test without a
+  // clear, as a rebuilt shadow map is; the result must not show the first.
+  std::vector<HarnessTri> earlier;
 };
 
 // A vertex at sample-space position (x, y) with depth d, w = 1.
