@@ -409,7 +409,8 @@ void Renderer::Impl::prepare_map_tile_state(cl::Context& ctx) {
       offsets.push_back(total);
       total += (std::size_t(f.params.tiles_x) * f.params.tiles_y + 31) / 32 * 32;
     }
-  shadow_buffers.map_tile_state.upload(ctx, device.queue(), std::vector<std::uint32_t>(std::max<std::size_t>(total, 1), 1u));
+  shadow_buffers.map_tile_state.upload(ctx, device.queue(),
+                                       std::vector<std::uint32_t>(std::max<std::size_t>(total, 1), 1u));
 }
 
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
