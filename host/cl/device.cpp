@@ -32,7 +32,15 @@ struct Candidate {
   cl::Device device;
 };
 
+// PoCL's CPU device: pin its worker threads to CPUs (POCL_AFFINITY) unless
+// the environment already says. On the 2-vCPU host a frame loop's median
+// came out bimodal unpinned (gouraud-flat, 10 frames a run: 4.2-7.1 ms, two
+// workers on one vCPU) and 3.9-4.8 ms pinned (docs/performance.md). PoCL
+// reads it once, when the first OpenCL call loads the platform.
+void prefer_pinned_pocl_workers() { setenv("POCL_AFFINITY", "1", /*overwrite=*/0); }
+
 std::vector<Candidate> all_devices() {
+  prefer_pinned_pocl_workers();
   std::vector<cl::Platform> platforms;
   try {
     cl::Platform::get(&platforms);
