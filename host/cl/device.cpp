@@ -37,7 +37,9 @@ struct Candidate {
 // came out bimodal unpinned (gouraud-flat, 10 frames a run: 4.2-7.1 ms, two
 // workers on one vCPU) and 3.9-4.8 ms pinned (docs/performance.md). PoCL
 // reads it once, when the first OpenCL call loads the platform.
-void prefer_pinned_pocl_workers() { setenv("POCL_AFFINITY", "1", /*overwrite=*/0); }
+void prefer_pinned_pocl_workers() {
+  setenv("POCL_AFFINITY", "1", /*overwrite=*/0);
+}
 
 std::vector<Candidate> all_devices() {
   prefer_pinned_pocl_workers();
@@ -64,8 +66,7 @@ std::vector<Candidate> all_devices() {
 bool matches(const DeviceInfo& info, const std::string& spec) {
   if (spec == std::to_string(info.platform_index) + ":" + std::to_string(info.device_index))
     return true;
-  return info.device_name.find(spec) != std::string::npos ||
-         info.platform_name.find(spec) != std::string::npos;
+  return info.device_name.find(spec) != std::string::npos || info.platform_name.find(spec) != std::string::npos;
 }
 
 Candidate pick(const std::string& spec) {
@@ -83,9 +84,8 @@ Candidate pick(const std::string& spec) {
 } // namespace
 
 std::string DeviceInfo::describe() const {
-  return std::to_string(platform_index) + ":" + std::to_string(device_index) + " " +
-         platform_name + " / " + device_name + " (" + device_version + ", driver " +
-         driver_version + ")";
+  return std::to_string(platform_index) + ":" + std::to_string(device_index) + " " + platform_name + " / " +
+         device_name + " (" + device_version + ", driver " + driver_version + ")";
 }
 
 std::vector<DeviceInfo> list_devices() {
@@ -108,9 +108,7 @@ ClDevice::ClDevice(const std::string& spec) {
                              " lacks cl_khr_int64_extended_atomics, which the 64-bit depth|id "
                              "visibility keys need");
   cl_call("clCreateContext", [&] { context_ = cl::Context(device_); });
-  cl_call("clCreateCommandQueue", [&] {
-    queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE);
-  });
+  cl_call("clCreateCommandQueue", [&] { queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE); });
 }
 
 } // namespace clr
