@@ -37,7 +37,17 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     clr_v3 lit = shade_block(tri, back, lane_sample_x(x0), (float16)((float)y + 0.5f), d, &view, &sp, &in, &alpha);
     c = v3_select(lit, c, background);
   }
+  /* Streaming stores: nothing reads the colour in this frame's remaining
+     passes but the output (or the next frame overwrites it), so the lines
+     need not be read for ownership first (a third of the kernel's traffic).
+     The sample grid's rows are whole 16-sample blocks: 64-byte aligned. */
+#if defined(__clang__)
+  __builtin_nontemporal_store(c.x, (__global float16*)(color + offset));
+  __builtin_nontemporal_store(c.y, (__global float16*)(color + plane_stride + offset));
+  __builtin_nontemporal_store(c.z, (__global float16*)(color + 2 * plane_stride + offset));
+#else
   vstore16(c.x, 0, color + offset);
   vstore16(c.y, 0, color + plane_stride + offset);
   vstore16(c.z, 0, color + 2 * plane_stride + offset);
+#endif
 }
