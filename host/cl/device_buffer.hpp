@@ -38,6 +38,16 @@ public:
       });
   }
 
+  // Not blocking: the caller keeps `data` alive and unchanged until the queue
+  // has run the write (a later blocking call on the same in-order queue).
+  void upload_async(cl::Context& ctx, cl::CommandQueue& q, const std::vector<T>& data) {
+    reserve(ctx, data.size());
+    if (!data.empty())
+      cl_call("clEnqueueWriteBuffer(" + name_ + ")", [&] {
+        q.enqueueWriteBuffer(buffer_, CL_FALSE, 0, data.size() * sizeof(T), data.data());
+      });
+  }
+
   std::vector<T> download(cl::CommandQueue& q, std::size_t count) const {
     std::vector<T> out(count);
     if (count)

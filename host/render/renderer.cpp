@@ -111,6 +111,14 @@ struct Renderer::Impl {
   ShadowBuffers shadow_buffers;
   bool shadow_maps_valid = false; // built for the prepared scene (light views are world-space)
   bool read_image = true;         // this frame converts and reads back its image
+  // The frame's camera-dependent records, written without blocking: they stay
+  // here until the frame's blocking read-back has passed them in the queue.
+  struct ViewStaging {
+    std::vector<clr_Light> lights;
+    std::vector<clr_ShadowLight> shadow_lights;
+    std::vector<clr_ShadowView> shadow_views;
+    std::vector<clr_ObjectXform> xforms;
+  } staging;
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
   // Views: the camera (opaque objects), every shadow-map face, every planar
@@ -266,12 +274,13 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
         fx[o].skip = scene->objects[o].casts_shadows ? 0 : 1;
       xforms.insert(xforms.end(), fx.begin(), fx.end());
     }
-  scene_buffers.lights.upload(ctx, q, lights.lights);
-  std::vector<clr_ShadowLight> shadow_lights;
-  std::vector<clr_ShadowView> shadow_views;
-  shadow_records(plan.shadows, camera_view, shadow_lights, shadow_views);
-  shadow_buffers.lights.upload(ctx, q, shadow_lights);
-  shadow_buffers.views.upload(ctx, q, shadow_views);
+  staging.lights = lights.lights;
+  scene_buffers.lights.upload_async(ctx, q, staging.lights);
+  staging.shadow_lights.clear();
+  staging.shadow_views.clear();
+  shadow_records(plan.shadows, camera_view, staging.shadow_lights, staging.shadow_views);
+  shadow_buffers.lights.upload_async(ctx, q, staging.shadow_lights);
+  shadow_buffers.views.upload_async(ctx, q, staging.shadow_views);
   if (!shadow_buffers.maps.buffer()())
     shadow_buffers.maps.reserve(ctx, 16);
   // Planar views rasterise their own triangles as object 0: no culling.
@@ -280,7 +289,8 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
     xforms.insert(xforms.end(), planar.begin(), planar.end());
   if (transparent_view())
     xforms.insert(xforms.end(), transparent.begin(), transparent.end());
-  view_buffers.xforms.upload(ctx, q, xforms);
+  staging.xforms = std::move(xforms);
+  view_buffers.xforms.upload_async(ctx, q, staging.xforms);
 }
 
 #if CLR_WITH_SHADOWS
@@ -426,8 +436,7 @@ void Renderer::Impl::enqueue_shadow_maps(Launcher& l) {
       cl::Buffer face = shadow_buffers.maps.sub(f.map_offset, texels);
       cl::Buffer tile_state = shadow_buffers.map_tile_state.sub(shadow_buffers.map_tile_offsets[face_index++],
                                                                 std::size_t(f.params.tiles_x) * f.params.tiles_y);
-      Launcher::Scope scope(l, stage);
-      p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
+      Launcher::Scope scope(l, stage); // its counters: cleared with every view's at the frame's start
       depth_passes->vertex.transform(l, scene_buffers, view_buffers, params);
       depth_passes->setup.enqueue(l, scene_buffers, view_buffers, params);
       p.bin.enqueue(l, p.clear, view_buffers, params);
@@ -446,8 +455,7 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params, co
   if (depth_passes && !shadow_maps_valid)
     enqueue_shadow_maps(l);
   view_buffers.select_view(0, scene->objects.size());
-  view_buffers.camera_xforms = view_buffers.view_xforms;
-  p.clear.u32(l, view_buffers.view_counters, sizeof(clr_Counters) / 4, 0);
+  view_buffers.camera_xforms = view_buffers.view_xforms; // counters cleared above
   // No clear of vis: raster_tiles stores every sample of every tile row.
   p.vertex.transform(l, scene_buffers, view_buffers, params);
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
@@ -511,6 +519,8 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
   read_image = frame.image;
   if (!scene)
     throw std::logic_error("Renderer::render_frame before prepare");
+  // The frame's wall time counts the camera-dependent uploads too.
+  auto frame_start = std::chrono::steady_clock::now();
   glm::dmat4 view = look_at(camera.eye, camera.target, camera.up);
   LightSetup lights = light_setup(*scene, view);
   cl::CommandQueue& q = device.queue();
@@ -520,7 +530,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
   result.width = int(plan.width);
   result.height = int(plan.height);
   for (int attempt = 0;; ++attempt) {
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = attempt == 0 ? frame_start : std::chrono::steady_clock::now();
     clr_ViewParams params = camera_params(camera);
     reserve_frame_buffers(params);
     Launcher launcher(q, options.work_groups);
