@@ -30,7 +30,12 @@ typedef float clr_f32;
 /* any()/all() of a vector mask (the sign bit of each lane, as OpenCL's).
  * PoCL's library versions test lane after lane with a branch each (about 40
  * instructions for 16 lanes); clang's reductions compile to one mask test. */
-#if defined(__clang__) && __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#if defined(__clang__) && defined(__has_builtin) /* nested: other compilers may not parse __has_builtin */
+#if __has_builtin(__builtin_reduce_or) && __has_builtin(__builtin_reduce_and)
+#define CLR_MASK_REDUCTIONS 1
+#endif
+#endif
+#ifdef CLR_MASK_REDUCTIONS
 #define clr_any(m) (__builtin_reduce_or(m) < 0)
 #define clr_all(m) (__builtin_reduce_and(m) < 0)
 #else
