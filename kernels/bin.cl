@@ -2,8 +2,12 @@
  * bin_count:   for each raster triangle, count it in every tile it overlaps
  *              (bounding box, then an exact edge test against the tile).
  * bin_offsets: exclusive prefix sum of the counts (one work-item, serial: it
- *              is ~1 ns per tile, pocl-notes rule 5) and reset of the fill counters.
- * bin_scatter: the same walk, writing triangle indices into each tile's range.
+ *              is ~1 ns per tile, pocl-notes rule 5).
+ * bin_scatter: the same walk, writing triangle indices into each tile's range;
+ *              it takes each slot by counting the tile's counter back down,
+ *              so every counter is 0 again when it ends: the next view or
+ *              frame counts from there without a clear pass (the host clears
+ *              the buffer only when it is allocated).
  * Both take runs of consecutive single-tile triangles with one atomic a run.
  * The order inside a tile depends on thread timing; nothing downstream cares
  * (depth|id keys and (depth, id) sorts make every result order independent).
@@ -39,10 +43,11 @@ CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, con
       if (!single && !triangle_overlaps_rect(t, x0, y0, x1, y1))
         continue;
       uint tile = (uint)ty * view->tiles_x + (uint)tx;
-      uint n = atomic_inc(&tile_counts[tile]);
       ++entries;
-      if (mode == BIN_SCATTER) {
-        uint slot = tile_offsets[tile] + n;
+      if (mode == BIN_COUNT) {
+        atomic_inc(&tile_counts[tile]);
+      } else {
+        uint slot = tile_offsets[tile] + atomic_dec(&tile_counts[tile]) - 1u;
         if (slot < view->bin_capacity)
           bin_tri_ids[slot] = tri;
       }
@@ -108,9 +113,9 @@ __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams
     atomic_add(&tile_counts[run_tile], run_len);
 }
 
-/* One work-item: tile_offsets[i] = sum of counts before i; counts become fill
- * counters (0); the total is added to the (triangle, tile) entry counter. */
-__kernel void bin_offsets(clr_ViewParams view, __global uint* tile_counts, __global uint* tile_offsets,
+/* One work-item: tile_offsets[i] = sum of counts before i; the total is added
+ * to the (triangle, tile) entry counter. */
+__kernel void bin_offsets(clr_ViewParams view, __global const uint* tile_counts, __global uint* tile_offsets,
                           volatile __global clr_Counters* counters) {
   if (get_global_id(0) != 0)
     return;
@@ -119,18 +124,18 @@ __kernel void bin_offsets(clr_ViewParams view, __global uint* tile_counts, __glo
     uint c = tile_counts[i];
     tile_offsets[i] = sum;
     sum += c;
-    tile_counts[i] = 0;
   }
   tile_offsets[n] = sum;
   atomic_add(&counters->bin_entries, sum);
 }
 
 /* Scatter: a run of consecutive single-tile triangles in one tile reserves
- * its slots with one atomic and writes the run's (consecutive) ids. */
+ * its slots with one atomic (the counter counts down: the run takes the
+ * run_len slots below its old value) and writes the run's (consecutive) ids. */
 CLR_INLINE void scatter_run(uint run_tile, uint run_first, uint run_len, const clr_ViewParams* view,
                             volatile __global uint* tile_fill, __global const uint* tile_offsets,
                             __global uint* bin_tri_ids) {
-  uint slot = tile_offsets[run_tile] + atomic_add(&tile_fill[run_tile], run_len);
+  uint slot = tile_offsets[run_tile] + atomic_sub(&tile_fill[run_tile], run_len) - run_len;
   for (uint k = 0; k < run_len; ++k)
     if (slot + k < view->bin_capacity)
       bin_tri_ids[slot + k] = run_first + k;

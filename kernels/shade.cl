@@ -35,7 +35,7 @@ __kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParam
     CLR_SHADE_INPUTS_INIT(in, offset, tri);
     float16 alpha;
     clr_v3 lit = shade_block(tri, back, lane_sample_x(x0), (float16)((float)y + 0.5f), d, &view, &sp, &in, &alpha);
-    c = v3_select(lit, c, background);
+    c = clr_any(background) ? v3_select(lit, c, background) : lit;
   }
   /* Streaming stores: nothing reads the colour in this frame's remaining
      passes but the output (or the next frame overwrites it), so the lines

@@ -98,6 +98,25 @@ CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_Sha
   }
 }
 
+/* store_color_sets for side 0 (normal n) and side 1 (-n), bit for bit, with
+ * the lights' directions and powers shared (clr_light_sum_both_sides). */
+CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, const clr_ShadeParams* sp,
+                                            clr_v3 p, clr_v3 n, clr_v3 v, const clr_Mat16* m, uint block,
+                                            __global float* colors, uint stride) {
+  for (int s = 0; s < CLR_COLOR_SETS; ++s) {
+    clr_v3 c[2];
+    clr_light_sum_both_sides(lights, sp, s - 1, p, n, v, m, c);
+    for (uint side = 0; side < 2; ++side) {
+      if (s == 0)
+        c[side] = v3_add(c[side], clr_ambient_emissive(m, sp));
+      __global float* dst = colors + ((side * CLR_COLOR_SETS + s) * 3) * stride;
+      vstore16(c[side].x, block, dst);
+      vstore16(c[side].y, block, dst + stride);
+      vstore16(c[side].z, block, dst + 2 * stride);
+    }
+  }
+}
+
 CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint block) {
   __global const float* rec = vtx + CLR_VTX_AT(first, 0, stride);
   return v3(load_record_lane(rec, block, 0), load_record_lane(rec, block, 1), load_record_lane(rec, block, 2));
@@ -120,9 +139,10 @@ __kernel void vertex_light(__global const float* vtx, uint stride, __global cons
   clr_v3 n = load_v3_block(vtx, stride, CLR_VTX_NX, block);
   clr_v3 v = clr_view_vector(p, orthographic);
   clr_Mat16 m = clr_material_gather(mats, vload16(block, vertex_material));
-  store_color_sets(lights, &sp, p, n, v, &m, 0, block, vtx_colors, stride);
   if (x->two_sided)
-    store_color_sets(lights, &sp, p, v3_neg(n), v, &m, 1, block, vtx_colors, stride);
+    store_color_sets_both_sides(lights, &sp, p, n, v, &m, block, vtx_colors, stride);
+  else
+    store_color_sets(lights, &sp, p, n, v, &m, 0, block, vtx_colors, stride);
 }
 
 /* Flat: the equation once per triangle at its centroid with the face normal. */
@@ -137,10 +157,34 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
     return;
   uint16 lane = (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   uint16 ti = min(block * CLR_VERTEX_BLOCK + lane, (uint16)(tri_count - 1));
-  uint16 obj = CLR_GATHER16_U(tris, ti, w);
-  if (!clr_any(CLR_GATHER16_U(xforms, obj, shading) == (uint16)CLR_SHADING_FLAT))
+  /* A whole block reads its 16 consecutive triangle records with four vector
+     loads each (the buffers hold tri_count records: the last, partial block
+     gathers); the lanes nearly always share one object: its matrix is loaded
+     once. */
+  int whole = (block + 1) * CLR_VERTEX_BLOCK <= tri_count;
+  __global const float* tri_rec = (__global const float*)tris;
+  uint16 obj = whole ? as_uint16(load_record_lane(tri_rec, block, 3)) : CLR_GATHER16_U(tris, ti, w);
+  int one_obj = clr_all(obj == (uint16)obj.s0);
+  uint16 shading = one_obj ? (uint16)xforms[obj.s0].shading : CLR_GATHER16_U(xforms, obj, shading);
+  if (!clr_any(shading == (uint16)CLR_SHADING_FLAT))
     return;
-  uint16 i0 = CLR_GATHER16_U(tris, ti, x), i1 = CLR_GATHER16_U(tris, ti, y), i2 = CLR_GATHER16_U(tris, ti, z);
+  uint16 i0, i1, i2;
+  clr_v3 on;
+  uint16 material;
+  if (whole) {
+    i0 = as_uint16(load_record_lane(tri_rec, block, 0));
+    i1 = as_uint16(load_record_lane(tri_rec, block, 1));
+    i2 = as_uint16(load_record_lane(tri_rec, block, 2));
+    __global const float* nrm = (__global const float*)tri_normal;
+    on = v3(load_record_lane(nrm, block, 0), load_record_lane(nrm, block, 1), load_record_lane(nrm, block, 2));
+    material = vload16(block, tri_material);
+  } else {
+    i0 = CLR_GATHER16_U(tris, ti, x);
+    i1 = CLR_GATHER16_U(tris, ti, y);
+    i2 = CLR_GATHER16_U(tris, ti, z);
+    on = v3(CLR_GATHER16(tri_normal, ti, x), CLR_GATHER16(tri_normal, ti, y), CLR_GATHER16(tri_normal, ti, z));
+    material = CLR_GATHER16_ARRAY_U(tri_material, ti);
+  }
   __global const float4* pos = (__global const float4*)(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, stride));
   clr_v3 p0 = v3(CLR_GATHER16(pos, i0, x), CLR_GATHER16(pos, i0, y), CLR_GATHER16(pos, i0, z));
   clr_v3 p1 = v3(CLR_GATHER16(pos, i1, x), CLR_GATHER16(pos, i1, y), CLR_GATHER16(pos, i1, z));
@@ -149,15 +193,16 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
   /* The object-space face normal through each lane's normal matrix (as setup
      does): exact for axis-aligned faces, where a view-space cross product
      would leave n.l = 1e-8 instead of 0 for a light in the tangent plane. */
-  clr_v3 on = v3(CLR_GATHER16(tri_normal, ti, x), CLR_GATHER16(tri_normal, ti, y), CLR_GATHER16(tri_normal, ti, z));
-  clr_v3 n = v3_safe_normalize(v3(
-      mad(CLR_GATHER16(xforms, obj, normal[0]), on.x, mad(CLR_GATHER16(xforms, obj, normal[1]), on.y, CLR_GATHER16(xforms, obj, normal[2]) * on.z)),
-      mad(CLR_GATHER16(xforms, obj, normal[4]), on.x, mad(CLR_GATHER16(xforms, obj, normal[5]), on.y, CLR_GATHER16(xforms, obj, normal[6]) * on.z)),
-      mad(CLR_GATHER16(xforms, obj, normal[8]), on.x, mad(CLR_GATHER16(xforms, obj, normal[9]), on.y, CLR_GATHER16(xforms, obj, normal[10]) * on.z))));
+  float16 nm[9];
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k)
+      nm[3 * r + k] = one_obj ? (float16)xforms[obj.s0].normal[4 * r + k] : CLR_GATHER16(xforms, obj, normal[4 * r + k]);
+  clr_v3 n = v3_safe_normalize(v3(mad(nm[0], on.x, mad(nm[1], on.y, nm[2] * on.z)),
+                                  mad(nm[3], on.x, mad(nm[4], on.y, nm[5] * on.z)),
+                                  mad(nm[6], on.x, mad(nm[7], on.y, nm[8] * on.z))));
   clr_v3 v = clr_view_vector(c, orthographic);
-  clr_Mat16 m = clr_material_gather(mats, CLR_GATHER16_ARRAY_U(tri_material, ti));
+  clr_Mat16 m = clr_material_gather(mats, material);
   /* Both sides: which one is seen is decided in setup from the snapped area. */
-  store_color_sets(lights, &sp, c, n, v, &m, 0, block, tri_colors, tri_stride);
-  store_color_sets(lights, &sp, c, v3_neg(n), v, &m, 1, block, tri_colors, tri_stride);
+  store_color_sets_both_sides(lights, &sp, c, n, v, &m, block, tri_colors, tri_stride);
 }
 #endif

@@ -22,9 +22,8 @@ public:
     count = std::max<std::size_t>(count, 16);
     if (count <= capacity_ && buffer_())
       return false;
-    cl_call("clCreateBuffer(" + name_ + ", " + std::to_string(count * sizeof(T)) + " bytes)", [&] {
-      buffer_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, count * sizeof(T));
-    });
+    cl_call("clCreateBuffer(" + name_ + ", " + std::to_string(count * sizeof(T)) + " bytes)",
+            [&] { buffer_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, count * sizeof(T)); });
     capacity_ = count;
     return true;
   }
@@ -33,9 +32,8 @@ public:
   void upload(cl::Context& ctx, cl::CommandQueue& q, const std::vector<T>& data) {
     reserve(ctx, data.size());
     if (!data.empty())
-      cl_call("clEnqueueWriteBuffer(" + name_ + ")", [&] {
-        q.enqueueWriteBuffer(buffer_, CL_TRUE, 0, data.size() * sizeof(T), data.data());
-      });
+      cl_call([&] { return "clEnqueueWriteBuffer(" + name_ + ")"; },
+              [&] { q.enqueueWriteBuffer(buffer_, CL_TRUE, 0, data.size() * sizeof(T), data.data()); });
   }
 
   // Not blocking: the caller keeps `data` alive and unchanged until the queue
@@ -43,17 +41,15 @@ public:
   void upload_async(cl::Context& ctx, cl::CommandQueue& q, const std::vector<T>& data) {
     reserve(ctx, data.size());
     if (!data.empty())
-      cl_call("clEnqueueWriteBuffer(" + name_ + ")", [&] {
-        q.enqueueWriteBuffer(buffer_, CL_FALSE, 0, data.size() * sizeof(T), data.data());
-      });
+      cl_call([&] { return "clEnqueueWriteBuffer(" + name_ + ")"; },
+              [&] { q.enqueueWriteBuffer(buffer_, CL_FALSE, 0, data.size() * sizeof(T), data.data()); });
   }
 
   std::vector<T> download(cl::CommandQueue& q, std::size_t count) const {
     std::vector<T> out(count);
     if (count)
-      cl_call("clEnqueueReadBuffer(" + name_ + ")", [&] {
-        q.enqueueReadBuffer(buffer_, CL_TRUE, 0, count * sizeof(T), out.data());
-      });
+      cl_call([&] { return "clEnqueueReadBuffer(" + name_ + ")"; },
+              [&] { q.enqueueReadBuffer(buffer_, CL_TRUE, 0, count * sizeof(T), out.data()); });
     return out;
   }
 
@@ -63,8 +59,7 @@ public:
   cl::Buffer sub(std::size_t first, std::size_t count) const {
     cl_buffer_region region{first * sizeof(T), std::max<std::size_t>(count, 1) * sizeof(T)};
     return cl_call("clCreateSubBuffer(" + name_ + ")", [&] {
-      return const_cast<cl::Buffer&>(buffer_).createSubBuffer(CL_MEM_READ_WRITE,
-                                                               CL_BUFFER_CREATE_TYPE_REGION, &region);
+      return const_cast<cl::Buffer&>(buffer_).createSubBuffer(CL_MEM_READ_WRITE, CL_BUFFER_CREATE_TYPE_REGION, &region);
     });
   }
 

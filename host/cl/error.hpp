@@ -23,8 +23,12 @@ private:
   std::string build_log_;
 };
 
-// Runs `f`, turning a cl::Error thrown inside into a ClError naming `call`.
-template <class F> decltype(auto) cl_call(const std::string& call, F&& f);
+// Runs `f`, turning a cl::Error thrown inside into a ClError naming `call`:
+// a string, or a callable returning one, called only on failure (the frame
+// loop's launches and argument settings would otherwise build a string each:
+// several microseconds of host time a launch, taken from the device's
+// worker threads on a 2-core machine).
+template <class Call, class F> decltype(auto) cl_call(const Call& call, F&& f);
 
 } // namespace clr
 

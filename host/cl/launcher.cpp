@@ -49,8 +49,10 @@ void Launcher::enqueue(const std::string& stage, cl::Kernel& kernel, const cl::N
     if (global.get()[i] == 0)
       return; // nothing to do (an empty view or list)
   cl::Event event;
-  std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
-  cl_call("clEnqueueNDRangeKernel(" + stage + ": " + name + ")",
+  auto call = [&] {
+    return "clEnqueueNDRangeKernel(" + stage + ": " + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() + ")";
+  };
+  cl_call(call,
           [&] { queue_.enqueueNDRangeKernel(kernel, cl::NullRange, round_up(global, local), local, nullptr, &event); });
   events_.push_back({scope_, stage, event});
 }

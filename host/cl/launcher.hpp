@@ -72,8 +72,15 @@ private:
 // Sets kernel arguments first..first+n-1 in order, naming the kernel in errors.
 template <class... Args> void set_args_from(cl::Kernel& kernel, cl_uint first, const Args&... args) {
   cl_uint index = first;
-  std::string name = kernel.getInfo<CL_KERNEL_FUNCTION_NAME>();
-  (cl_call("clSetKernelArg(" + name + ", " + std::to_string(index) + ")", [&] { kernel.setArg(index++, args); }), ...);
+  auto call = [&] {
+    return "clSetKernelArg(" + kernel.getInfo<CL_KERNEL_FUNCTION_NAME>() + ", " + std::to_string(index) + ")";
+  };
+  (cl_call(call,
+           [&] {
+             kernel.setArg(index, args);
+             ++index;
+           }),
+   ...);
 }
 
 // Sets kernel arguments 0..n-1 in order.

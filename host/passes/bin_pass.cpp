@@ -7,8 +7,10 @@ BinPass::BinPass(ProgramCache& cache)
       scatter_(cache.kernel("bin.cl", {}, "bin_scatter")) {}
 
 void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const clr_ViewParams& params) {
-  std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
-  clear.u32(l, view.bin_counts.buffer(), tiles, 0);
+  if (!view.bin_counts_zero) { // a new allocation; afterwards bin_scatter leaves the counters at 0
+    clear.u32(l, view.bin_counts.buffer(), view.bin_counts.capacity(), 0);
+    view.bin_counts_zero = true;
+  }
   // The raster triangle count is only known on the device: launch over the
   // capacity, kernels stop at the counter.
   set_args(count_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.view_counters);

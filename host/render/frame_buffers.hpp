@@ -10,17 +10,18 @@
 
 #include <CL/opencl.hpp>
 #include <cstdint>
+#include <vector>
 
 namespace clr {
 
 struct SceneBuffers {
-  DeviceBuffer<float> mesh_pos{"mesh_pos"};              // 3 SoA arrays, object space
+  DeviceBuffer<float> mesh_pos{"mesh_pos"}; // 3 SoA arrays, object space
   DeviceBuffer<float> mesh_nrm{"mesh_nrm"};
   DeviceBuffer<std::uint32_t> block_object{"block_object"};
   DeviceBuffer<std::uint32_t> vertex_material{"vertex_material"};
-  DeviceBuffer<cl_uint4> tris{"tris"};                   // v0, v1, v2, object
+  DeviceBuffer<cl_uint4> tris{"tris"}; // v0, v1, v2, object
   DeviceBuffer<std::uint32_t> tri_material{"tri_material"};
-  DeviceBuffer<cl_float4> tri_normal{"tri_normal"};      // object-space face normals
+  DeviceBuffer<cl_float4> tri_normal{"tri_normal"}; // object-space face normals
   DeviceBuffer<clr_Material> materials{"materials"};
   DeviceBuffer<clr_Light> lights{"lights"};
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
@@ -31,30 +32,64 @@ struct SceneBuffers {
 constexpr std::size_t kCounterStride = 4;
 
 struct ViewBuffers {
-  DeviceBuffer<clr_ObjectXform> xforms{"xforms"};        // every view's, object_count apart
-  DeviceBuffer<float> vtx{"vtx"};                         // CLR_VTX_* components
+  DeviceBuffer<clr_ObjectXform> xforms{"xforms"}; // every view's, object_count apart
+  DeviceBuffer<float> vtx{"vtx"};                 // CLR_VTX_* components
   DeviceBuffer<clr_RasterTri> setup_tris{"setup_tris"};
-  DeviceBuffer<std::uint32_t> bin_counts{"bin_counts"};   // per tile; fill counters during scatter
+  DeviceBuffer<std::uint32_t> bin_counts{"bin_counts"};   // per tile; 0 between bin passes (bin.cl)
   DeviceBuffer<std::uint32_t> bin_offsets{"bin_offsets"}; // per tile + 1 (total)
   DeviceBuffer<std::uint32_t> bin_tri_ids{"bin_tri_ids"};
-  DeviceBuffer<clr_Counters> counters{"counters"};       // kCounterStride per view
+  DeviceBuffer<clr_Counters> counters{"counters"}; // kCounterStride per view
   // The view being enqueued: sub-buffers of xforms and counters; and the
   // camera view's xforms, which shading reads after other views ran.
   cl::Buffer view_xforms, view_counters, camera_xforms;
-  void select_view(std::size_t view, std::size_t object_count) {
-    view_xforms = xforms.sub(view * object_count, object_count);
-    view_counters = counters.sub(view * kCounterStride, 1);
+  // bin_scatter leaves every tile counter at 0 for the next bin pass; a newly
+  // allocated buffer is cleared once by the first (BinPass).
+  bool bin_counts_zero = false;
+  void reserve_bin_counts(cl::Context& ctx, std::size_t tiles) {
+    if (bin_counts.reserve(ctx, tiles))
+      bin_counts_zero = false;
   }
+  // The sub-buffers are made once per view and kept while their parents are
+  // the same allocations: creating and releasing them every frame was host
+  // time on the render path (the cached ones hold their parents, so a grown
+  // parent is a different cl_mem).
+  void select_view(std::size_t view, std::size_t object_count) {
+    if (views_of_.xforms != xforms.buffer()() || views_of_.counters != counters.buffer()() ||
+        views_of_.objects != object_count) {
+      view_subs_.clear();
+      views_of_ = {xforms.buffer()(), counters.buffer()(), object_count};
+    }
+    if (view >= view_subs_.size())
+      view_subs_.resize(view + 1);
+    ViewSubBuffers& s = view_subs_[view];
+    if (!s.xforms()) {
+      s.xforms = xforms.sub(view * object_count, object_count);
+      s.counters = counters.sub(view * kCounterStride, 1);
+    }
+    view_xforms = s.xforms;
+    view_counters = s.counters;
+  }
+
+private:
+  struct ViewSubBuffers {
+    cl::Buffer xforms, counters;
+  };
+  struct Parents {
+    cl_mem xforms = nullptr, counters = nullptr;
+    std::size_t objects = 0;
+  };
+  std::vector<ViewSubBuffers> view_subs_;
+  Parents views_of_;
 };
 
 struct ShadeBuffers {
-  DeviceBuffer<float> vtx_colors{"vtx_colors"};          // vertex_light output
-  DeviceBuffer<float> tri_colors{"tri_colors"};          // face_light output
-  DeviceBuffer<cl_ulong> vis{"vis"};                     // depth|id key per sample
-  DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"};    // linked-list head per sample
-  DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};      // the node pool (grown on overflow)
-  DeviceBuffer<cl_long> oit_accum{"oit_accum"};          // weighted: 5 fixed-point planes
-  DeviceBuffer<float> color{"color"};                    // 3 planes of the padded sample grid
+  DeviceBuffer<float> vtx_colors{"vtx_colors"};       // vertex_light output
+  DeviceBuffer<float> tri_colors{"tri_colors"};       // face_light output
+  DeviceBuffer<cl_ulong> vis{"vis"};                  // depth|id key per sample
+  DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"}; // linked-list head per sample
+  DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};   // the node pool (grown on overflow)
+  DeviceBuffer<cl_long> oit_accum{"oit_accum"};       // weighted: 5 fixed-point planes
+  DeviceBuffer<float> color{"color"};                 // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};
 };
@@ -67,7 +102,7 @@ struct ShadowBuffers {
   // skips storing an empty one again); faces at map_tile_offsets.
   DeviceBuffer<std::uint32_t> map_tile_state{"shadow_map_tile_state"};
   std::vector<std::size_t> map_tile_offsets;
-  DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"}; // per camera sample: bit per planar slot
+  DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"};           // per camera sample: bit per planar slot
   DeviceBuffer<std::uint32_t> object_receivers{"object_receivers"}; // per object: planar slots it receives
   DeviceBuffer<std::int32_t> volume_stencil{"volume_stencil"};      // per volume slot, per camera sample
 };

@@ -227,7 +227,7 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
   std::size_t sets = std::size_t(plan.color_sets);
   view_buffers.vtx.reserve(ctx, std::size_t(CLR_VTX_FLOATS) * b.vertex_stride);
   view_buffers.setup_tris.reserve(ctx, raster_capacity);
-  view_buffers.bin_counts.reserve(ctx, tiles);
+  view_buffers.reserve_bin_counts(ctx, tiles);
   view_buffers.bin_offsets.reserve(ctx, tiles + 1);
   view_buffers.bin_tri_ids.reserve(ctx, bin_capacity);
   view_buffers.counters.reserve(ctx, kCounterStride * view_count());

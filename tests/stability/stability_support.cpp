@@ -75,7 +75,7 @@ SceneCoverage scene_coverage(const Scene& s) {
   for (int attempt = 0; attempt < 4; ++attempt) {
     view.vtx.reserve(ctx, std::size_t(CLR_VTX_FLOATS) * b.vertex_stride);
     view.setup_tris.reserve(ctx, params.raster_capacity);
-    view.bin_counts.reserve(ctx, tiles);
+    view.reserve_bin_counts(ctx, tiles);
     view.bin_offsets.reserve(ctx, tiles + 1);
     view.bin_tri_ids.reserve(ctx, params.bin_capacity);
     view.counters.reserve(ctx, kCounterStride);

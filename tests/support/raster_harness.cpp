@@ -100,7 +100,7 @@ static HarnessResult raster_pass(const std::vector<HarnessTri>& tris, RasterMode
   r.pitch = grid.pitch;
   for (params.bin_capacity = std::uint32_t(tris.size() * 4 + 64);;) {
     view.setup_tris.reserve(ctx, params.raster_capacity);
-    view.bin_counts.reserve(ctx, tiles);
+    view.reserve_bin_counts(ctx, tiles);
     view.bin_offsets.reserve(ctx, tiles + 1);
     view.bin_tri_ids.reserve(ctx, params.bin_capacity);
     view.counters.reserve(ctx, 1);
