@@ -20,11 +20,16 @@
 #include "lib/depth.clh"
 #include "lib/raster_row.clh"
 #include "lib/vec16.clh"
-/* Depth-only maps keep a word per tile (tile_state): 0 when the tile's rows
- * in the target hold only CLEAR, 1 when they may hold depths (the host sets
- * 1 for every tile of a new or re-laid-out atlas). Other views store every tile. */
-#if defined(CLR_DEPTH_ONLY) && !defined(CLR_RASTER_SHARED_TILES)
-#define CLR_MAP_TILE_STATE 1
+/* Shadow maps and the camera's visibility buffer keep a word per tile
+ * (tile_state): 0 when the tile's rows in the target hold only CLEAR, 1 when
+ * they may hold keys (the host sets 1 for every tile of a new or re-laid-out
+ * target). An empty tile already CLEAR is not stored again, and shade.cl
+ * writes the background of such a tile without reading its keys: a fast
+ * clear, as GPUs keep per-tile clear flags. The other modes add to their
+ * targets and store every tile. */
+#if !defined(CLR_RASTER_SHARED_TILES) && !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) &&          \
+    !defined(CLR_RASTER_STENCIL)
+#define CLR_TILE_STATE 1
 #endif
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
@@ -93,10 +98,11 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
   long16 xs = row_sample_x(x0);
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
-#ifdef CLR_MAP_TILE_STATE
+#ifdef CLR_TILE_STATE
   /* An empty tile whose rows already hold only CLEAR (from the last build of
-     this face) is left as it is: a map's empty tiles (the sky half of a cube
-     map's faces) were most of its raster time, 1 KiB of stores each. */
+     this face, the last frame of this camera) is left as it is: a map's empty
+     tiles (the sky half of a cube map's faces) were most of its raster time,
+     1 KiB of stores each, and the background a quarter of a frame's. */
   if (begin >= end && tile_state[tile] == 0u)
     return 0u;
 #endif
@@ -179,7 +185,7 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
     raster_store_row((__global void*)(target + row), best[r]);
 #endif
   }
-#ifdef CLR_MAP_TILE_STATE
+#ifdef CLR_TILE_STATE
   tile_state[tile] = clr_any(covered != 0) ? 1u : 0u; /* 0: every row stored CLEAR */
 #endif
   return (uint)clr_hsum16(covered);

@@ -28,8 +28,8 @@ RasterPass::RasterPass(ProgramCache& cache, RasterMode mode)
 void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params, const cl::Buffer& target,
                          std::uint32_t pitch, const cl::Buffer* scene_vis, const cl::Buffer* tile_state) {
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
-  if (mode_ == RasterMode::depth_only && !tile_state)
-    throw std::logic_error("RasterPass: depth-only views need their tile state (kernels/raster.cl)");
+  if ((mode_ == RasterMode::depth_only || mode_ == RasterMode::visibility) && !tile_state)
+    throw std::logic_error("RasterPass: depth-only and visibility targets need their tile state (kernels/raster.cl)");
   set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), target,
            cl_uint(pitch), view.view_counters, scene_vis ? *scene_vis : target, tile_state ? *tile_state : target);
   // One work-item per tile (its rows in private arrays), CLR_RASTER_GROUP

@@ -15,8 +15,8 @@ class RasterPass {
 public:
   RasterPass(ProgramCache& cache, RasterMode mode);
   // `scene_vis`: the camera's visibility buffer (stencil mode only);
-  // `tile_state`: a word per tile of the target (depth-only mode only:
-  // kernels/raster.cl keeps it; 1 where the target's content is unknown).
+  // `tile_state`: a word per tile of the target (depth-only and visibility
+  // modes: kernels/raster.cl keeps it; 1 where the target's content is unknown).
   void enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params, const cl::Buffer& target,
                std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr, const cl::Buffer* tile_state = nullptr);
 

@@ -83,13 +83,15 @@ private:
 };
 
 struct ShadeBuffers {
-  DeviceBuffer<float> vtx_colors{"vtx_colors"};       // vertex_light output
-  DeviceBuffer<float> tri_colors{"tri_colors"};       // face_light output
-  DeviceBuffer<cl_ulong> vis{"vis"};                  // depth|id key per sample
-  DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"}; // linked-list head per sample
-  DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};   // the node pool (grown on overflow)
-  DeviceBuffer<cl_long> oit_accum{"oit_accum"};       // weighted: 5 fixed-point planes
-  DeviceBuffer<float> color{"color"};                 // 3 planes of the padded sample grid
+  DeviceBuffer<float> vtx_colors{"vtx_colors"};                 // vertex_light output
+  DeviceBuffer<float> tri_colors{"tri_colors"};                 // face_light output
+  DeviceBuffer<cl_ulong> vis{"vis"};                            // depth|id key per sample
+  DeviceBuffer<std::uint32_t> vis_tile_state{"vis_tile_state"}; // per tile: 0 = only CLEAR keys (raster.cl)
+  std::uint32_t vis_state_tiles_x = 0, vis_state_tiles_y = 0;   // the layout vis_tile_state describes
+  DeviceBuffer<std::uint32_t> oit_heads{"oit_heads"};           // linked-list head per sample
+  DeviceBuffer<clr_OitNode> oit_nodes{"oit_nodes"};             // the node pool (grown on overflow)
+  DeviceBuffer<cl_long> oit_accum{"oit_accum"};                 // weighted: 5 fixed-point planes
+  DeviceBuffer<float> color{"color"};                           // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};
 };

@@ -235,7 +235,15 @@ void Renderer::Impl::reserve_frame_buffers(const clr_ViewParams& params) {
     shade_buffers.vtx_colors.reserve(ctx, 2 * sets * 3 * b.vertex_stride);
   if (plan.runs_face_light())
     shade_buffers.tri_colors.reserve(ctx, 2 * sets * 3 * b.tri_stride);
-  shade_buffers.vis.reserve(ctx, grid.count());
+  // A new or re-laid-out visibility buffer: every tile's content unknown (1).
+  bool vis_new = shade_buffers.vis.reserve(ctx, grid.count());
+  if (vis_new || shade_buffers.vis_state_tiles_x != params.tiles_x ||
+      shade_buffers.vis_state_tiles_y != params.tiles_y) {
+    shade_buffers.vis_tile_state.upload(ctx, device.queue(),
+                                        std::vector<std::uint32_t>(std::size_t(params.tiles_x) * params.tiles_y, 1u));
+    shade_buffers.vis_state_tiles_x = params.tiles_x;
+    shade_buffers.vis_state_tiles_y = params.tiles_y;
+  }
   if (plan.planar_shadows)
     shadow_buffers.planar_mask.reserve(ctx, grid.count());
   if (plan.shadow_volumes)
@@ -461,7 +469,8 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params, co
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
   p.setup.enqueue(l, scene_buffers, view_buffers, params);
   p.bin.enqueue(l, p.clear, view_buffers, params);
-  p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch);
+  p.raster.enqueue(l, view_buffers, params, shade_buffers.vis.buffer(), grid.pitch, nullptr,
+                   &shade_buffers.vis_tile_state.buffer());
 #if CLR_WITH_SHADOWS
   if (planar_pass)
     enqueue_planar(l, params, camera_view);

@@ -63,6 +63,49 @@ TEST(EndToEnd, BackgroundPixelsStayBackground) {
     EXPECT_EQ(img.at(p.x, p.y), s.image.background) << p.x << "," << p.y;
 }
 
+// A small lit sphere at (x, 0, 0), in front of empty_scene's camera.
+Scene small_sphere_at(double x) {
+  Scene s = empty_scene(128, 64);
+  Material m;
+  m.kd = glm::vec3(0.6f);
+  m.ka = glm::vec3(0.2f);
+  m.ks = glm::vec3(0.3f);
+  m.ns = 20;
+  int mat = add_material(s, m);
+  add_object(s, make_sphere(0.4, 48, 24), mat, glm::translate(glm::dmat4(1.0), glm::dvec3(x, 0, 0)));
+  s.lights.push_back(point_light(s.camera.eye, 25.0f));
+  return s;
+}
+
+glm::vec3 pixel(const RenderResult& r, glm::ivec2 p) {
+  std::size_t i = (std::size_t(p.y) * r.width + p.x) * 3;
+  return {r.rgb[i], r.rgb[i + 1], r.rgb[i + 2]};
+}
+
+// The visibility buffer's tile state (kernels/raster.cl): a tile whose keys
+// are all CLEAR is neither stored again by the raster nor read by the shade.
+// A renderer that drew the sphere on the left, then renders it on the right
+// (and back), must give a fresh renderer's image in every frame: the tiles
+// the sphere left are background again, the tiles it reached are shaded.
+TEST(EndToEnd, SurfacesMovedAwayLeaveNothingBehind) {
+  Scene left = small_sphere_at(-1.8), right = small_sphere_at(1.8);
+  glm::ivec2 left_px = project_to_pixel(left, {-1.8, 0, 0}), right_px = project_to_pixel(right, {1.8, 0, 0});
+  const glm::vec3 background = left.image.background;
+  Renderer fresh;
+  RenderResult want_right = fresh.render(right), want_left = fresh.render(left);
+  ASSERT_EQ(pixel(want_right, left_px), background);
+  ASSERT_NE(pixel(want_right, right_px), background);
+  Renderer reused;
+  reused.render(left);
+  for (const Scene* s : {&right, &left, &right}) {
+    reused.prepare(*s);
+    for (int frame = 0; frame < 2; ++frame) {
+      RenderResult got = reused.render_frame(nullptr);
+      ASSERT_EQ(got.rgb, (s == &right ? want_right : want_left).rgb) << "frame " << frame;
+    }
+  }
+}
+
 TEST(EndToEnd, TriangleBehindTheCameraDrawsNothing) {
   Scene s = empty_scene(64, 48);
   Material m;
