@@ -23,10 +23,11 @@
 /* Shadow maps and the camera's visibility buffer keep a word per tile
  * (tile_state): 0 when the tile's rows in the target hold only CLEAR, 1 when
  * they may hold keys (the host sets 1 for every tile of a new or re-laid-out
- * target). An empty tile already CLEAR is not stored again, and shade.cl
- * writes the background of such a tile without reading its keys: a fast
- * clear, as GPUs keep per-tile clear flags. The other modes add to their
- * targets and store every tile. */
+ * target). An empty tile already CLEAR is not stored again (a fast clear, as
+ * GPUs keep per-tile clear flags). shade.cl reads every tile's keys as
+ * before: testing the state there made the shadowed shading 5-10 % slower
+ * (the large kernel's code changed around the early exit; docs/performance.md).
+ * The other modes add to their targets and store every tile. */
 #if !defined(CLR_RASTER_SHARED_TILES) && !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) &&          \
     !defined(CLR_RASTER_STENCIL)
 #define CLR_TILE_STATE 1

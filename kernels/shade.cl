@@ -5,41 +5,19 @@
  */
 #include "lib/shade_sample.clh"
 
-/* Streaming stores: nothing reads the colour in this frame's remaining
- * passes but the output (or the next frame overwrites it), so the lines need
- * not be read for ownership first (a third of the kernel's traffic). The
- * sample grid's rows are whole 16-sample blocks: 64-byte aligned. */
-CLR_INLINE void store_color(clr_v3 c, __global float* color, size_t offset, uint plane_stride) {
-#if defined(__clang__)
-  __builtin_nontemporal_store(c.x, (__global float16*)(color + offset));
-  __builtin_nontemporal_store(c.y, (__global float16*)(color + plane_stride + offset));
-  __builtin_nontemporal_store(c.z, (__global float16*)(color + 2 * plane_stride + offset));
-#else
-  vstore16(c.x, 0, color + offset);
-  vstore16(c.y, 0, color + plane_stride + offset);
-  vstore16(c.z, 0, color + 2 * plane_stride + offset);
-#endif
-}
-
-__kernel void shade_samples(__global const ulong* vis, __global const uint* vis_tile_state, uint pitch,
-                            clr_ViewParams view, CLR_SHADE_PARAMS, __global float* color) {
+__kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParams view,
+                            CLR_SHADE_PARAMS, __global float* color) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= pitch)
     return;
   size_t offset = (size_t)y * pitch + x0;
+  ulong16 key = vload16(0, vis + offset);
+  int16 background = convert_int16(key == (ulong16)CLR_KEY_CLEAR);
 #if defined(CLR_AOV) && CLR_AOV != CLR_AOV_COLOR
   clr_v3 c = v3s(0.0f, 0.0f, 0.0f); /* AOVs are 0 where no surface is seen */
 #else
   clr_v3 c = v3s(sp.background[0], sp.background[1], sp.background[2]);
 #endif
-  /* A tile whose keys are all CLEAR (raster.cl's tile state) is background
-     without reading them. The 16 samples are one row of one tile. */
-  if (!vis_tile_state[(y >> CLR_TILE_H_LOG2) * view.tiles_x + (x0 >> CLR_TILE_W_LOG2)]) {
-    store_color(c, color, offset, plane_stride);
-    return;
-  }
-  ulong16 key = vload16(0, vis + offset);
-  int16 background = convert_int16(key == (ulong16)CLR_KEY_CLEAR);
   if (!clr_all(background)) {
     uint16 low = convert_uint16(key & 0xffffffffUL);
     uint16 tri = low & CLR_KEY_ID_MASK;
@@ -59,5 +37,17 @@ __kernel void shade_samples(__global const ulong* vis, __global const uint* vis_
     clr_v3 lit = shade_block(tri, back, lane_sample_x(x0), (float16)((float)y + 0.5f), d, &view, &sp, &in, &alpha);
     c = clr_any(background) ? v3_select(lit, c, background) : lit;
   }
-  store_color(c, color, offset, plane_stride);
+  /* Streaming stores: nothing reads the colour in this frame's remaining
+     passes but the output (or the next frame overwrites it), so the lines
+     need not be read for ownership first (a third of the kernel's traffic).
+     The sample grid's rows are whole 16-sample blocks: 64-byte aligned. */
+#if defined(__clang__)
+  __builtin_nontemporal_store(c.x, (__global float16*)(color + offset));
+  __builtin_nontemporal_store(c.y, (__global float16*)(color + plane_stride + offset));
+  __builtin_nontemporal_store(c.z, (__global float16*)(color + 2 * plane_stride + offset));
+#else
+  vstore16(c.x, 0, color + offset);
+  vstore16(c.y, 0, color + plane_stride + offset);
+  vstore16(c.z, 0, color + 2 * plane_stride + offset);
+#endif
 }

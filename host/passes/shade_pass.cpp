@@ -20,8 +20,8 @@ cl_uint ShadePass::bind_inputs(cl::Kernel& kernel, cl_uint first, const SceneBuf
 void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view, ShadeBuffers& shade,
                         const ShadowBuffers& shadows, const clr_ViewParams& params, const clr_ShadeParams& sp,
                         const SampleGrid& grid) {
-  set_args(shade_, shade.vis.buffer(), shade.vis_tile_state.buffer(), cl_uint(grid.pitch), params);
-  cl_uint next = bind_inputs(shade_, 4, scene, view, shade, shadows, sp, grid);
+  set_args(shade_, shade.vis.buffer(), cl_uint(grid.pitch), params);
+  cl_uint next = bind_inputs(shade_, 3, scene, view, shade, shadows, sp, grid);
   set_args_from(shade_, next, shade.color.buffer());
   // A work-group is 8 neighbouring 16-sample blocks of one row (128 samples,
   // 1 KiB of visibility keys in one stream): 12 % faster shading than 8 rows of

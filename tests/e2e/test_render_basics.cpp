@@ -83,7 +83,7 @@ glm::vec3 pixel(const RenderResult& r, glm::ivec2 p) {
 }
 
 // The visibility buffer's tile state (kernels/raster.cl): a tile whose keys
-// are all CLEAR is neither stored again by the raster nor read by the shade.
+// are all CLEAR is not stored again by the raster.
 // A renderer that drew the sphere on the left, then renders it on the right
 // (and back), must give a fresh renderer's image in every frame: the tiles
 // the sphere left are background again, the tiles it reached are shaded.
