@@ -464,7 +464,8 @@ void Renderer::Impl::enqueue_frame(Launcher& l, const clr_ViewParams& params, co
     enqueue_shadow_maps(l);
   view_buffers.select_view(0, scene->objects.size());
   view_buffers.camera_xforms = view_buffers.view_xforms; // counters cleared above
-  // No clear of vis: raster_tiles stores every sample of every tile row.
+  // No clear of vis: raster_tiles stores every row of every tile but the empty
+  // ones its tile state says are CLEAR already.
   p.vertex.transform(l, scene_buffers, view_buffers, params);
   p.vertex.light(l, scene_buffers, view_buffers, shade_buffers, lights.params, params);
   p.setup.enqueue(l, scene_buffers, view_buffers, params);
