@@ -3,6 +3,8 @@
 // and bounds used by the reference renderer. Validates indices on the way.
 #include "reference/world_geometry.hpp"
 
+#include "scene/scene_indices.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,34 +14,10 @@
 namespace clr::ref {
 namespace {
 
-[[noreturn]] void bad_object(std::size_t index, const Mesh &mesh, const std::string &reason) {
-  throw std::invalid_argument("objects[" + std::to_string(index) + "] (" + mesh.source +
-                              "): " + reason);
-}
-
-void validate_mesh(std::size_t index, const Object &object, std::size_t material_count) {
-  const Mesh &mesh = *object.mesh;
-  if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
-    bad_object(index, mesh, "normals and positions differ in count");
-  if (!mesh.tri_material.empty() && mesh.tri_material.size() != mesh.triangles.size())
-    bad_object(index, mesh, "tri_material and triangles differ in count");
-  if ((material_count == 0 && !mesh.triangles.empty()) ||
-      (object.material_override >= 0 &&
-       static_cast<std::size_t>(object.material_override) >= material_count))
-    bad_object(index, mesh, "material index out of range");
-  for (const glm::uvec3 &t : mesh.triangles)
-    if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() ||
-        t.z >= mesh.positions.size())
-      bad_object(index, mesh, "vertex index out of range");
-  for (std::uint32_t m : mesh.tri_material)
-    if (m >= material_count)
-      bad_object(index, mesh, "material index out of range");
-}
-
 // Welds vertices with identical world positions and lists, per welded
 // vertex, the triangles that use it (the exact hit test looks there for the
 // true owner of a ray that Embree's float test put on the wrong side of an edge).
-void build_rings(WorldObject &wo) {
+void build_rings(WorldObject& wo) {
   const std::size_t n = wo.positions.size();
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t i = 0; i < n; ++i)
@@ -58,7 +36,7 @@ void build_rings(WorldObject &wo) {
   }
   const std::size_t welded = n == 0 ? 0 : id + 1;
   wo.ring_begin.assign(welded + 1, 0);
-  for (const glm::uvec3 &t : wo.mesh->triangles)
+  for (const glm::uvec3& t : wo.mesh->triangles)
     for (int c = 0; c < 3; ++c)
       ++wo.ring_begin[wo.weld[t[c]] + 1];
   for (std::size_t w = 0; w < welded; ++w)
@@ -70,8 +48,8 @@ void build_rings(WorldObject &wo) {
       wo.ring_tris[fill[wo.weld[wo.mesh->triangles[tri][c]]]++] = tri;
 }
 
-WorldObject transform_object(const Object &object) {
-  const Mesh &mesh = *object.mesh;
+WorldObject transform_object(const Object& object) {
+  const Mesh& mesh = *object.mesh;
   WorldObject out;
   out.object = &object;
   out.mesh = &mesh;
@@ -79,7 +57,7 @@ WorldObject transform_object(const Object &object) {
   // under non-uniform scale.
   const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(object.model)));
   out.positions.reserve(mesh.positions.size());
-  for (const glm::vec3 &p : mesh.positions)
+  for (const glm::vec3& p : mesh.positions)
     out.positions.push_back(glm::dvec3(object.model * glm::dvec4(glm::dvec3(p), 1.0)));
   out.normals.assign(mesh.positions.size(), glm::dvec3(0.0));
   for (std::size_t i = 0; i < mesh.normals.size(); ++i) {
@@ -89,9 +67,8 @@ WorldObject transform_object(const Object &object) {
       out.normals[i] = n / len;
   }
   out.face_normals.reserve(mesh.triangles.size());
-  for (const glm::uvec3 &t : mesh.triangles) {
-    const glm::dvec3 n = glm::cross(out.positions[t.y] - out.positions[t.x],
-                                    out.positions[t.z] - out.positions[t.x]);
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::dvec3 n = glm::cross(out.positions[t.y] - out.positions[t.x], out.positions[t.z] - out.positions[t.x]);
     const double len = glm::length(n);
     out.face_normals.push_back(len > 0.0 && std::isfinite(len) ? n / len : glm::dvec3(0.0));
   }
@@ -101,16 +78,16 @@ WorldObject transform_object(const Object &object) {
 
 } // namespace
 
-WorldGeometry build_world_geometry(const Scene &scene) {
+WorldGeometry build_world_geometry(const Scene& scene) {
+  validate_scene_indices(scene);
   WorldGeometry world;
   glm::dvec3 lo(std::numeric_limits<double>::infinity());
   glm::dvec3 hi(-std::numeric_limits<double>::infinity());
   std::uint64_t next_id = 0;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object &object = scene.objects[i];
+    const Object& object = scene.objects[i];
     WorldObject wo;
     if (object.mesh) {
-      validate_mesh(i, object, scene.materials.size());
       wo = transform_object(object);
     } else {
       wo.object = &object;
@@ -119,7 +96,7 @@ WorldGeometry build_world_geometry(const Scene &scene) {
     next_id += object.mesh ? object.mesh->triangles.size() : 0;
     if (next_id > std::numeric_limits<std::uint32_t>::max())
       throw std::invalid_argument("scene has more than 2^32 triangles");
-    for (const glm::dvec3 &p : wo.positions) {
+    for (const glm::dvec3& p : wo.positions) {
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
     }

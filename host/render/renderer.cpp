@@ -23,6 +23,7 @@
 #include "render/frame_buffers.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/view_setup.hpp"
+#include "scene/scene_indices.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -155,6 +156,7 @@ struct Renderer::Impl {
 
 void Renderer::Impl::prepare(const Scene& s) {
   auto t0 = std::chrono::steady_clock::now();
+  validate_scene_indices(s); // the plan and the geometry index materials and vertices with them
   scene = s;
   plan = make_feature_plan(s, PlanOptions{options.aov});
   geometry = build_scene_geometry(s);

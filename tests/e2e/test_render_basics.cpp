@@ -3,6 +3,7 @@
 // double-precision reference renderer (host/reference).
 #include "clraster/clraster.hpp"
 #include "reference/reference_renderer.hpp"
+#include "scene/scene_error.hpp"
 #include "support/reference_compare.hpp"
 #include "support/scene_builder.hpp"
 
@@ -80,6 +81,24 @@ Scene small_sphere_at(double x) {
 glm::vec3 pixel(const RenderResult& r, glm::ivec2 p) {
   std::size_t i = (std::size_t(p.y) * r.width + p.x) * 3;
   return {r.rgb[i], r.rgb[i + 1], r.rgb[i + 2]};
+}
+
+// A scene assembled in memory with a material index past its materials is a
+// one-line error before anything is uploaded: the kernels would read past the
+// material array (garbage, NaN), and the test that once did so passed or failed
+// with whatever the heap held.
+TEST(EndToEnd, InMemorySceneWithAMaterialPastTheMaterialsIsAnError) {
+  Scene s = small_sphere_at(0.0);
+  s.objects[0].material_override = std::int32_t(s.materials.size());
+  Renderer r;
+  try {
+    r.render(s);
+    FAIL() << "rendered a scene with an out-of-range material";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("objects[0]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ref::render_reference(s, ref::ReferenceOptions{}), SceneError);
 }
 
 // The visibility buffer's tile state (kernels/raster.cl): a tile whose keys

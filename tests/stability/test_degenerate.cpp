@@ -51,7 +51,7 @@ TEST(Degenerate, ZeroAreaTrianglesCoverNoSample) {
     if (t < all.triangles.size())
       m.triangles = {all.triangles[t]};
     Scene s = empty_scene(64, 48);
-    add_object(s, m, 1);
+    add_object(s, m, 0);
     for (Cull cull : {Cull::back, Cull::none}) {
       s.objects[0].cull = cull;
       SceneCoverage c = scene_coverage(s);
@@ -141,7 +141,7 @@ TEST(Degenerate, ZeroAreaTrianglesOnSampleCentresCoverNothing) {
   m.triangles.push_back({a, a, b}); // repeated vertex, on centres
   m.triangles.push_back({a, b, b});
   m.tri_material.assign(m.triangles.size(), 0);
-  add_object(s, m, 1);
+  add_object(s, m, 0);
   for (Cull cull : {Cull::back, Cull::none}) {
     s.objects[0].cull = cull;
     SceneCoverage c = scene_coverage(s);
@@ -166,7 +166,7 @@ TEST(Degenerate, CollinearTriangleFarAcrossTheNearPlaneCoversNothing) {
       m.triangles = {{0, 1, 2}};
       m.tri_material = {0};
       Scene s = empty_scene(64, 48);
-      add_object(s, m, 1);
+      add_object(s, m, 0);
       s.objects[0].cull = Cull::none;
       SceneCoverage c = scene_coverage(s);
       EXPECT_EQ(c.total(), 0u) << "collinear triangle (vertices at +-" << far << ", y = " << y

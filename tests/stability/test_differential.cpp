@@ -234,7 +234,7 @@ TEST(Differential, RandomSoupsThroughTheVertexStageVsRayCast) {
       m.triangles.push_back({3 * i, 3 * i + 1, 3 * i + 2});
     }
     m.tri_material.assign(m.triangles.size(), 0);
-    add_object(s, m, 1);
+    add_object(s, m, 0);
     s.objects[0].cull = (seed % 2) ? Cull::none : Cull::back;
     SceneCoverage c = scene_coverage(s);
     RayReference ref = ray_reference(s);

@@ -27,14 +27,15 @@ RayReference stable_reference(const Scene& s, double delta) {
         o.model = glm::translate(glm::dmat4(1.0), t) * o.model;
       RayReference r = ray_reference(moved);
       for (std::size_t i = 0; i < ref.counts.size(); ++i)
-        if (r.counts[i].ambiguous || r.counts[i].front != ref.counts[i].front ||
-            r.counts[i].back != ref.counts[i].back)
+        if (r.counts[i].ambiguous || r.counts[i].front != ref.counts[i].front || r.counts[i].back != ref.counts[i].back)
           ref.counts[i].ambiguous = true;
     }
   return ref;
 }
 
-double float_position_delta(double max_coordinate) { return 4.0 * max_coordinate / 16777216.0; }
+double float_position_delta(double max_coordinate) {
+  return 4.0 * max_coordinate / 16777216.0;
+}
 
 // Coverage equals the stable reference wherever that is unambiguous; returns
 // the number of samples compared.
@@ -133,7 +134,7 @@ TEST(ExtremeGeometry, WallCrossingTheNearPlaneBesideTheEye) {
     s.camera.target = {-0.3, 0, -1};
     s.camera.near = 0.1;
     s.camera.far = 1e8;
-    add_object(s, m, 1);
+    add_object(s, m, 0);
     s.objects[0].cull = Cull::none;
     std::string what = "extent " + std::to_string(extent);
     SceneCoverage c = scene_coverage(s);
@@ -199,7 +200,8 @@ Mesh grid_plane(int n, double size) {
   m.triangles.reserve(std::size_t(2) * n * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      std::uint32_t a = std::uint32_t(j * (n + 1) + i), b = a + 1, c = a + std::uint32_t(n) + 2, d = a + std::uint32_t(n) + 1;
+      std::uint32_t a = std::uint32_t(j * (n + 1) + i), b = a + 1, c = a + std::uint32_t(n) + 2,
+                    d = a + std::uint32_t(n) + 1;
       m.triangles.push_back({a, b, c});
       m.triangles.push_back({a, c, d});
     }
@@ -259,7 +261,7 @@ TEST(ExtremeGeometry, MillionTriangleSphere) {
   Scene s = empty_scene(64, 64);
   s.camera.eye = {0, 0, 3};
   s.camera.fov_y_deg = 60;
-  add_object(s, make_sphere(1.0, 1000, 500), 1, glm::rotate(glm::dmat4(1.0), 0.7, glm::dvec3(1, 0.2, 0)));
+  add_object(s, make_sphere(1.0, 1000, 500), 0, glm::rotate(glm::dmat4(1.0), 0.7, glm::dvec3(1, 0.2, 0)));
   ASSERT_GT(s.objects[0].mesh->triangles.size(), 990000u);
   Scene none = s;
   none.objects[0].cull = Cull::none;
@@ -344,8 +346,7 @@ TEST(ExtremeGeometry, TranslatedSceneWithCameraFollowingGivesTheSameImage) {
       worst = std::max(worst, d);
     }
     RecordProperty("max_difference", std::to_string(worst));
-    EXPECT_LE(over, pixels / 200) << "offset " << offset.x << "," << offset.y << "," << offset.z
-                                  << ": worst " << worst;
+    EXPECT_LE(over, pixels / 200) << "offset " << offset.x << "," << offset.y << "," << offset.z << ": worst " << worst;
   }
 }
 
@@ -360,8 +361,7 @@ TEST(ExtremeGeometry, DepthOrderAcrossNearFarRatios) {
   struct Range {
     double near, far;
   };
-  for (Range r : {Range{1e-4, 1}, Range{1e-3, 1e3}, Range{0.01, 1e4}, Range{0.1, 1e5}, Range{1, 1e6},
-                  Range{1e-4, 1e6}})
+  for (Range r : {Range{1e-4, 1}, Range{1e-3, 1e3}, Range{0.01, 1e4}, Range{0.1, 1e5}, Range{1, 1e6}, Range{1e-4, 1e6}})
     for (double rel : {1e-3, 1e-5})
       for (double where : {0.0, 0.5, 1.0}) {
         // Distance between 2 near and far / 2 (geometric interpolation).
@@ -377,8 +377,8 @@ TEST(ExtremeGeometry, DepthOrderAcrossNearFarRatios) {
                                glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(1, 0, 0));
         Mesh quad = make_plane(1.2 * d, 1.2 * d);
         glm::dmat4 far_quad = glm::scale(glm::dmat4(1.0), glm::dvec3(1 + rel)) * near_quad;
-        add_object(s, quad, 1, far_quad);
-        add_object(s, quad, 1, near_quad);
+        add_object(s, quad, 0, far_quad);
+        add_object(s, quad, 0, near_quad);
         RenderResult ids = render_float(s, "triangle-id");
         std::string what = "near " + std::to_string(r.near) + " far " + std::to_string(r.far) + " d " +
                            std::to_string(d) + " rel " + std::to_string(rel);

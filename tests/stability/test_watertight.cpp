@@ -130,7 +130,7 @@ TEST(Watertight, ClosedMeshesFromRandomViews) {
       s.camera.near = 0.05;
       s.camera.far = 100;
       glm::dmat4 model = glm::rotate(glm::dmat4(1.0), 3.0 * u(rng), glm::normalize(glm::dvec3(u(rng), u(rng), 1)));
-      add_object(s, m.make(), 1, model);
+      add_object(s, m.make(), 0, model);
       std::string what = std::string(m.name) + " pose " + std::to_string(pose);
       std::uint64_t covered = expect_closed_mesh_counts(s, m.max_front, what);
       EXPECT_GT(covered, 50u) << what;
@@ -143,7 +143,7 @@ TEST(Watertight, SupersampledSphereAndTorus) {
     Scene s = empty_scene(40, 30);
     s.render.samples = 4;
     s.camera.eye = {0.4, 1.5, 3.2};
-    add_object(s, m.make(), 1);
+    add_object(s, m.make(), 0);
     expect_closed_mesh_counts(s, m.max_front, m.name);
   }
 }
@@ -210,7 +210,7 @@ TEST(Watertight, PixelAlignedBoxEdgesAndVerticesOnSampleCentres) {
     // Sample x = world x + 32, sample y = 32 - world y: the box's front face
     // spans samples x in [8.5, 40.5], y in [7.5, 55.5].
     glm::dmat4 model = glm::translate(glm::dmat4(1.0), {8.5 - 32, 32 - 55.5, -10});
-    add_object(s, grid_box(nx, ny, 4, 32, 48, 20), 1, model);
+    add_object(s, grid_box(nx, ny, 4, 32, 48, 20), 0, model);
     Counts c = both_cull_modes(s);
     std::string what = "grid " + std::to_string(nx) + "x" + std::to_string(ny);
     for (int y = 0; y < h; ++y)
@@ -237,7 +237,7 @@ TEST(Watertight, SpherePoleVertexOnSampleCentre) {
         s.camera.projection = Projection::orthographic;
         s.camera.ortho_height = 2.6;
       }
-      add_object(s, make_sphere(1.0, segments, 7), 1);
+      add_object(s, make_sphere(1.0, segments, 7), 0);
       std::string what = std::string(ortho ? "ortho" : "perspective") + " segments " + std::to_string(segments);
       Counts c = both_cull_modes(s);
       EXPECT_EQ(c.front.at(32, 32), 1u) << what;
@@ -268,7 +268,7 @@ TEST(Watertight, CameraInsideClosedConvexMeshCoversEverySampleOnce) {
     s.camera.fov_y_deg = 100;
     s.camera.near = 0.01;
     s.camera.far = 1000;
-    add_object(s, in.mesh, 1);
+    add_object(s, in.mesh, 0);
     Counts c = both_cull_modes(s);
     EXPECT_GT(c.all.counters.outside + c.all.counters.clipped, 0u) << in.name; // behind the eye
     // The big faces of the box and the cylinder run past the eye: clipped
@@ -293,7 +293,7 @@ TEST(Watertight, CameraInsideTorusTube) {
   s.camera.fov_y_deg = 90;
   s.camera.near = 0.002;
   s.camera.far = 100;
-  add_object(s, make_torus(0.75, 0.25, 64, 24), 1);
+  add_object(s, make_torus(0.75, 0.25, 64, 24), 0);
   Counts c = both_cull_modes(s);
   RayReference ref = ray_reference(with_cull(s, Cull::none));
   EXPECT_GT(c.all.counters.outside, 0u);
@@ -333,7 +333,7 @@ TEST(Watertight, NearPlaneCutsClosedMesh) {
     s.camera.near = cut.near;
     s.camera.far = 100;
     glm::dmat4 model = glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 0.3, 0));
-    add_object(s, cut.mesh, 1, model);
+    add_object(s, cut.mesh, 0, model);
     Counts c = both_cull_modes(s);
     RayReference ref = ray_reference(with_cull(s, Cull::none));
     EXPECT_GT(c.all.counters.clipped, 0u) << cut.name;
@@ -416,13 +416,13 @@ TEST(Watertight, TransparentLayersEqualTheCoverageCount) {
   {
     Scene s = empty_scene(72, 56);
     s.camera.eye = {1.3, 1.9, 2.4};
-    add_object(s, make_sphere(1.0, 48, 24), 1);
+    add_object(s, make_sphere(1.0, 48, 24), 0);
     expect_layers_equal_coverage(s, "sphere");
   }
   {
     Scene s = empty_scene(72, 56);
     s.camera.eye = {0.4, 1.5, 3.2};
-    add_object(s, make_torus(0.75, 0.25, 32, 12), 1);
+    add_object(s, make_torus(0.75, 0.25, 32, 12), 0);
     expect_layers_equal_coverage(s, "torus");
   }
   {
@@ -432,13 +432,13 @@ TEST(Watertight, TransparentLayersEqualTheCoverageCount) {
     s.camera.up = {0, 0, -1};
     s.camera.projection = Projection::orthographic;
     s.camera.ortho_height = 2.6;
-    add_object(s, make_sphere(1.0, 97, 7), 1);
+    add_object(s, make_sphere(1.0, 97, 7), 0);
     expect_layers_equal_coverage(s, "pole on a sample centre");
   }
   {
     // Edges along sample rows and columns, vertices on sample centres.
     Scene s = pixel_aligned_scene(64, 64);
-    add_object(s, grid_box(8, 8, 4, 32, 48, 20), 1, glm::translate(glm::dmat4(1.0), {8.5 - 32, 32 - 55.5, -10}));
+    add_object(s, grid_box(8, 8, 4, 32, 48, 20), 0, glm::translate(glm::dmat4(1.0), {8.5 - 32, 32 - 55.5, -10}));
     expect_layers_equal_coverage(s, "pixel-aligned grid box");
   }
   {
@@ -446,7 +446,7 @@ TEST(Watertight, TransparentLayersEqualTheCoverageCount) {
     Scene s = empty_scene(96, 72);
     s.camera.eye = {0.05, 0.1, 3.0};
     s.camera.near = 2.3;
-    add_object(s, make_sphere(1.0, 64, 32), 1, glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 0.3, 0)));
+    add_object(s, make_sphere(1.0, 64, 32), 0, glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 0.3, 0)));
     expect_layers_equal_coverage(s, "near plane through the sphere");
   }
 }

@@ -39,7 +39,7 @@ inline Object& add_object(Scene& s, Mesh mesh, int material, const glm::dmat4& m
   o.model = model;
   o.shading = shading;
   o.material_override = material;
-  o.transparent = s.materials[std::size_t(material)].alpha < 1.0f;
+  o.transparent = s.materials.at(std::size_t(material)).alpha < 1.0f; // at: a test's bad index throws
   s.objects.push_back(o);
   return s.objects.back();
 }
