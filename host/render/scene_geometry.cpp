@@ -31,8 +31,8 @@ clr_Material device_material(const Material& m) {
 // One object's vertex list: mesh vertex index and material per emitted vertex.
 struct ObjectVertices {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> source; // (mesh vertex, material)
-  std::vector<std::int64_t> face_of; // Gouraud: the face whose normal replaces a zero normal, or -1
-  std::vector<std::array<std::uint32_t, 3>> tris;               // indices into `source`
+  std::vector<std::int64_t> face_of;              // Gouraud: the face whose normal replaces a zero normal, or -1
+  std::vector<std::array<std::uint32_t, 3>> tris; // indices into `source`
 };
 
 bool zero_normal(const Mesh& mesh, std::uint32_t v) {
@@ -73,8 +73,8 @@ ObjectVertices object_vertices(const Object& obj) {
   return out;
 }
 
-void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry& g,
-                   std::vector<glm::vec3>& pos, std::vector<glm::vec3>& nrm) {
+void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry& g, std::vector<glm::vec3>& pos,
+                   std::vector<glm::vec3>& nrm) {
   ObjectVertices ov = object_vertices(obj);
   ObjectRange range;
   range.first_vertex = std::uint32_t(pos.size());
@@ -90,7 +90,8 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     glm::vec3 n = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0f);
     if (i < ov.face_of.size() && ov.face_of[i] >= 0) {
       glm::uvec3 f = mesh.triangles[std::size_t(ov.face_of[i])];
-      glm::vec3 c = glm::cross(mesh.positions[f[1]] - mesh.positions[f[0]], mesh.positions[f[2]] - mesh.positions[f[0]]);
+      glm::vec3 c =
+          glm::cross(mesh.positions[f[1]] - mesh.positions[f[0]], mesh.positions[f[2]] - mesh.positions[f[0]]);
       n = glm::dot(c, c) > 0.0f ? glm::normalize(c) : glm::vec3(0.0f);
     }
     nrm.push_back(n);
@@ -117,9 +118,13 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     if (glm::cross(e1, e2) == glm::vec3(0.0f))
       b = c = a;
     n = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0.0);
-    g.tri_normal.insert(g.tri_normal.end(), {float(n.x), float(n.y), float(n.z), 0.0f});
-    g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c,
-                      object_index});
+    // w = 1: the three vertex normals are one (a plane's), so shading takes
+    // it as it is instead of interpolating (kernels/lib/shade_sample.clh).
+    const glm::vec3 &na = nrm[range.first_vertex + a], &nb = nrm[range.first_vertex + b],
+                    &nc = nrm[range.first_vertex + c];
+    float same_normals = na == nb && nb == nc && na != glm::vec3(0.0f) ? 1.0f : 0.0f;
+    g.tri_normal.insert(g.tri_normal.end(), {float(n.x), float(n.y), float(n.z), same_normals});
+    g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c, object_index});
     g.tri_material.push_back(obj.material_of(t));
   }
   g.objects.push_back(range);

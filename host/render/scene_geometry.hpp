@@ -21,17 +21,17 @@ struct ObjectRange {
 };
 
 struct SceneGeometry {
-  std::uint32_t vertex_stride = 0; // padded vertex count: component k of vertex v at k*stride+v
-  std::vector<float> positions;    // 3 * vertex_stride, object space
-  std::vector<float> normals;      // 3 * vertex_stride, object space (0 where none)
-  std::vector<std::uint32_t> block_object;    // per CLR_VERTEX_BLOCK vertices
-  std::vector<std::uint32_t> vertex_material; // per vertex (Gouraud lighting)
+  std::uint32_t vertex_stride = 0;                // padded vertex count: component k of vertex v at k*stride+v
+  std::vector<float> positions;                   // 3 * vertex_stride, object space
+  std::vector<float> normals;                     // 3 * vertex_stride, object space (0 where none)
+  std::vector<std::uint32_t> block_object;        // per CLR_VERTEX_BLOCK vertices
+  std::vector<std::uint32_t> vertex_material;     // per vertex (Gouraud lighting)
   std::vector<std::array<std::uint32_t, 4>> tris; // v0, v1, v2, object
   std::vector<std::uint32_t> tri_material;
   // Unit face normal per triangle in object space (from the original winding,
   // in double; 0 for zero-area faces). The kernels transform it with the
   // normal matrix, so an axis-aligned face stays exactly axis-aligned.
-  std::vector<float> tri_normal; // 4 floats per triangle (x, y, z, 0)
+  std::vector<float> tri_normal; // 4 floats per triangle (x, y, z, 1 if its vertex normals are equal else 0)
   std::vector<ObjectRange> objects;
   std::vector<clr_Material> materials;
   std::uint32_t tri_stride = 0; // triangle count padded to CLR_VERTEX_BLOCK

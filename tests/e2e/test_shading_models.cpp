@@ -40,6 +40,42 @@ TEST(ShadingModels, FlatGivesOneColourPerTriangle) {
   EXPECT_GT(pixels, 1000);
 }
 
+// A Phong plane of two triangles whose vertex normals are all one tilted unit
+// vector (not its face normal): shading takes that normal as it is, without
+// barycentric weights (kernels/lib/shade_sample.clh, const_normal); and the
+// same plane with a different normal at every corner, which must still be
+// interpolated. Both against the reference's interpolated normal, seen from
+// the front and (two-sided) from behind, where the normal is flipped. The
+// triangles cover whole 16-sample blocks, where the shortcut applies.
+// Tolerance as for the sphere in test_render_basics: 2e-4 in linear colour.
+TEST(ShadingModels, PlaneWithOneVertexNormalShadesWithIt) {
+  for (bool one_normal : {true, false})
+    for (bool from_behind : {false, true}) {
+      Scene s = empty_scene(96, 72);
+      s.camera.eye = {0.4, from_behind ? -2.5 : 2.5, 3.5};
+      s.camera.target = {0, 0, 0};
+      Material m;
+      m.kd = glm::vec3(0.6f, 0.5f, 0.4f);
+      m.ka = glm::vec3(0.2f);
+      m.ks = glm::vec3(0.5f);
+      m.ns = 24;
+      Mesh plane = make_plane(4, 4);
+      plane.normals.assign(plane.positions.size(), glm::normalize(glm::vec3(0.3f, 1.0f, -0.2f)));
+      if (!one_normal)
+        for (std::size_t v = 0; v < plane.normals.size(); ++v)
+          plane.normals[v] = glm::normalize(glm::vec3(0.4f * float(v % 2) - 0.2f, 1.0f, 0.3f * float(v / 2) - 0.15f));
+      add_object(s, plane, add_material(s, m));
+      s.objects.back().cull = Cull::none;
+      s.lights.push_back(ambient_light(0.1f));
+      s.lights.push_back(point_light({1, from_behind ? -2 : 2, 1.5}, 8.0f));
+      s.lights.push_back(directional_light({-0.5, from_behind ? 1 : -1, -0.3}, 0.4f));
+      float err = max_interior_error(s, render(s), ref::ReferenceOptions{});
+      std::string what = std::string(one_normal ? "one normal" : "four normals") + (from_behind ? ", from behind" : "");
+      RecordProperty("max_error " + what, std::to_string(err));
+      EXPECT_LT(err, 2e-4f) << what;
+    }
+}
+
 // One Gouraud triangle whose three vertex normals differ, so its vertex
 // colours differ; the expected pixel is computed here from the equation at
 // the vertices and the barycentric weights at the pixel centre.
@@ -138,8 +174,12 @@ void check_gouraud(bool perspective_correct) {
   EXPECT_GT(checked, 300);
 }
 
-TEST(ShadingModels, GouraudIsPerspectiveCorrectBarycentricMixOfVertexColours) { check_gouraud(true); }
-TEST(ShadingModels, GouraudScreenLinearIsScreenSpaceBarycentricMix) { check_gouraud(false); }
+TEST(ShadingModels, GouraudIsPerspectiveCorrectBarycentricMixOfVertexColours) {
+  check_gouraud(true);
+}
+TEST(ShadingModels, GouraudScreenLinearIsScreenSpaceBarycentricMix) {
+  check_gouraud(false);
+}
 
 TEST(ShadingModels, PerspectiveCorrectAndScreenLinearDiffer) {
   // The lecture's artifact must be visible: the two modes differ on a receding triangle.
@@ -208,8 +248,8 @@ Scene aov_scene() {
 
 TEST(Aov, EveryAovAgreesWithTheReference) {
   Scene s = aov_scene();
-  for (ref::Aov aov : {ref::Aov::normal, ref::Aov::albedo, ref::Aov::diffuse, ref::Aov::specular,
-                       ref::Aov::ambient, ref::Aov::emission, ref::Aov::shadow}) {
+  for (ref::Aov aov : {ref::Aov::normal, ref::Aov::albedo, ref::Aov::diffuse, ref::Aov::specular, ref::Aov::ambient,
+                       ref::Aov::emission, ref::Aov::shadow}) {
     ref::ReferenceOptions ro;
     ro.aov = aov;
     float err = max_interior_error(s, render(s, ref::aov_name(aov)), ro);
