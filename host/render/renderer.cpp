@@ -114,11 +114,27 @@ struct Renderer::Impl {
   bool read_image = true;         // this frame converts and reads back its image
   // The frame's camera-dependent records, written without blocking: they stay
   // here until the frame's blocking read-back has passed them in the queue.
+  // A record list equal to the one the buffer already holds is not written
+  // again (a still camera: each write is a queued command the first kernel
+  // waits behind).
+  template <class T> struct Staged {
+    std::vector<T> data;
+    cl_mem sent_to = nullptr; // the buffer that holds `data`, or none
+    void send(cl::Context& ctx, cl::CommandQueue& q, DeviceBuffer<T>& buffer, std::vector<T> fresh) {
+      bool held = sent_to && sent_to == buffer.buffer()() && fresh.size() == data.size() &&
+                  (fresh.empty() || std::memcmp(fresh.data(), data.data(), fresh.size() * sizeof(T)) == 0);
+      if (held)
+        return;
+      data = std::move(fresh);
+      buffer.upload_async(ctx, q, data);
+      sent_to = buffer.buffer()();
+    }
+  };
   struct ViewStaging {
-    std::vector<clr_Light> lights;
-    std::vector<clr_ShadowLight> shadow_lights;
-    std::vector<clr_ShadowView> shadow_views;
-    std::vector<clr_ObjectXform> xforms;
+    Staged<clr_Light> lights;
+    Staged<clr_ShadowLight> shadow_lights;
+    Staged<clr_ShadowView> shadow_views;
+    Staged<clr_ObjectXform> xforms;
   } staging;
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
 
@@ -158,6 +174,7 @@ void Renderer::Impl::prepare(const Scene& s) {
   auto t0 = std::chrono::steady_clock::now();
   validate_scene_indices(s); // the plan and the geometry index materials and vertices with them
   scene = s;
+  staging = ViewStaging{}; // a new scene's records are written whatever the buffers hold
   plan = make_feature_plan(s, PlanOptions{options.aov});
   geometry = build_scene_geometry(s);
   cl::Context& ctx = device.context();
@@ -284,13 +301,12 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
         fx[o].skip = scene->objects[o].casts_shadows ? 0 : 1;
       xforms.insert(xforms.end(), fx.begin(), fx.end());
     }
-  staging.lights = lights.lights;
-  scene_buffers.lights.upload_async(ctx, q, staging.lights);
-  staging.shadow_lights.clear();
-  staging.shadow_views.clear();
-  shadow_records(plan.shadows, camera_view, staging.shadow_lights, staging.shadow_views);
-  shadow_buffers.lights.upload_async(ctx, q, staging.shadow_lights);
-  shadow_buffers.views.upload_async(ctx, q, staging.shadow_views);
+  staging.lights.send(ctx, q, scene_buffers.lights, lights.lights);
+  std::vector<clr_ShadowLight> shadow_lights;
+  std::vector<clr_ShadowView> shadow_views;
+  shadow_records(plan.shadows, camera_view, shadow_lights, shadow_views);
+  staging.shadow_lights.send(ctx, q, shadow_buffers.lights, std::move(shadow_lights));
+  staging.shadow_views.send(ctx, q, shadow_buffers.views, std::move(shadow_views));
   if (!shadow_buffers.maps.buffer()())
     shadow_buffers.maps.reserve(ctx, 16);
   // Planar views rasterise their own triangles as object 0: no culling.
@@ -299,8 +315,7 @@ void Renderer::Impl::upload_view_data(const glm::dmat4& camera_view, const Light
     xforms.insert(xforms.end(), planar.begin(), planar.end());
   if (transparent_view())
     xforms.insert(xforms.end(), transparent.begin(), transparent.end());
-  staging.xforms = std::move(xforms);
-  view_buffers.xforms.upload_async(ctx, q, staging.xforms);
+  staging.xforms.send(ctx, q, view_buffers.xforms, std::move(xforms));
 }
 
 #if CLR_WITH_SHADOWS

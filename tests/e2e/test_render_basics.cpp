@@ -8,6 +8,7 @@
 #include "support/scene_builder.hpp"
 
 #include <gtest/gtest.h>
+#include <map>
 
 namespace clr::test {
 namespace {
@@ -160,6 +161,28 @@ Scene mixed_lights_scene(Reflection reflection) {
   s.lights.push_back(point_light({2, 3, 2}, 12.0f, {1.0f, 0.9f, 0.8f}));
   s.lights.push_back(directional_light({-1, -2, -0.5}, 0.5f, {0.7f, 0.8f, 1.0f}));
   return s;
+}
+
+// The camera-dependent records (view-space lights, object transforms) are
+// written only when they differ from what the buffers hold: a renderer whose
+// camera stays, moves, stays and moves back must give a fresh renderer's
+// image for the camera of every frame.
+TEST(EndToEnd, CameraStillOrMovingGivesEachCamerasImage) {
+  Scene s = mixed_lights_scene(Reflection::phong);
+  Camera a = s.camera, b = s.camera;
+  b.eye = {-1.5, 1.2, 4.0};
+  std::map<const Camera*, std::vector<float>> want;
+  for (const Camera* c : {&a, &b}) {
+    Renderer fresh;
+    fresh.prepare(s);
+    want[c] = fresh.render_frame(c).rgb;
+  }
+  ASSERT_NE(want[&a], want[&b]);
+  Renderer r;
+  r.prepare(s);
+  const Camera* frames[] = {&a, &a, &b, &b, &a, &b};
+  for (int f = 0; f < 6; ++f)
+    EXPECT_EQ(r.render_frame(frames[f]).rgb, want[frames[f]]) << "frame " << f << (frames[f] == &a ? " (a)" : " (b)");
 }
 
 // Tolerance: float32 shading (16-lane fast log2/exp2, rel. error ~1e-7) on
