@@ -72,6 +72,24 @@ CLR_INLINE void prefetch_bbox(__global const clr_RasterTri* setup_tris, uint tri
 #endif
 }
 
+/* This work-item's triangles: [*first, *end) of the n raster triangles.
+ * The launch is sized for the capacity (the count is only known here), and
+ * PoCL hands each thread a contiguous range of work-groups (half of them each,
+ * when there are few): giving the first work-items the triangles gave them all
+ * to the first range's thread while the other's groups found none (bin_count
+ * of gouraud-flat: 11,363 of 28,305, 0.23 ms on one core). So the runs of
+ * CLR_BIN_COUNT_TRIS triangles go to work-items spread evenly over the
+ * launch (every stride-th one). */
+CLR_INLINE void bin_tri_range(uint n, uint* first, uint* end) {
+  uint runs = (n + CLR_BIN_COUNT_TRIS - 1) / CLR_BIN_COUNT_TRIS, item = (uint)get_global_id(0);
+  uint stride = max((uint)get_global_size(0) / max(runs, 1u), 1u), run = item / stride;
+  *first = *end = n;
+  if (item % stride == 0 && run < runs) {
+    *first = run * CLR_BIN_COUNT_TRIS;
+    *end = min(*first + CLR_BIN_COUNT_TRIS, n);
+  }
+}
+
 /* The one tile of a triangle that lies in a single tile, else CLR_NO_TILE. */
 #define CLR_NO_TILE 0xffffffffu
 CLR_INLINE uint single_tile(__global const clr_RasterTri* t, const clr_ViewParams* view) {
@@ -91,10 +109,10 @@ CLR_INLINE uint single_tile(__global const clr_RasterTri* t, const clr_ViewParam
  * pass's time on 1M triangles). */
 __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                         volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
-  uint first = get_global_id(0) * CLR_BIN_COUNT_TRIS;
-  uint n = raster_tri_count(&view, counters);
+  uint n = raster_tri_count(&view, counters), first, end;
+  bin_tri_range(n, &first, &end);
   uint run_tile = CLR_NO_TILE, run_len = 0;
-  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri) {
+  for (uint tri = first; tri < end; ++tri) {
     prefetch_bbox(setup_tris, tri, n);
     uint tile = single_tile(setup_tris + tri, &view);
     if (tile != run_tile && run_len) {
@@ -144,10 +162,10 @@ CLR_INLINE void scatter_run(uint run_tile, uint run_first, uint run_len, const c
 __kernel void bin_scatter(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                           volatile __global uint* tile_fill, __global const uint* tile_offsets,
                           __global uint* bin_tri_ids, volatile __global clr_Counters* counters) {
-  uint first = get_global_id(0) * CLR_BIN_COUNT_TRIS;
-  uint n = raster_tri_count(&view, counters);
+  uint n = raster_tri_count(&view, counters), first, end;
+  bin_tri_range(n, &first, &end);
   uint run_tile = CLR_NO_TILE, run_first = 0, run_len = 0;
-  for (uint tri = first; tri < min(first + CLR_BIN_COUNT_TRIS, n); ++tri) {
+  for (uint tri = first; tri < end; ++tri) {
     prefetch_bbox(setup_tris, tri, n);
     uint tile = single_tile(setup_tris + tri, &view);
     if (tile != run_tile && run_len) {
