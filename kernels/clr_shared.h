@@ -27,6 +27,17 @@ typedef float clr_f32;
  * (raster_row, the light loop, the shading helpers) as calls, and a call
  * passes every float16 and long16 argument through the stack. */
 #define CLR_INLINE inline __attribute__((always_inline))
+/* On a CPU without AVX-512 (PoCL's haswell/znver targets), clang warns at every
+ * call that passes a 16-lane vector by value: "AVX vector argument of type
+ * float16 without 'avx512f' enabled changes the ABI" (-Wpsabi; hundreds per
+ * program, from our helpers and from PoCL's own vload16/vstore16). The warning
+ * is about linking code built for different targets: every call here stays
+ * inside one program built for one target (and most are inlined), so both
+ * sides always agree. Silenced deliberately; tests/kernels/test_build_log.cpp
+ * keeps every other warning an error on both kinds of CPU. */
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
 /* any()/all() of a vector mask (the sign bit of each lane, as OpenCL's).
  * PoCL's library versions test lane after lane with a branch each (about 40
  * instructions for 16 lanes); clang's reductions compile to one mask test. */

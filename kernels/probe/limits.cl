@@ -18,6 +18,7 @@
  *                    lib/raster_row.clh in 32-bit and 64-bit lanes)
  *   empty            launch overhead of one queued kernel
  */
+#include "clr_shared.h" /* the renderer's kernel prelude: -Wpsabi handled as there */
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
 
