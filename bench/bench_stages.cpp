@@ -53,7 +53,9 @@ const std::vector<BenchScene>& bench_scenes() {
   return scenes;
 }
 
-bool have_models() { return fs::exists(fs::path(CLRASTER_SHARED_DIR) / "models" / "stanford-bunny.obj"); }
+bool have_models() {
+  return fs::exists(fs::path(CLRASTER_SHARED_DIR) / "models" / "stanford-bunny.obj");
+}
 
 int frames_per_case() {
   const char* env = std::getenv("CLRASTER_BENCH_FRAMES");
@@ -70,14 +72,18 @@ struct Prepared {
 };
 
 // "shadow map: light 2" -> "shadow map"; other names unchanged.
-std::string stage_kind(const std::string& stage) { return stage.substr(0, stage.find(':')); }
+std::string stage_kind(const std::string& stage) {
+  return stage.substr(0, stage.find(':'));
+}
 
 bool per_pixel(const std::string& kind) {
   return kind == "raster" || kind == "shade" || kind == "output" || kind == "clear" ||
          kind.rfind("transparency", 0) == 0;
 }
 
-bool rebuilt_once(const std::string& kind) { return kind == "shadow map"; }
+bool rebuilt_once(const std::string& kind) {
+  return kind == "shadow map";
+}
 
 double stage_ms(const clr::RenderStats& st, const std::string& kind) {
   double ms = 0;

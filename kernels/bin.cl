@@ -21,8 +21,8 @@
 /* Walks the tiles of one raster triangle, counting or scattering; returns
  * the number of tiles it entered. */
 CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
-                     volatile __global uint* tile_counts, __global const uint* tile_offsets,
-                     __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
+                         volatile __global uint* tile_counts, __global const uint* tile_offsets,
+                         __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
   __global const clr_RasterTri* t = setup_tris + tri;
   int tx0 = t->min_x >> CLR_TILE_W_LOG2, tx1 = t->max_x >> CLR_TILE_W_LOG2;
   int ty0 = t->min_y >> CLR_TILE_H_LOG2, ty1 = t->max_y >> CLR_TILE_H_LOG2;

@@ -112,10 +112,10 @@ typedef float clr_f32;
 #define CLR_VTX_NY 8
 #define CLR_VTX_NZ 9
 #define CLR_VTX_COMPONENTS 10
-#define CLR_VTX_FLOATS 12      /* per vertex: 3 records of 4 */
-#define CLR_VTX_CLIP_FLOATS 4  /* per vertex in a depth-only view */
+#define CLR_VTX_FLOATS 12     /* per vertex: 3 records of 4 */
+#define CLR_VTX_CLIP_FLOATS 4 /* per vertex in a depth-only view */
 #define CLR_VTX_REC(k) ((k) < 4 ? 0 : (k) < 7 ? 1 : 2)
-#define CLR_VTX_SUB(k) ((k) < 4 ? (k) : (k) < 7 ? (k) - 4 : (k) - 7)
+#define CLR_VTX_SUB(k) ((k) < 4 ? (k) : (k) < 7 ? (k)-4 : (k)-7)
 #define CLR_VTX_AT(k, v, stride) ((size_t)CLR_VTX_REC(k) * 4 * (stride) + 4 * (size_t)(v) + CLR_VTX_SUB(k))
 #define CLR_VERTEX_BLOCK 16 /* vertices per work-item; object ranges are padded to it */
 
@@ -128,9 +128,10 @@ typedef float clr_f32;
 #define CLR_COLOR_SETS 1
 #endif
 
-#define CLR_RASTER_BACK 8u  /* clr_RasterTri.bias: seen from behind */
-#define CLR_RASTER_SMALL 16u /* clr_RasterTri.bias: at most CLR_SMALL_TRI_SAMPLES across,
-                                so its edge functions over a tile fit in 32 bits */
+#define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
+/* clr_RasterTri.bias: at most CLR_SMALL_TRI_SAMPLES across, so its edge
+ * functions over a tile fit in 32 bits */
+#define CLR_RASTER_SMALL 16u
 #define CLR_SMALL_TRI_SAMPLES 96
 
 /* clr_ObjectXform.shading */
@@ -158,16 +159,16 @@ typedef float clr_f32;
 
 /* ---- per-object, per-view transform (vertex stage input) -------------- */
 typedef struct clr_ObjectXform {
-  clr_f32 mv[12];     /* object -> view space, rows 0..2 of a 3x4 matrix, row-major */
-  clr_f32 normal[12]; /* inverse transpose of mv's 3x3 block, rows 0..2 padded to 4 */
+  clr_f32 mv[12];                     /* object -> view space, rows 0..2 of a 3x4 matrix, row-major */
+  clr_f32 normal[12];                 /* inverse transpose of mv's 3x3 block, rows 0..2 padded to 4 */
   clr_u32 first_vertex, vertex_count; /* the object's range in the vertex arrays (16-aligned) */
-  clr_u32 shading;    /* CLR_SHADING_* of the object */
-  clr_u32 two_sided;  /* 1: cull none (back faces drawn and lit flipped) */
-  clr_u32 cull_back;  /* 1: back faces are culled in this view */
-  clr_u32 skip;       /* 1: not drawn in this view (a non-caster in a shadow view, a
-                         transparent object in the opaque pass, an opaque one in the transparent pass) */
+  clr_u32 shading;                    /* CLR_SHADING_* of the object */
+  clr_u32 two_sided;                  /* 1: cull none (back faces drawn and lit flipped) */
+  clr_u32 cull_back;                  /* 1: back faces are culled in this view */
+  clr_u32 skip;                       /* 1: not drawn in this view (a non-caster in a shadow view, a
+                                         transparent object in the opaque pass, an opaque one in the transparent pass) */
   clr_u32 pad_[2];
-} clr_ObjectXform;    /* 128 bytes */
+} clr_ObjectXform; /* 128 bytes */
 
 /* ---- one view: camera or light (uniform for every kernel of a pass) ---- */
 typedef struct clr_ViewParams {
@@ -182,7 +183,7 @@ typedef struct clr_ViewParams {
   clr_u32 bin_capacity;     /* bin_tri_ids holds bin_capacity clr_u32 */
   clr_u32 mask_bit;         /* CLR_RASTER_MASK: the bit set in the target where covered */
   clr_u32 pad_[2];
-} clr_ViewParams;           /* 64 bytes */
+} clr_ViewParams; /* 64 bytes */
 
 /* ---- a triangle after setup, as the rasterizer consumes it ------------ */
 /* Edge i (opposite vertex i) has E_i(x,y) = a_i*x + b_i*y + c_i at subpixel
@@ -192,48 +193,48 @@ typedef struct clr_ViewParams {
  * non-negative, so the interpolation has no cancellation (stable at any
  * near/far ratio). */
 typedef struct clr_RasterTri {
-  clr_i32 a[3], b[3];        /* edge coefficients (subpixel units) */
-  clr_u32 c_lo[3];           /* c_i as 64-bit: low and high words */
+  clr_i32 a[3], b[3]; /* edge coefficients (subpixel units) */
+  clr_u32 c_lo[3];    /* c_i as 64-bit: low and high words */
   clr_i32 c_hi[3];
-  clr_f32 z[3];              /* per-vertex depth value (1/d perspective, d ortho) */
-  clr_f32 inv_area;          /* 1 / sum(E_i), constant over the triangle */
+  clr_f32 z[3];                       /* per-vertex depth value (1/d perspective, d ortho) */
+  clr_f32 inv_area;                   /* 1 / sum(E_i), constant over the triangle */
   clr_i32 min_x, min_y, max_x, max_y; /* sample bounding box, clamped to the target */
-  clr_u32 tri_id;            /* input triangle index (key low bits, shading record) */
-  clr_u32 bias;              /* bit i set: edge i is not top-left (needs E_i >= 1);
-                                CLR_RASTER_BACK: a back face (shadow-volume counting) */
-  clr_u32 sort_key;          /* float bits of the original triangle's centroid view depth
-                                (transparency `sorted`: back-to-front order) */
+  clr_u32 tri_id;                     /* input triangle index (key low bits, shading record) */
+  clr_u32 bias;                       /* bit i set: edge i is not top-left (needs E_i >= 1);
+                                         CLR_RASTER_BACK: a back face (shadow-volume counting) */
+  clr_u32 sort_key;                   /* float bits of the original triangle's centroid view depth
+                                         (transparency `sorted`: back-to-front order) */
   clr_u32 pad_;
-} clr_RasterTri;             /* 96 bytes */
+} clr_RasterTri; /* 96 bytes */
 
 /* ---- materials and lights (view space) --------------------------------- */
 typedef struct clr_Material {
   clr_f32 ka[4], kd[4], ks[4], ke[4]; /* rgb + pad */
   clr_f32 ns, alpha;
   clr_u32 pad_[2];
-} clr_Material;            /* 80 bytes */
+} clr_Material; /* 80 bytes */
 
 typedef struct clr_Light {
-  clr_f32 position[4];     /* view space (point, spot) */
-  clr_f32 direction[4];    /* view space unit vector the light travels in (directional, spot) */
-  clr_f32 intensity[4];    /* rgb = color * intensity */
-  clr_f32 attenuation[4];  /* kc, kl, kq, pad */
+  clr_f32 position[4];          /* view space (point, spot) */
+  clr_f32 direction[4];         /* view space unit vector the light travels in (directional, spot) */
+  clr_f32 intensity[4];         /* rgb = color * intensity */
+  clr_f32 attenuation[4];       /* kc, kl, kq, pad */
   clr_f32 cos_cutoff, exponent; /* spot */
-  clr_u32 type;            /* CLR_LIGHT_* */
-  clr_i32 shadow_slot;     /* index into shadow records, -1: none */
-} clr_Light;               /* 80 bytes */
+  clr_u32 type;                 /* CLR_LIGHT_* */
+  clr_i32 shadow_slot;          /* index into shadow records, -1: none */
+} clr_Light;                    /* 80 bytes */
 
 /* ---- per-frame shading parameters ------------------------------------- */
 typedef struct clr_ShadeParams {
-  clr_f32 ambient[4];      /* I_a: sum of ambient lights */
+  clr_f32 ambient[4]; /* I_a: sum of ambient lights */
   clr_f32 background[4];
-  clr_u32 point_count;     /* lights[0 .. point_count) are point lights, */
-  clr_u32 spot_count;      /* then spot_count spot lights, */
-  clr_u32 directional_count; /* then directional lights */
-  clr_u32 shadowed_count;  /* lights with a shadow slot */
+  clr_u32 point_count;                        /* lights[0 .. point_count) are point lights, */
+  clr_u32 spot_count;                         /* then spot_count spot lights, */
+  clr_u32 directional_count;                  /* then directional lights */
+  clr_u32 shadowed_count;                     /* lights with a shadow slot */
   clr_u32 aov_shadow_first, aov_shadow_count; /* `shadow` AOV: slots of the first shadowed light */
   clr_u32 pad_[2];
-} clr_ShadeParams;         /* 64 bytes */
+} clr_ShadeParams; /* 64 bytes */
 
 /* ---- shadows ------------------------------------------------------------ */
 /* Every shadowed light (or area-light sample) has a shadow slot k; its
@@ -244,47 +245,47 @@ typedef struct clr_ShadeParams {
 #define CLR_SHADOW_PLANAR 3u
 
 typedef struct clr_ShadowView { /* one face of a shadow map, rendered like a camera view */
-  clr_f32 m[12];         /* camera view space -> light view space, 3x4 row-major */
-  clr_f32 proj_x, proj_y;  /* as clr_ViewParams */
+  clr_f32 m[12];                /* camera view space -> light view space, 3x4 row-major */
+  clr_f32 proj_x, proj_y;       /* as clr_ViewParams */
   clr_u32 orthographic;
-  clr_u32 map_offset;    /* first texel of this face in shadow_maps (pitch = resolution) */
-} clr_ShadowView;        /* 64 bytes */
+  clr_u32 map_offset; /* first texel of this face in shadow_maps (pitch = resolution) */
+} clr_ShadowView;     /* 64 bytes */
 
 typedef struct clr_ShadowLight {
-  clr_f32 to_world[12];  /* camera view -> world rotation, rows padded to 4 (cube face choice) */
-  clr_f32 light_pos[4];  /* view space */
-  clr_u32 method;        /* CLR_SHADOW_* */
+  clr_f32 to_world[12];           /* camera view -> world rotation, rows padded to 4 (cube face choice) */
+  clr_f32 light_pos[4];           /* view space */
+  clr_u32 method;                 /* CLR_SHADOW_* */
   clr_u32 first_view, view_count; /* its clr_ShadowView faces: 1, or 6 for a cube */
-  clr_u32 resolution;    /* texels per side of each face (a multiple of 16) */
-  clr_i32 pcf;           /* PCF kernel width in texels (odd) */
-  clr_f32 bias;          /* world units along the ray to the light; < 0: renderer default */
-  clr_u32 method_index;  /* planar: bit in planar_mask; volume: plane of volume_stencil */
+  clr_u32 resolution;             /* texels per side of each face (a multiple of 16) */
+  clr_i32 pcf;                    /* PCF kernel width in texels (odd) */
+  clr_f32 bias;                   /* world units along the ray to the light; < 0: renderer default */
+  clr_u32 method_index;           /* planar: bit in planar_mask; volume: plane of volume_stencil */
   clr_u32 pad_;
-} clr_ShadowLight;       /* 96 bytes */
+} clr_ShadowLight; /* 96 bytes */
 
 /* ---- transparency ------------------------------------------------------- */
 /* A stored transparent fragment of the per-pixel linked lists (oit_insert.cl),
  * linked through `next` from oit_heads[sample]; CLR_OIT_END ends a list. */
 #define CLR_OIT_END 0xFFFFFFFFu
 typedef struct clr_OitNode {
-  clr_f32 rgb[3];     /* shaded colour (linear) */
+  clr_f32 rgb[3]; /* shaded colour (linear) */
   clr_f32 alpha;
-  clr_u32 depth_key;  /* depth_key_hi of the fragment: smaller = nearer */
-  clr_u32 tri_id;     /* tie-break of equal depths */
-  clr_u32 next;       /* next node of the sample's list */
+  clr_u32 depth_key; /* depth_key_hi of the fragment: smaller = nearer */
+  clr_u32 tri_id;    /* tie-break of equal depths */
+  clr_u32 next;      /* next node of the sample's list */
   clr_u32 pad_;
-} clr_OitNode;        /* 32 bytes */
+} clr_OitNode; /* 32 bytes */
 
 /* ---- counters, cleared by clear_counters, read back once per frame ----- */
 typedef struct clr_Counters {
-  clr_u32 raster_tris;     /* 0: triangles emitted by setup (may exceed capacity) */
-  clr_u32 culled;          /* 0: back-facing or zero-area triangles dropped */
-  clr_u32 clipped;         /* 0: input triangles that needed clipping */
-  clr_u32 outside;         /* 0: triangles entirely outside the view */
-  clr_u32 bin_entries;     /* 0: (triangle, tile) pairs (may exceed capacity) */
-  clr_u32 fragments;       /* 0: covered samples tested against depth */
-  clr_u32 oit_nodes;       /* 0: transparent fragments to store (may exceed the pool) */
-  clr_u32 oit_max_list;    /* 0: longest per-sample transparent list the resolve walked */
-} clr_Counters;            /* 32 bytes */
+  clr_u32 raster_tris;  /* 0: triangles emitted by setup (may exceed capacity) */
+  clr_u32 culled;       /* 0: back-facing or zero-area triangles dropped */
+  clr_u32 clipped;      /* 0: input triangles that needed clipping */
+  clr_u32 outside;      /* 0: triangles entirely outside the view */
+  clr_u32 bin_entries;  /* 0: (triangle, tile) pairs (may exceed capacity) */
+  clr_u32 fragments;    /* 0: covered samples tested against depth */
+  clr_u32 oit_nodes;    /* 0: transparent fragments to store (may exceed the pool) */
+  clr_u32 oit_max_list; /* 0: longest per-sample transparent list the resolve walked */
+} clr_Counters;         /* 32 bytes */
 
 #endif /* CLR_SHARED_H */

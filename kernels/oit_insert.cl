@@ -12,9 +12,8 @@
 #include "lib/shade_sample.clh"
 
 __kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                         __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-                         __global const ulong* vis, uint pitch, CLR_SHADE_PARAMS,
-                         volatile __global uint* heads, __global clr_OitNode* nodes,
+                         __global const uint* tile_offsets, __global const uint* bin_tri_ids, __global const ulong* vis,
+                         uint pitch, CLR_SHADE_PARAMS, volatile __global uint* heads, __global clr_OitNode* nodes,
                          uint node_capacity, volatile __global clr_Counters* counters) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);

@@ -23,8 +23,7 @@ CLR_INLINE float16 wb_weight(float16 z, float16 alpha) {
 
 __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
                                   __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-                                  __global const ulong* vis, uint pitch, CLR_SHADE_PARAMS,
-                                  __global long* accum) {
+                                  __global const ulong* vis, uint pitch, CLR_SHADE_PARAMS, __global long* accum) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
@@ -57,8 +56,7 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
     clr_v3 c = shade_block(tri, back, sx, sy, d, &view, &sp, &in, &alpha);
     alpha = clamp(alpha, 0.0f, 1.0f);
     float16 w = wb_weight(d, alpha);
-    float16 v[WB_CHANNELS] = {c.x * w, c.y * w, c.z * w, w,
-                              fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
+    float16 v[WB_CHANNELS] = {c.x * w, c.y * w, c.z * w, w, fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
     for (int k = 0; k < WB_CHANNELS; ++k)
       acc[k] += select((long16)0, convert_long16_rte(v[k] * WB_ONE), keep);
   }

@@ -11,7 +11,7 @@
  * pixel whose samples are all equal, so uniform regions (the background) keep
  * their value bit for bit under supersampling. */
 CLR_INLINE float3 box_filter(__global const float* color, uint plane_stride, uint pitch, uint x, uint y,
-                         uint samples_log2) {
+                             uint samples_log2) {
   uint s = 1u << samples_log2, n = s * s;
   float3 v[16];
   for (uint j = 0; j < s; ++j) {
@@ -29,9 +29,8 @@ CLR_INLINE float srgb_encode(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-__kernel void output_rgb8(__global const float* color, uint plane_stride, uint pitch,
-                          uint samples_log2, uint width, uint height, uint srgb,
-                          __global uchar* out) {
+__kernel void output_rgb8(__global const float* color, uint plane_stride, uint pitch, uint samples_log2, uint width,
+                          uint height, uint srgb, __global uchar* out) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= width || y >= height)
     return;
@@ -42,8 +41,8 @@ __kernel void output_rgb8(__global const float* color, uint plane_stride, uint p
   vstore3((uchar3)((uchar)q.x, (uchar)q.y, (uchar)q.z), (size_t)y * width + x, out);
 }
 
-__kernel void output_float(__global const float* color, uint plane_stride, uint pitch,
-                           uint samples_log2, uint width, uint height, __global float* out) {
+__kernel void output_float(__global const float* color, uint plane_stride, uint pitch, uint samples_log2, uint width,
+                           uint height, __global float* out) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= width || y >= height)
     return;
@@ -52,13 +51,12 @@ __kernel void output_float(__global const float* color, uint plane_stride, uint 
 }
 
 CLR_INLINE float16 srgb_encode16(float16 c) {
-  return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c,
-                c <= (float16)0.0031308f);
+  return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c, c <= (float16)0.0031308f);
 }
 
 /* One sample per pixel: 16 pixels of a row per work-item (x0 = 16 * id). */
-__kernel void output_rgb8_row(__global const float* color, uint plane_stride, uint pitch,
-                              uint width, uint height, uint srgb, __global uchar* out) {
+__kernel void output_rgb8_row(__global const float* color, uint plane_stride, uint pitch, uint width, uint height,
+                              uint srgb, __global uchar* out) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;
@@ -84,8 +82,8 @@ __kernel void output_rgb8_row(__global const float* color, uint plane_stride, ui
   }
 }
 
-__kernel void output_float_row(__global const float* color, uint plane_stride, uint pitch,
-                               uint width, uint height, __global float* out) {
+__kernel void output_float_row(__global const float* color, uint plane_stride, uint pitch, uint width, uint height,
+                               __global float* out) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;

@@ -28,7 +28,7 @@
  * before: testing the state there made the shadowed shading 5-10 % slower
  * (the large kernel's code changed around the early exit; docs/performance.md).
  * The other modes add to their targets and store every tile. */
-#if !defined(CLR_RASTER_SHARED_TILES) && !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) &&          \
+#if !defined(CLR_RASTER_SHARED_TILES) && !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) &&                    \
     !defined(CLR_RASTER_STENCIL)
 #define CLR_TILE_STATE 1
 #endif
@@ -79,7 +79,6 @@ CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
       atom_min(dst + k, b[k]);
 }
 #endif
-
 
 /* Rasterises tile `tile`: its rows stored whole (or merged, counted,
  * masked); returns how many covered samples were tested. */
@@ -216,8 +215,8 @@ __kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewPar
 #else
                            volatile __global ulong* target,
 #endif
-                           uint pitch, volatile __global clr_Counters* counters,
-                           __global const ulong* scene_vis, __global uint* tile_state) {
+                           uint pitch, volatile __global clr_Counters* counters, __global const ulong* scene_vis,
+                           __global uint* tile_state) {
   __local uint part[CLR_COUNT_GROUP_MAX];
   uint tile = get_global_id(0);
   /* The grid is rounded up to whole work-groups: items past the last tile count 0. */

@@ -13,7 +13,9 @@
 #endif
 #define FIXED_ONE 16777216.0f /* 2^24: fixed-point scale of the fold sums */
 
-CLR_INLINE ulong sort_key(__global const clr_OitNode* n) { return ((ulong)n->depth_key << 32) | n->tri_id; }
+CLR_INLINE ulong sort_key(__global const clr_OitNode* n) {
+  return ((ulong)n->depth_key << 32) | n->tri_id;
+}
 
 /* Folds node n into the order-independent tail sums. */
 CLR_INLINE void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, long* sum_a) {
@@ -24,9 +26,9 @@ CLR_INLINE void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, lo
   *sum_a += (long)(a * FIXED_ONE);
 }
 
-__kernel void resolve_sort_blend(__global const uint* heads, __global const clr_OitNode* nodes,
-                                 uint node_capacity, uint pitch, uint rows, __global float* color,
-                                 uint plane_stride, volatile __global clr_Counters* counters) {
+__kernel void resolve_sort_blend(__global const uint* heads, __global const clr_OitNode* nodes, uint node_capacity,
+                                 uint pitch, uint rows, __global float* color, uint plane_stride,
+                                 volatile __global clr_Counters* counters) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= pitch || y >= rows)
     return;

@@ -7,8 +7,8 @@
  * recomputes what it needs per sample from the triangle id (shade.cl), so
  * the many triangles that end up hidden cost no attribute setup.
  */
-#include "clr_shared.h"
 #include "clip.clh"
+#include "clr_shared.h"
 #include "lib/fixed_point.clh"
 #include "lib/precise.clh"
 #include "lib/vec16.clh"
@@ -42,8 +42,12 @@ CLR_INLINE real homogeneous_det(float4 v0, float4 v1, float4 v2) {
 }
 
 /* Projects and snaps one clipped vertex; z is the depth value interpolated by the rasterizer. */
-CLR_INLINE int2 snap_vertex(float4 v) { return convert_int2_rte((float2)(v.x, v.y) / v.z * (float)CLR_SUBPIXEL_SIZE); }
-CLR_INLINE float vertex_depth(float4 v, uint orthographic) { return orthographic ? v.w : 1.0f / v.w; }
+CLR_INLINE int2 snap_vertex(float4 v) {
+  return convert_int2_rte((float2)(v.x, v.y) / v.z * (float)CLR_SUBPIXEL_SIZE);
+}
+CLR_INLINE float vertex_depth(float4 v, uint orthographic) {
+  return orthographic ? v.w : 1.0f / v.w;
+}
 
 CLR_INLINE void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
   int2 d = to - from;
@@ -59,9 +63,9 @@ CLR_INLINE void set_edge(__global clr_RasterTri* t, int i, int2 from, int2 to) {
 /* Writes one raster triangle if it covers any sample; `front_sign` is the
  * expected sign of the snapped area (a piece whose snapped area has the other
  * sign or is zero is a sliver that vanished in snapping). */
-CLR_INLINE void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int front_sign,
-                            float sort_depth, const clr_ViewParams* view,
-                            __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
+CLR_INLINE void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, int front_sign, float sort_depth,
+                                const clr_ViewParams* view, __global clr_RasterTri* setup_tris,
+                                volatile __global clr_Counters* counters) {
   int2 s0 = snap_vertex(p0), s1 = snap_vertex(p1), s2 = snap_vertex(p2);
   long area2 = (long)(s1.x - s0.x) * (s2.y - s0.y) - (long)(s2.x - s0.x) * (s1.y - s0.y);
   if (area2 == 0 || (area2 > 0) != (front_sign > 0))
@@ -69,8 +73,12 @@ CLR_INLINE void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, in
   float z0 = vertex_depth(p0, view->orthographic), z1 = vertex_depth(p1, view->orthographic),
         z2 = vertex_depth(p2, view->orthographic);
   if (area2 < 0) { /* orient so that the interior has E_i > 0 */
-    int2 ts = s1; s1 = s2; s2 = ts;
-    float tz = z1; z1 = z2; z2 = tz;
+    int2 ts = s1;
+    s1 = s2;
+    s2 = ts;
+    float tz = z1;
+    z1 = z2;
+    z2 = tz;
     area2 = -area2;
   }
   int min_x = (min(min(s0.x, s1.x), s2.x) - CLR_SAMPLE_CENTER + CLR_SUBPIXEL_SIZE - 1) >> CLR_SUBPIXEL_LOG2;
@@ -105,10 +113,9 @@ CLR_INLINE void emit_raster_tri(float4 p0, float4 p1, float4 p2, uint tri_id, in
   t->sort_key = as_uint(fmax(sort_depth, 0.0f));
 }
 
-CLR_INLINE void setup_triangle_impl(uint tri_id, __global const uint4* tris,
-                                __global const clr_ObjectXform* xforms, __global const float* vtx,
-                                uint stride, const clr_ViewParams* view,
-                                __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
+CLR_INLINE void setup_triangle_impl(uint tri_id, __global const uint4* tris, __global const clr_ObjectXform* xforms,
+                                    __global const float* vtx, uint stride, const clr_ViewParams* view,
+                                    __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
   uint4 t = tris[tri_id];
   __global const clr_ObjectXform* obj = xforms + t.w;
   if (obj->skip)
@@ -135,7 +142,7 @@ CLR_INLINE void setup_triangle_impl(uint tri_id, __global const uint4* tris,
     atomic_inc(&counters->culled);
     return;
   }
-  int front_sign = back_face ? 1 : -1; /* sign of the snapped area for this facing */
+  int front_sign = back_face ? 1 : -1;                     /* sign of the snapped area for this facing */
   float sort_depth = (v0.w + v1.w + v2.w) * (1.0f / 3.0f); /* centroid view depth */
   if (inside) {
     emit_raster_tri(v0, v1, v2, tri_id, front_sign, sort_depth, view, setup_tris, counters);
@@ -144,8 +151,7 @@ CLR_INLINE void setup_triangle_impl(uint tri_id, __global const uint4* tris,
     float4 poly[CLR_MAX_CLIP_VERTS];
     int n = clip_triangle(v0, v1, v2, view->near, w, h, poly);
     for (int i = 1; i + 1 < n; ++i)
-      emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, sort_depth, view, setup_tris,
-                      counters);
+      emit_raster_tri(poly[0], poly[i], poly[i + 1], tri_id, front_sign, sort_depth, view, setup_tris, counters);
   }
 }
 
@@ -184,7 +190,9 @@ CLR_INLINE int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
   return o;
 }
 
-CLR_INLINE uint popcount16(int16 m) { return (uint)clr_hsum16(m & 1); }
+CLR_INLINE uint popcount16(int16 m) {
+  return (uint)clr_hsum16(m & 1);
+}
 
 /* Edge i from vertex `from` to `to`: a = -dy, b = dx, c = dy*from.x - dx*from.y. */
 CLR_INLINE void edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c, int16* not_top_left) {
@@ -309,15 +317,27 @@ __kernel void setup_triangles(__global const uint4* tris, __global const clr_Obj
     vstore16(emit, 0, m);
     uint w[24][16];
 #define LANES_TO(ROW, VEC) vstore16(as_uint16(VEC), 0, w[ROW])
-    LANES_TO(0, ea[0]); LANES_TO(1, ea[1]); LANES_TO(2, ea[2]);
-    LANES_TO(3, eb[0]); LANES_TO(4, eb[1]); LANES_TO(5, eb[2]);
+    LANES_TO(0, ea[0]);
+    LANES_TO(1, ea[1]);
+    LANES_TO(2, ea[2]);
+    LANES_TO(3, eb[0]);
+    LANES_TO(4, eb[1]);
+    LANES_TO(5, eb[2]);
     for (int e = 0; e < 3; ++e) {
       LANES_TO(6 + e, convert_uint16(as_ulong16(ec[e]) & 0xffffffffUL));
       LANES_TO(9 + e, convert_uint16(as_ulong16(ec[e]) >> 32));
     }
-    LANES_TO(12, z[0]); LANES_TO(13, oz1); LANES_TO(14, oz2); LANES_TO(15, inv_area);
-    LANES_TO(16, min_x); LANES_TO(17, min_y); LANES_TO(18, max_x); LANES_TO(19, max_y);
-    LANES_TO(20, tid); LANES_TO(21, bias); LANES_TO(22, sort_depth);
+    LANES_TO(12, z[0]);
+    LANES_TO(13, oz1);
+    LANES_TO(14, oz2);
+    LANES_TO(15, inv_area);
+    LANES_TO(16, min_x);
+    LANES_TO(17, min_y);
+    LANES_TO(18, max_x);
+    LANES_TO(19, max_y);
+    LANES_TO(20, tid);
+    LANES_TO(21, bias);
+    LANES_TO(22, sort_depth);
 #undef LANES_TO
     for (int k = 0; k < 16; ++k) {
       if (!m[k])

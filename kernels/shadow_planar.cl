@@ -16,7 +16,8 @@
 #define PLANAR_MAX_VERTS 5 /* a triangle clipped by two planes */
 
 CLR_INLINE float3 view_pos(__global const float* vtx, uint stride, uint v) {
-  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
+  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)],
+                  vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 
 /* Keeps the part of polygon poly[0..n) where f(p) = dot(q.xyz, p) + q.w >= 0. */
@@ -55,9 +56,9 @@ CLR_INLINE void store_vertex(__global float* out, uint stride, uint v, float4 c)
 
 /* plane: view-space receiver plane (unit normal, offset); light: view-space
  * position (w = 1) or direction the light travels (w = 0). */
-__kernel void planar_project(__global const uint4* tris, __global const uint* caster,
-                             __global const float* vtx, uint stride, float4 plane, float4 light,
-                             clr_ViewParams view, __global float* out, uint out_stride, uint tri_count) {
+__kernel void planar_project(__global const uint4* tris, __global const uint* caster, __global const float* vtx,
+                             uint stride, float4 plane, float4 light, clr_ViewParams view, __global float* out,
+                             uint out_stride, uint tri_count) {
   uint tri = get_global_id(0);
   if (tri >= tri_count)
     return;

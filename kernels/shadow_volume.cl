@@ -21,11 +21,12 @@
 #define VOL_TRIS 8 /* per input triangle: 2 caps + 3 quads x 2 */
 
 CLR_INLINE float3 view_pos(__global const float* vtx, uint stride, uint v) {
-  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
+  return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)],
+                  vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
 }
 CLR_INLINE float4 clip_vertex(__global const float* vtx, uint stride, uint v) {
-  return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)],
-                  vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
+  return (float4)(vtx[CLR_VTX_AT(CLR_VTX_X, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_Y, v, stride)],
+                  vtx[CLR_VTX_AT(CLR_VTX_W, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_D, v, stride)]);
 }
 
 /* Camera view space -> homogeneous sample space (as vertex_transform). */
@@ -64,11 +65,9 @@ CLR_INLINE void store_tri(__global float* out, uint stride, uint slot, float4 a,
 /* adjacency[t] = (neighbour across edge 0, 1, 2 (edge k = v_k -> v_k+1), flags):
  * neighbour -1 = boundary or non-manifold edge; flags bit k = the neighbour
  * runs edge k in the same direction as t (inconsistent winding). */
-__kernel void volume_extrude(__global const uint4* tris, __global const int4* adjacency,
-                             __global const uint* caster, __global const uint* closed,
-                             __global const float* vtx, uint stride,
-                             float4 light, float reach, clr_ViewParams view, __global float* out,
-                             uint out_stride, uint tri_count) {
+__kernel void volume_extrude(__global const uint4* tris, __global const int4* adjacency, __global const uint* caster,
+                             __global const uint* closed, __global const float* vtx, uint stride, float4 light,
+                             float reach, clr_ViewParams view, __global float* out, uint out_stride, uint tri_count) {
   uint tri = get_global_id(0);
   if (tri >= tri_count)
     return;

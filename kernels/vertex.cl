@@ -8,8 +8,7 @@
 #include "lib/vec16.clh"
 
 CLR_INLINE clr_v3 xform_point(__global const float* m, clr_v3 p) {
-  return v3(mad(m[0], p.x, mad(m[1], p.y, mad(m[2], p.z, m[3]))),
-            mad(m[4], p.x, mad(m[5], p.y, mad(m[6], p.z, m[7]))),
+  return v3(mad(m[0], p.x, mad(m[1], p.y, mad(m[2], p.z, m[3]))), mad(m[4], p.x, mad(m[5], p.y, mad(m[6], p.z, m[7]))),
             mad(m[8], p.x, mad(m[9], p.y, mad(m[10], p.z, m[11]))));
 }
 
@@ -44,14 +43,13 @@ CLR_INLINE float16 load_record_lane(__global const float* src, uint block, int k
   return shuffle2(lo, hi, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
 }
 
-CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos,
-                                  __global const float* mesh_nrm, uint mesh_stride,
-                                  __global const uint* block_object,
-                                  __global const clr_ObjectXform* xforms, clr_ViewParams view,
-                                  __global float* vtx, uint vtx_stride) {
+CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos, __global const float* mesh_nrm,
+                                      uint mesh_stride, __global const uint* block_object,
+                                      __global const clr_ObjectXform* xforms, clr_ViewParams view, __global float* vtx,
+                                      uint vtx_stride) {
   __global const clr_ObjectXform* x = xforms + block_object[block];
-  clr_v3 p = v3(vload16(block, mesh_pos), vload16(block, mesh_pos + mesh_stride),
-                vload16(block, mesh_pos + 2 * mesh_stride));
+  clr_v3 p =
+      v3(vload16(block, mesh_pos), vload16(block, mesh_pos + mesh_stride), vload16(block, mesh_pos + 2 * mesh_stride));
   clr_v3 vp = xform_point(x->mv, p);
   float16 d = -vp.z;
   float16 w = view.orthographic ? (float16)1.0f : d;
@@ -63,30 +61,28 @@ CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos
   store_records(vtx + CLR_VTX_AT(CLR_VTX_X, 0, vtx_stride), block, X, Y, w, d);
 #ifndef CLR_DEPTH_ONLY
   store_records(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, vtx_stride), block, vp.x, vp.y, vp.z, (float16)0.0f);
-  clr_v3 n = v3(vload16(block, mesh_nrm), vload16(block, mesh_nrm + mesh_stride),
-                vload16(block, mesh_nrm + 2 * mesh_stride));
+  clr_v3 n =
+      v3(vload16(block, mesh_nrm), vload16(block, mesh_nrm + mesh_stride), vload16(block, mesh_nrm + 2 * mesh_stride));
   clr_v3 vn = v3_safe_normalize(xform_dir(x->normal, n));
   store_records(vtx + CLR_VTX_AT(CLR_VTX_NX, 0, vtx_stride), block, vn.x, vn.y, vn.z, (float16)0.0f);
 #endif
 }
 
-__kernel void vertex_transform(__global const float* mesh_pos, __global const float* mesh_nrm,
-                               uint mesh_stride, __global const uint* block_object,
-                               __global const clr_ObjectXform* xforms, clr_ViewParams view,
-                               __global float* vtx, uint vtx_stride, uint block_count) {
+__kernel void vertex_transform(__global const float* mesh_pos, __global const float* mesh_nrm, uint mesh_stride,
+                               __global const uint* block_object, __global const clr_ObjectXform* xforms,
+                               clr_ViewParams view, __global float* vtx, uint vtx_stride, uint block_count) {
   uint block = get_global_id(0);
   if (block < block_count)
-    vertex_transform_impl(block, mesh_pos, mesh_nrm, mesh_stride, block_object, xforms, view, vtx,
-                          vtx_stride);
+    vertex_transform_impl(block, mesh_pos, mesh_nrm, mesh_stride, block_object, xforms, view, vtx, vtx_stride);
 }
 
 #ifndef CLR_DEPTH_ONLY
 #include "lib/lighting.clh"
 
 /* Writes the colour sets of one side for 16 items (vertices or triangles). */
-CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p,
-                             clr_v3 n, clr_v3 v, const clr_Mat16* m, uint side, uint block,
-                             __global float* colors, uint stride) {
+CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p, clr_v3 n,
+                                 clr_v3 v, const clr_Mat16* m, uint side, uint block, __global float* colors,
+                                 uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
     clr_v3 c = clr_light_sum(lights, sp, s - 1, p, n, v, m);
     if (s == 0)
@@ -100,9 +96,9 @@ CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_Sha
 
 /* store_color_sets for side 0 (normal n) and side 1 (-n), bit for bit, with
  * the lights' directions and powers shared (clr_light_sum_both_sides). */
-CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, const clr_ShadeParams* sp,
-                                            clr_v3 p, clr_v3 n, clr_v3 v, const clr_Mat16* m, uint block,
-                                            __global float* colors, uint stride) {
+CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p,
+                                            clr_v3 n, clr_v3 v, const clr_Mat16* m, uint block, __global float* colors,
+                                            uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
     clr_v3 c[2];
     clr_light_sum_both_sides(lights, sp, s - 1, p, n, v, m, c);
@@ -126,9 +122,8 @@ CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int firs
  * two-sided objects: the back side is lit with the flipped normal). */
 __kernel void vertex_light(__global const float* vtx, uint stride, __global const uint* block_object,
                            __global const clr_ObjectXform* xforms, __global const uint* vertex_material,
-                           __global const clr_Material* mats, __global const clr_Light* lights,
-                           clr_ShadeParams sp, uint orthographic, __global float* vtx_colors,
-                           uint block_count) {
+                           __global const clr_Material* mats, __global const clr_Light* lights, clr_ShadeParams sp,
+                           uint orthographic, __global float* vtx_colors, uint block_count) {
   uint block = get_global_id(0);
   if (block >= block_count)
     return;
@@ -148,10 +143,9 @@ __kernel void vertex_light(__global const float* vtx, uint stride, __global cons
 /* Flat: the equation once per triangle at its centroid with the face normal. */
 __kernel void face_light(__global const float* vtx, uint stride, __global const uint4* tris,
                          __global const float4* tri_normal, __global const uint* tri_material,
-                         __global const clr_ObjectXform* xforms,
-                         __global const clr_Material* mats, __global const clr_Light* lights,
-                         clr_ShadeParams sp, uint orthographic, __global float* tri_colors,
-                         uint tri_stride, uint tri_count) {
+                         __global const clr_ObjectXform* xforms, __global const clr_Material* mats,
+                         __global const clr_Light* lights, clr_ShadeParams sp, uint orthographic,
+                         __global float* tri_colors, uint tri_stride, uint tri_count) {
   uint block = get_global_id(0);
   if (block * CLR_VERTEX_BLOCK >= tri_count)
     return;
@@ -196,7 +190,8 @@ __kernel void face_light(__global const float* vtx, uint stride, __global const 
   float16 nm[9];
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k)
-      nm[3 * r + k] = one_obj ? (float16)xforms[obj.s0].normal[4 * r + k] : CLR_GATHER16(xforms, obj, normal[4 * r + k]);
+      nm[3 * r + k] =
+          one_obj ? (float16)xforms[obj.s0].normal[4 * r + k] : CLR_GATHER16(xforms, obj, normal[4 * r + k]);
   clr_v3 n = v3_safe_normalize(v3(mad(nm[0], on.x, mad(nm[1], on.y, nm[2] * on.z)),
                                   mad(nm[3], on.x, mad(nm[4], on.y, nm[5] * on.z)),
                                   mad(nm[6], on.x, mad(nm[7], on.y, nm[8] * on.z))));

@@ -9,7 +9,7 @@ pkgs=(
   libglm-dev libopenimageio-dev openimageio-tools fonts-dejavu-core
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libembree-dev assimp-testmodels libclang-rt-14-dev valgrind
+  libembree-dev assimp-testmodels libclang-rt-14-dev valgrind clang-format
 )
 missing=()
 for p in "${pkgs[@]}"; do

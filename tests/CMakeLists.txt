@@ -59,3 +59,5 @@ if(NOT CLRASTER_SANITIZE)
                    "${PROJECT_SOURCE_DIR}/../shared" "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-tile-size")
   set_tests_properties(ci.tile_size_16x8 PROPERTIES TIMEOUT 1800 COST 900)
 endif()
+# One style: every tracked C++/OpenCL source passes clang-format --dry-run -Werror.
+add_test(NAME ci.clang_format COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/format_check.sh" "${PROJECT_SOURCE_DIR}")

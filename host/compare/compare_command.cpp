@@ -15,7 +15,7 @@
 namespace clr {
 namespace {
 
-void print_metrics(const CompareResult &r, std::ostream &out) {
+void print_metrics(const CompareResult& r, std::ostream& out) {
   std::ostringstream s;
   s << std::setprecision(6);
   s << "RMSE: " << r.rmse << "\n";
@@ -25,10 +25,9 @@ void print_metrics(const CompareResult &r, std::ostream &out) {
     s << "PSNR: " << std::fixed << std::setprecision(2) << r.psnr << " dB\n"
       << std::defaultfloat << std::setprecision(6);
   s << "max abs: " << r.max_abs << "\n";
-  s << "over threshold: " << std::fixed << std::setprecision(4) << 100.0 * r.share_over << "% ("
-    << r.pixels_over << " of " << static_cast<long long>(r.width) * r.height
-    << " pixels, max-channel error > " << std::defaultfloat << std::setprecision(6) << r.threshold
-    << ")\n";
+  s << "over threshold: " << std::fixed << std::setprecision(4) << 100.0 * r.share_over << "% (" << r.pixels_over
+    << " of " << static_cast<long long>(r.width) * r.height << " pixels, max-channel error > " << std::defaultfloat
+    << std::setprecision(6) << r.threshold << ")\n";
   s << "SSIM: " << r.ssim << "\n";
   if (r.flip)
     s << "FLIP: " << *r.flip << "\n";
@@ -37,8 +36,8 @@ void print_metrics(const CompareResult &r, std::ostream &out) {
 
 } // namespace
 
-int run_compare_command(const std::string &a, const std::string &b,
-                        const CompareCliOptions &options, std::ostream &out, std::ostream &err) {
+int run_compare_command(const std::string& a, const std::string& b, const CompareCliOptions& options, std::ostream& out,
+                        std::ostream& err) {
   try {
     if (!(options.threshold >= 0.0))
       throw std::invalid_argument("--threshold must be a number >= 0");
@@ -52,14 +51,13 @@ int run_compare_command(const std::string &a, const std::string &b,
       write_image(*options.diff, error_image(pair.a, pair.b, options.diff_max));
     print_metrics(r, out);
     return 0;
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     err << "clraster compare: " << e.what() << "\n";
     return 1;
   }
 }
 
-int run_compare_command(const std::string &a, const std::string &b,
-                        const CompareCliOptions &options) {
+int run_compare_command(const std::string& a, const std::string& b, const CompareCliOptions& options) {
   return run_compare_command(a, b, options, std::cout, std::cerr);
 }
 

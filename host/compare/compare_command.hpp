@@ -26,9 +26,8 @@ struct CompareCliOptions {
 //   FLIP: <value>              (only when available)
 // and returns 0; on any error prints one line "clraster compare: <reason>"
 // to `err` and returns 1 (no diff image is written then).
-int run_compare_command(const std::string &a, const std::string &b,
-                        const CompareCliOptions &options);
-int run_compare_command(const std::string &a, const std::string &b,
-                        const CompareCliOptions &options, std::ostream &out, std::ostream &err);
+int run_compare_command(const std::string& a, const std::string& b, const CompareCliOptions& options);
+int run_compare_command(const std::string& a, const std::string& b, const CompareCliOptions& options, std::ostream& out,
+                        std::ostream& err);
 
 } // namespace clr

@@ -13,12 +13,12 @@
 #include <unistd.h>
 #include <vector>
 
-extern char **environ;
+extern char** environ;
 
 namespace clr {
 namespace {
 
-constexpr const char *kScript = R"(import sys
+constexpr const char* kScript = R"(import sys
 try:
     import flip_evaluator as flip
 except Exception:
@@ -29,7 +29,7 @@ print("FLIP_MEAN=%.9g" % mean)
 
 // Runs argv (searched on PATH) with stdout captured and stderr discarded;
 // nullopt unless it exits with status 0.
-std::optional<std::string> run_capture(const std::vector<std::string> &argv) {
+std::optional<std::string> run_capture(const std::vector<std::string>& argv) {
   int fds[2];
   if (::pipe(fds) != 0)
     return std::nullopt;
@@ -39,9 +39,9 @@ std::optional<std::string> run_capture(const std::vector<std::string> &argv) {
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
-  std::vector<char *> args;
-  for (const std::string &a : argv)
-    args.push_back(const_cast<char *>(a.c_str()));
+  std::vector<char*> args;
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
@@ -62,17 +62,16 @@ std::optional<std::string> run_capture(const std::vector<std::string> &argv) {
   return out;
 }
 
-bool is_exr(const std::filesystem::path &p) {
+bool is_exr(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
-  for (char &c : ext)
+  for (char& c : ext)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".exr";
 }
 
 } // namespace
 
-std::optional<double> flip_mean_error(const std::filesystem::path &reference,
-                                      const std::filesystem::path &test) {
+std::optional<double> flip_mean_error(const std::filesystem::path& reference, const std::filesystem::path& test) {
   const std::string mode = is_exr(reference) && is_exr(test) ? "HDR" : "LDR";
   const std::optional<std::string> out =
       run_capture({"python3", "-c", kScript, reference.string(), test.string(), mode});
@@ -81,8 +80,8 @@ std::optional<double> flip_mean_error(const std::filesystem::path &reference,
   const std::size_t at = out->rfind("FLIP_MEAN=");
   if (at == std::string::npos)
     return std::nullopt;
-  char *end = nullptr;
-  const char *begin = out->c_str() + at + 10;
+  char* end = nullptr;
+  const char* begin = out->c_str() + at + 10;
   const double value = std::strtod(begin, &end);
   if (end == begin)
     return std::nullopt;

@@ -14,9 +14,8 @@
 namespace clr {
 namespace {
 
-std::string size_text(const FloatImage &img) {
-  return std::to_string(img.width) + "x" + std::to_string(img.height) + "x" +
-         std::to_string(img.channels);
+std::string size_text(const FloatImage& img) {
+  return std::to_string(img.width) + "x" + std::to_string(img.height) + "x" + std::to_string(img.channels);
 }
 
 double value_error(float a, float b) {
@@ -54,7 +53,7 @@ std::array<float, 3> viridis(double t) {
 
 } // namespace
 
-FloatImage to_rgb(const FloatImage &image) {
+FloatImage to_rgb(const FloatImage& image) {
   if (image.channels == 3)
     return image;
   FloatImage out = make_float_image(image.width, image.height, 3);
@@ -65,8 +64,7 @@ FloatImage to_rgb(const FloatImage &image) {
   return out;
 }
 
-CompareResult compare_images(const FloatImage &a, const FloatImage &b,
-                             const CompareOptions &options) {
+CompareResult compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& options) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels)
     throw std::invalid_argument("image sizes differ: " + size_text(a) + " vs " + size_text(b));
   CompareResult r;
@@ -90,15 +88,13 @@ CompareResult compare_images(const FloatImage &a, const FloatImage &b,
   const double mse = values > 0 ? sum_sq / values : 0.0;
   r.rmse = std::sqrt(mse);
   r.psnr = mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
-  r.share_over = a.pixel_count() > 0
-                     ? static_cast<double>(r.pixels_over) / static_cast<double>(a.pixel_count())
-                     : 0.0;
+  r.share_over = a.pixel_count() > 0 ? static_cast<double>(r.pixels_over) / static_cast<double>(a.pixel_count()) : 0.0;
   if (options.ssim)
     r.ssim = ssim_luminance(a, b);
   return r;
 }
 
-FloatImage error_image(const FloatImage &a, const FloatImage &b, double max_error) {
+FloatImage error_image(const FloatImage& a, const FloatImage& b, double max_error) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels)
     throw std::invalid_argument("image sizes differ: " + size_text(a) + " vs " + size_text(b));
   FloatImage out = make_float_image(a.width, a.height, 3);
@@ -115,18 +111,17 @@ FloatImage error_image(const FloatImage &a, const FloatImage &b, double max_erro
   return out;
 }
 
-RgbPair read_rgb_pair(const std::filesystem::path &a, const std::filesystem::path &b) {
+RgbPair read_rgb_pair(const std::filesystem::path& a, const std::filesystem::path& b) {
   RgbPair pair{to_rgb(read_image(a)), to_rgb(read_image(b))};
   if (pair.a.width != pair.b.width || pair.a.height != pair.b.height)
-    throw std::runtime_error(a.string() + " is " + std::to_string(pair.a.width) + "x" +
-                             std::to_string(pair.a.height) + " but " + b.string() + " is " +
-                             std::to_string(pair.b.width) + "x" + std::to_string(pair.b.height) +
-                             ": images must be the same size");
+    throw std::runtime_error(a.string() + " is " + std::to_string(pair.a.width) + "x" + std::to_string(pair.a.height) +
+                             " but " + b.string() + " is " + std::to_string(pair.b.width) + "x" +
+                             std::to_string(pair.b.height) + ": images must be the same size");
   return pair;
 }
 
-CompareResult compare_image_files(const std::filesystem::path &a, const std::filesystem::path &b,
-                                  const CompareOptions &options, bool with_flip) {
+CompareResult compare_image_files(const std::filesystem::path& a, const std::filesystem::path& b,
+                                  const CompareOptions& options, bool with_flip) {
   const RgbPair pair = read_rgb_pair(a, b);
   CompareResult r = compare_images(pair.a, pair.b, options);
   if (with_flip)

@@ -48,36 +48,34 @@ struct CompareResult {
 
 // a and b must have the same width, height and channel count; otherwise
 // std::invalid_argument with a one-line message ("image sizes differ: ...").
-CompareResult compare_images(const FloatImage &a, const FloatImage &b,
-                             const CompareOptions &options = {});
+CompareResult compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& options = {});
 
 // Mean SSIM on luminance as defined above (channels 0..2 of RGB/RGBA, or the
 // single channel of a grey image).
-double ssim_luminance(const FloatImage &a, const FloatImage &b);
+double ssim_luminance(const FloatImage& a, const FloatImage& b);
 
 // 1..4 channels to RGB: grey replicated, alpha dropped.
-FloatImage to_rgb(const FloatImage &image);
+FloatImage to_rgb(const FloatImage& image);
 
 // RGB false-colour map of the per-pixel max-channel error: 0 maps to the
 // bottom of viridis, `max_error` (or more) to its top.
-FloatImage error_image(const FloatImage &a, const FloatImage &b, double max_error);
+FloatImage error_image(const FloatImage& a, const FloatImage& b, double max_error);
 
 // Reads both files (any format read_image knows) as RGB; throws
 // std::runtime_error naming the files when they differ in size.
 struct RgbPair {
   FloatImage a, b;
 };
-RgbPair read_rgb_pair(const std::filesystem::path &a, const std::filesystem::path &b);
+RgbPair read_rgb_pair(const std::filesystem::path& a, const std::filesystem::path& b);
 
 // Reads both files with read_rgb_pair, compares them and,
 // when `with_flip`, adds FLIP if available. Throws std::runtime_error naming
 // the files for unreadable or differently sized images.
-CompareResult compare_image_files(const std::filesystem::path &a, const std::filesystem::path &b,
-                                  const CompareOptions &options = {}, bool with_flip = false);
+CompareResult compare_image_files(const std::filesystem::path& a, const std::filesystem::path& b,
+                                  const CompareOptions& options = {}, bool with_flip = false);
 
 // Mean FLIP error of `test` against `reference` (image files), or nullopt
 // when python3 or flip_evaluator is missing or the evaluation fails.
-std::optional<double> flip_mean_error(const std::filesystem::path &reference,
-                                      const std::filesystem::path &test);
+std::optional<double> flip_mean_error(const std::filesystem::path& reference, const std::filesystem::path& test);
 
 } // namespace clr

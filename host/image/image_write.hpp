@@ -17,16 +17,16 @@ namespace clr {
 // sRGB transfer function first; `srgb` is ignored for float formats.
 // The file is written under a temporary name next to `path` and renamed at the
 // end, so a failure never leaves a partial file behind.
-void write_image(const std::filesystem::path &path, int width, int height, int channels,
-                 const float *pixels, bool srgb = false);
-void write_image(const std::filesystem::path &path, const FloatImage &image, bool srgb = false);
+void write_image(const std::filesystem::path& path, int width, int height, int channels, const float* pixels,
+                 bool srgb = false);
+void write_image(const std::filesystem::path& path, const FloatImage& image, bool srgb = false);
 
 // Reads the first subimage of any format OpenImageIO knows, every channel, as
 // float (8-bit values v become v / 255, no gamma is undone).
-FloatImage read_image(const std::filesystem::path &path);
+FloatImage read_image(const std::filesystem::path& path);
 
 // True for extensions written as float by write_image.
-bool is_float_format(const std::filesystem::path &path);
+bool is_float_format(const std::filesystem::path& path);
 
 // The 8-bit code write_image stores for linear value `c`.
 unsigned char quantize_unorm8(float c, bool srgb = false);

@@ -15,8 +15,8 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-void write_pixels(const std::filesystem::path& tmp, const std::string& format_name, int w, int h,
-                  int channels, OIIO::TypeDesc type, const void* pixels) {
+void write_pixels(const std::filesystem::path& tmp, const std::string& format_name, int w, int h, int channels,
+                  OIIO::TypeDesc type, const void* pixels) {
   auto out = OIIO::ImageOutput::create(format_name);
   if (!out)
     throw std::runtime_error("cannot create a " + format_name + " writer: " + OIIO::geterror());
@@ -33,8 +33,7 @@ ImageKind image_kind_for(const std::filesystem::path& path) {
     return ImageKind::png8;
   if (ext == ".exr")
     return ImageKind::exr_float;
-  throw std::runtime_error(path.string() + ": unsupported output format '" + ext +
-                           "' (use .png or .exr)");
+  throw std::runtime_error(path.string() + ": unsupported output format '" + ext + "' (use .png or .exr)");
 }
 
 void write_render_result(const std::filesystem::path& path, const RenderResult& image) {

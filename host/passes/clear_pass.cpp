@@ -3,8 +3,7 @@
 namespace clr {
 
 ClearPass::ClearPass(ProgramCache& cache)
-    : clear_u32_(cache.kernel("clear.cl", {}, "clear_u32")),
-      clear_u64_(cache.kernel("clear.cl", {}, "clear_u64")) {}
+    : clear_u32_(cache.kernel("clear.cl", {}, "clear_u32")), clear_u64_(cache.kernel("clear.cl", {}, "clear_u64")) {}
 
 void ClearPass::u32(Launcher& l, const cl::Buffer& buffer, std::size_t count, std::uint32_t value) {
   cl_uint n16 = cl_uint((count + 15) / 16);

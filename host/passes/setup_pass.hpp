@@ -15,8 +15,8 @@ public:
   // Depth-only setup of triangles that are not the scene's (planar shadow
   // projections, shadow volumes): `tris` index `vtx` (CLR_VTX_CLIP_COMPONENTS
   // arrays of `stride`), params.tri_count of them, object 0 of the view's xforms.
-  void enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl::Buffer& vtx,
-                         std::uint32_t stride, ViewBuffers& view, const clr_ViewParams& params);
+  void enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl::Buffer& vtx, std::uint32_t stride,
+                         ViewBuffers& view, const clr_ViewParams& params);
 
 private:
   cl::Kernel setup_;

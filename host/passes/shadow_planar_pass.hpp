@@ -28,9 +28,9 @@ public:
   void prepare(cl::Context& ctx, cl::CommandQueue& q, const std::vector<std::vector<std::uint32_t>>& casters,
                std::uint32_t tri_count);
   // One planar slot: project, set up, bin, rasterise into `mask` (the camera's sample grid).
-  void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std::size_t slot_index,
-               const PlanarSlotInputs& in, const SceneBuffers& scene, ViewBuffers& view,
-               clr_ViewParams params, const cl::Buffer& mask, std::uint32_t pitch);
+  void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std::size_t slot_index, const PlanarSlotInputs& in,
+               const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params, const cl::Buffer& mask,
+               std::uint32_t pitch);
 
 private:
   cl::Kernel project_;

@@ -27,9 +27,9 @@ public:
   void prepare(cl::Context& ctx, cl::CommandQueue& q, const std::vector<cl_int4>& adjacency,
                const std::vector<std::uint32_t>& casters, const std::vector<std::uint32_t>& closed,
                std::uint32_t tri_count);
-  void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, const VolumeSlotInputs& in,
-               const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params,
-               const cl::Buffer& stencil, const cl::Buffer& scene_vis, std::uint32_t pitch);
+  void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, const VolumeSlotInputs& in, const SceneBuffers& scene,
+               ViewBuffers& view, clr_ViewParams params, const cl::Buffer& stencil, const cl::Buffer& scene_vis,
+               std::uint32_t pitch);
 
 private:
   cl::Kernel extrude_;

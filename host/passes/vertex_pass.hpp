@@ -12,8 +12,7 @@ namespace clr {
 class VertexPass {
 public:
   VertexPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_only);
-  void transform(Launcher& l, const SceneBuffers& scene, ViewBuffers& view,
-                 const clr_ViewParams& params);
+  void transform(Launcher& l, const SceneBuffers& scene, ViewBuffers& view, const clr_ViewParams& params);
   void light(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view, ShadeBuffers& shade,
              const clr_ShadeParams& sp, const clr_ViewParams& params);
 

@@ -9,17 +9,15 @@
 
 namespace clr::ref {
 
-CameraFrame::CameraFrame(const Camera &camera, int width, int height)
-    : eye_(camera.eye), ortho_(camera.projection == Projection::orthographic), near_(camera.near),
-      far_(camera.far), width_(width), height_(height) {
+CameraFrame::CameraFrame(const Camera& camera, int width, int height)
+    : eye_(camera.eye), ortho_(camera.projection == Projection::orthographic), near_(camera.near), far_(camera.far),
+      width_(width), height_(height) {
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("image size must be positive");
   const glm::dvec3 view = camera.target - camera.eye;
   const glm::dvec3 side = glm::cross(view, camera.up);
-  if (glm::length(view) <= 0.0 ||
-      glm::length(side) <= 1e-12 * glm::length(view) * glm::length(camera.up))
-    throw std::invalid_argument(
-        "camera: eye equals target or up is parallel to the view direction");
+  if (glm::length(view) <= 0.0 || glm::length(side) <= 1e-12 * glm::length(view) * glm::length(camera.up))
+    throw std::invalid_argument("camera: eye equals target or up is parallel to the view direction");
   forward_ = glm::normalize(view);
   right_ = glm::normalize(side);
   up_ = glm::cross(right_, forward_);
@@ -45,7 +43,7 @@ Ray CameraFrame::ray_through(double sx, double sy) const {
   return {eye_, glm::normalize(forward_ + offset)};
 }
 
-glm::dvec3 CameraFrame::view_vector(const glm::dvec3 &p) const {
+glm::dvec3 CameraFrame::view_vector(const glm::dvec3& p) const {
   if (ortho_)
     return -forward_;
   const glm::dvec3 to_eye = eye_ - p;

@@ -18,22 +18,22 @@ class CameraFrame {
 public:
   // Throws std::invalid_argument for a degenerate camera (eye == target, up
   // parallel to the view direction, non-positive fov/height or image size).
-  CameraFrame(const Camera &camera, int width, int height);
+  CameraFrame(const Camera& camera, int width, int height);
 
   // The ray through image point (sx, sy), in pixels from the top-left corner.
   Ray ray_through(double sx, double sy) const;
   // View-space depth (distance along -z) of a world point.
-  double depth(const glm::dvec3 &p) const { return glm::dot(p - eye_, forward_); }
+  double depth(const glm::dvec3& p) const { return glm::dot(p - eye_, forward_); }
   // Unit vector from p towards the viewer: normalize(eye - p) for perspective,
   // the camera's backward axis for orthographic.
-  glm::dvec3 view_vector(const glm::dvec3 &p) const;
+  glm::dvec3 view_vector(const glm::dvec3& p) const;
   // World direction to view space (x right, y up, z backwards).
-  glm::dvec3 to_view(const glm::dvec3 &d) const {
+  glm::dvec3 to_view(const glm::dvec3& d) const {
     return {glm::dot(d, right_), glm::dot(d, up_), -glm::dot(d, forward_)};
   }
   bool orthographic() const { return ortho_; }
-  const glm::dvec3 &right() const { return right_; } // image +x
-  const glm::dvec3 &up() const { return up_; }       // image -y
+  const glm::dvec3& right() const { return right_; } // image +x
+  const glm::dvec3& up() const { return up_; }       // image -y
   double near_plane() const { return near_; }
   double far_plane() const { return far_; }
 

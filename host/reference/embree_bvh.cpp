@@ -19,35 +19,33 @@ namespace {
 // the first member so the pointer cast is valid.
 struct CollectContext {
   RTCIntersectContext base;
-  std::vector<TriangleRef> *hits;
+  std::vector<TriangleRef>* hits;
 };
 struct ShadowContext {
   RTCIntersectContext base;
   TriangleRef skip;
 };
 
-void collect_filter(const RTCFilterFunctionNArguments *args) {
-  auto *ctx = reinterpret_cast<CollectContext *>(args->context);
+void collect_filter(const RTCFilterFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<CollectContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1)
       continue;
-    ctx->hits->push_back(
-        {RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i)});
+    ctx->hits->push_back({RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i)});
     args->valid[i] = 0; // reject, so Embree goes on to the next surface
   }
 }
 
-void shadow_filter(const RTCFilterFunctionNArguments *args) {
-  const auto *ctx = reinterpret_cast<const ShadowContext *>(args->context);
+void shadow_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* ctx = reinterpret_cast<const ShadowContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
-    const TriangleRef hit{RTCHitN_geomID(args->hit, args->N, i),
-                          RTCHitN_primID(args->hit, args->N, i)};
+    const TriangleRef hit{RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i)};
     if (hit == ctx->skip)
       args->valid[i] = 0;
   }
 }
 
-const char *error_name(RTCError error) {
+const char* error_name(RTCError error) {
   switch (error) {
   case RTC_ERROR_NONE:
     return "no error";
@@ -66,7 +64,7 @@ const char *error_name(RTCError error) {
   }
 }
 
-void check(RTCDevice device, const char *what) {
+void check(RTCDevice device, const char* what) {
   const RTCError error = rtcGetDeviceError(device);
   if (error != RTC_ERROR_NONE)
     throw std::runtime_error(std::string("Embree: ") + what + ": " + error_name(error));
@@ -74,15 +72,14 @@ void check(RTCDevice device, const char *what) {
 
 // One triangle geometry for `wo`, vertices relative to `centre`, with `filter`
 // on intersect or occlusion queries.
-void attach_object(RTCDevice device, RTCScene scene, const WorldObject &wo, unsigned id,
-                   const glm::dvec3 &centre, bool occlusion_filter) {
-  const Mesh &mesh = *wo.mesh;
+void attach_object(RTCDevice device, RTCScene scene, const WorldObject& wo, unsigned id, const glm::dvec3& centre,
+                   bool occlusion_filter) {
+  const Mesh& mesh = *wo.mesh;
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), wo.positions.size()));
-  auto *t = static_cast<unsigned *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0,
-                                                            RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                            mesh.triangles.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), wo.positions.size()));
+  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                           3 * sizeof(unsigned), mesh.triangles.size()));
   check(device, "allocating geometry buffers");
   for (std::size_t i = 0; i < wo.positions.size(); ++i)
     for (int c = 0; c < 3; ++c)
@@ -100,7 +97,7 @@ void attach_object(RTCDevice device, RTCScene scene, const WorldObject &wo, unsi
   check(device, "attaching geometry");
 }
 
-RTCRay make_ray(const glm::dvec3 &origin, const glm::dvec3 &dir, float t_far) {
+RTCRay make_ray(const glm::dvec3& origin, const glm::dvec3& dir, float t_far) {
   RTCRay ray{};
   ray.org_x = static_cast<float>(origin.x);
   ray.org_y = static_cast<float>(origin.y);
@@ -118,18 +115,17 @@ RTCRay make_ray(const glm::dvec3 &origin, const glm::dvec3 &dir, float t_far) {
 
 } // namespace
 
-void EmbreeDeviceDeleter::operator()(RTCDeviceTy *device) const {
+void EmbreeDeviceDeleter::operator()(RTCDeviceTy* device) const {
   rtcReleaseDevice(device);
 }
-void EmbreeSceneDeleter::operator()(RTCSceneTy *scene) const {
+void EmbreeSceneDeleter::operator()(RTCSceneTy* scene) const {
   rtcReleaseScene(scene);
 }
 
-EmbreeBvh::EmbreeBvh(const WorldGeometry &world) : centre_(world.centre) {
+EmbreeBvh::EmbreeBvh(const WorldGeometry& world) : centre_(world.centre) {
   device_.reset(rtcNewDevice(nullptr));
   if (!device_)
-    throw std::runtime_error(std::string("Embree: cannot create a device: ") +
-                             error_name(rtcGetDeviceError(nullptr)));
+    throw std::runtime_error(std::string("Embree: cannot create a device: ") + error_name(rtcGetDeviceError(nullptr)));
   all_.reset(rtcNewScene(device_.get()));
   casters_.reset(rtcNewScene(device_.get()));
   check(device_.get(), "creating scenes");
@@ -139,7 +135,7 @@ EmbreeBvh::EmbreeBvh(const WorldGeometry &world) : centre_(world.centre) {
   rtcSetSceneFlags(casters_.get(), RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(all_.get(), RTC_BUILD_QUALITY_HIGH);
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
-    const WorldObject &wo = world.objects[i];
+    const WorldObject& wo = world.objects[i];
     if (!wo.mesh || wo.mesh->triangles.empty())
       continue;
     attach_object(device_.get(), all_.get(), wo, static_cast<unsigned>(i), centre_, false);
@@ -151,8 +147,7 @@ EmbreeBvh::EmbreeBvh(const WorldGeometry &world) : centre_(world.centre) {
   check(device_.get(), "building the BVH");
 }
 
-void EmbreeBvh::all_hits(const glm::dvec3 &origin, const glm::dvec3 &dir,
-                         std::vector<TriangleRef> &out) const {
+void EmbreeBvh::all_hits(const glm::dvec3& origin, const glm::dvec3& dir, std::vector<TriangleRef>& out) const {
   const std::size_t first = out.size();
   CollectContext ctx{};
   rtcInitIntersectContext(&ctx.base);
@@ -167,13 +162,11 @@ void EmbreeBvh::all_hits(const glm::dvec3 &origin, const glm::dvec3 &dir,
   out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
-bool EmbreeBvh::occluded(const glm::dvec3 &origin, const glm::dvec3 &dir, double t_max,
-                         TriangleRef skip) const {
+bool EmbreeBvh::occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip) const {
   ShadowContext ctx{};
   rtcInitIntersectContext(&ctx.base);
   ctx.skip = skip;
-  const float t_far =
-      std::isinf(t_max) ? std::numeric_limits<float>::infinity() : static_cast<float>(t_max);
+  const float t_far = std::isinf(t_max) ? std::numeric_limits<float>::infinity() : static_cast<float>(t_max);
   alignas(16) RTCRay ray = make_ray(origin - centre_, dir, t_far);
   rtcOccluded1(casters_.get(), &ctx.base, &ray);
   // Embree marks an occluded ray by setting tfar to -inf.

@@ -20,31 +20,29 @@ namespace clr::ref {
 struct TriangleRef {
   std::uint32_t object = 0; // index into Scene::objects
   std::uint32_t prim = 0;   // triangle index within the object's mesh
-  friend bool operator==(const TriangleRef &, const TriangleRef &) = default;
-  friend auto operator<=>(const TriangleRef &, const TriangleRef &) = default;
+  friend bool operator==(const TriangleRef&, const TriangleRef&) = default;
+  friend auto operator<=>(const TriangleRef&, const TriangleRef&) = default;
 };
 
 struct EmbreeDeviceDeleter {
-  void operator()(RTCDeviceTy *device) const;
+  void operator()(RTCDeviceTy* device) const;
 };
 struct EmbreeSceneDeleter {
-  void operator()(RTCSceneTy *scene) const;
+  void operator()(RTCSceneTy* scene) const;
 };
 
 class EmbreeBvh {
 public:
-  explicit EmbreeBvh(const WorldGeometry &world);
+  explicit EmbreeBvh(const WorldGeometry& world);
 
   // Every triangle the ray origin + t*dir, t >= 0, crosses (both faces,
   // every object), each once, in no particular order, appended to `out`.
-  void all_hits(const glm::dvec3 &origin, const glm::dvec3 &dir,
-                std::vector<TriangleRef> &out) const;
+  void all_hits(const glm::dvec3& origin, const glm::dvec3& dir, std::vector<TriangleRef>& out) const;
 
   // True when a triangle of an object with casts_shadows crosses the segment
   // origin + t*dir, 0 <= t <= t_max (dir need not be unit). `skip` (the
   // triangle the point lies on; a flat triangle never shadows itself) is ignored.
-  bool occluded(const glm::dvec3 &origin, const glm::dvec3 &dir, double t_max,
-                TriangleRef skip) const;
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip) const;
 
 private:
   std::unique_ptr<RTCDeviceTy, EmbreeDeviceDeleter> device_;

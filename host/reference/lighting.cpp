@@ -14,7 +14,7 @@
 namespace clr::ref {
 namespace {
 
-Emitter base_emitter(const Light &light, int index) {
+Emitter base_emitter(const Light& light, int index) {
   Emitter e;
   e.type = light.type;
   e.position = light.position;
@@ -32,7 +32,7 @@ Emitter base_emitter(const Light &light, int index) {
   return e;
 }
 
-double attenuation(const Emitter &e, double s) {
+double attenuation(const Emitter& e, double s) {
   if (e.type == LightType::directional)
     return 1.0;
   const double denom = e.attenuation.x + e.attenuation.y * s + e.attenuation.z * s * s;
@@ -40,7 +40,7 @@ double attenuation(const Emitter &e, double s) {
 }
 
 // (cos phi)^exponent inside the cone, 0 outside; 0^0 = 1.
-double spot_factor(const Emitter &e, const glm::dvec3 &l) {
+double spot_factor(const Emitter& e, const glm::dvec3& l) {
   if (e.type != LightType::spot)
     return 1.0;
   const double cos_phi = glm::dot(e.direction, -l);
@@ -49,8 +49,8 @@ double spot_factor(const Emitter &e, const glm::dvec3 &l) {
   return std::pow(std::max(cos_phi, 0.0), e.exponent);
 }
 
-double specular_factor(const glm::dvec3 &n, const glm::dvec3 &l, const glm::dvec3 &v,
-                       double n_dot_l, double ns, Reflection reflection) {
+double specular_factor(const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v, double n_dot_l, double ns,
+                       Reflection reflection) {
   double base = 0.0;
   if (reflection == Reflection::phong) {
     const glm::dvec3 r = 2.0 * n_dot_l * n - l;
@@ -65,10 +65,10 @@ double specular_factor(const glm::dvec3 &n, const glm::dvec3 &l, const glm::dvec
 
 } // namespace
 
-LightSet expand_lights(const Scene &scene, int area_samples) {
+LightSet expand_lights(const Scene& scene, int area_samples) {
   LightSet set;
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light &light = scene.lights[i];
+    const Light& light = scene.lights[i];
     if (light.type == LightType::ambient) {
       set.ambient += glm::dvec3(light.rgb_intensity());
       continue;
@@ -82,7 +82,7 @@ LightSet expand_lights(const Scene &scene, int area_samples) {
     }
     const int n = area_samples > 0 ? area_samples : light.area->samples;
     const std::vector<glm::dvec3> points = area_light_sample_positions(light, n);
-    for (const glm::dvec3 &p : points) {
+    for (const glm::dvec3& p : points) {
       Emitter e = base;
       e.position = p;
       e.intensity /= static_cast<double>(points.size());
@@ -92,7 +92,7 @@ LightSet expand_lights(const Scene &scene, int area_samples) {
   return set;
 }
 
-ToLight to_light(const Emitter &e, const glm::dvec3 &p, const glm::dvec3 &n, double min_distance) {
+ToLight to_light(const Emitter& e, const glm::dvec3& p, const glm::dvec3& n, double min_distance) {
   if (e.type == LightType::directional)
     return {-e.direction, std::numeric_limits<double>::infinity()};
   const glm::dvec3 d = e.position - p;
@@ -102,8 +102,8 @@ ToLight to_light(const Emitter &e, const glm::dvec3 &p, const glm::dvec3 &n, dou
   return {d / s, s};
 }
 
-LightTerms light_terms(const Emitter &e, const glm::dvec3 &p, const glm::dvec3 &n,
-                       const glm::dvec3 &v, double ns, Reflection reflection, double min_distance) {
+LightTerms light_terms(const Emitter& e, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v, double ns,
+                       Reflection reflection, double min_distance) {
   const ToLight tl = to_light(e, p, n, min_distance);
   const double n_dot_l = glm::dot(n, tl.l);
   if (n_dot_l <= 0.0)

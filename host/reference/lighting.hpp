@@ -29,7 +29,7 @@ struct LightSet {
 };
 
 // `area_samples` > 0 replaces every area light's own sample count.
-LightSet expand_lights(const Scene &scene, int area_samples);
+LightSet expand_lights(const Scene& scene, int area_samples);
 
 // vis-free terms of one emitter: att * spot * I_l * max(0, n.l) and
 // att * spot * I_l * spec (times kd and ks by the caller).
@@ -45,10 +45,10 @@ struct ToLight {
   glm::dvec3 l{0.0};
   double distance = 0.0;
 };
-ToLight to_light(const Emitter &e, const glm::dvec3 &p, const glm::dvec3 &n, double min_distance);
+ToLight to_light(const Emitter& e, const glm::dvec3& p, const glm::dvec3& n, double min_distance);
 
 // The equation's per-light terms at p with unit normal n and view vector v.
-LightTerms light_terms(const Emitter &e, const glm::dvec3 &p, const glm::dvec3 &n,
-                       const glm::dvec3 &v, double ns, Reflection reflection, double min_distance);
+LightTerms light_terms(const Emitter& e, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& v, double ns,
+                       Reflection reflection, double min_distance);
 
 } // namespace clr::ref

@@ -14,13 +14,11 @@
 
 namespace clr {
 
-int run_reference_command(const std::filesystem::path &scene_path,
-                          const std::filesystem::path &out_path,
-                          const ReferenceCommandOptions &options, std::ostream &out,
-                          std::ostream &err) {
+int run_reference_command(const std::filesystem::path& scene_path, const std::filesystem::path& out_path,
+                          const ReferenceCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     const Scene scene = load_scene_file(scene_path, options.overrides);
-    for (const std::string &w : scene.warnings)
+    for (const std::string& w : scene.warnings)
       err << "warning: " << w << "\n";
     const auto start = std::chrono::steady_clock::now();
     const FloatImage image = ref::render_reference(scene, options.render);
@@ -28,23 +26,22 @@ int run_reference_command(const std::filesystem::path &scene_path,
     write_image(out_path, image, options.srgb);
     const int samples = options.render.samples > 0 ? options.render.samples : scene.render.samples;
     std::size_t triangles = 0;
-    for (const Object &o : scene.objects)
+    for (const Object& o : scene.objects)
       triangles += o.mesh ? o.mesh->triangles.size() : 0;
     std::ostringstream line;
-    line << "reference: wrote " << out_path.string() << " (" << image.width << "x" << image.height
-         << ", " << triangles << " triangles, " << ref::aov_name(options.render.aov) << ", "
-         << samples << " spp, " << std::fixed << std::setprecision(2) << took.count() << " s)\n";
+    line << "reference: wrote " << out_path.string() << " (" << image.width << "x" << image.height << ", " << triangles
+         << " triangles, " << ref::aov_name(options.render.aov) << ", " << samples << " spp, " << std::fixed
+         << std::setprecision(2) << took.count() << " s)\n";
     out << line.str();
     return 0;
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     err << "clraster reference: " << e.what() << "\n";
     return 1;
   }
 }
 
-int run_reference_command(const std::filesystem::path &scene_path,
-                          const std::filesystem::path &out_path,
-                          const ReferenceCommandOptions &options) {
+int run_reference_command(const std::filesystem::path& scene_path, const std::filesystem::path& out_path,
+                          const ReferenceCommandOptions& options) {
   return run_reference_command(scene_path, out_path, options, std::cout, std::cerr);
 }
 

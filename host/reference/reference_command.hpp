@@ -22,12 +22,9 @@ struct ReferenceCommandOptions {
 // Returns 0 after writing `out_path` and printing one summary line to `out`
 // (scene warnings go to `err`, one per line); on any error prints one line
 // "clraster reference: <reason>" to `err`, writes nothing and returns 1.
-int run_reference_command(const std::filesystem::path &scene_path,
-                          const std::filesystem::path &out_path,
-                          const ReferenceCommandOptions &options);
-int run_reference_command(const std::filesystem::path &scene_path,
-                          const std::filesystem::path &out_path,
-                          const ReferenceCommandOptions &options, std::ostream &out,
-                          std::ostream &err);
+int run_reference_command(const std::filesystem::path& scene_path, const std::filesystem::path& out_path,
+                          const ReferenceCommandOptions& options);
+int run_reference_command(const std::filesystem::path& scene_path, const std::filesystem::path& out_path,
+                          const ReferenceCommandOptions& options, std::ostream& out, std::ostream& err);
 
 } // namespace clr

@@ -24,7 +24,7 @@
 namespace clr::ref {
 namespace {
 
-constexpr std::array<std::pair<Aov, const char *>, 10> kAovNames{{
+constexpr std::array<std::pair<Aov, const char*>, 10> kAovNames{{
     {Aov::color, "color"},
     {Aov::normal, "normal"},
     {Aov::depth, "depth"},
@@ -45,26 +45,26 @@ struct Scratch {
 // Everything one render needs, built once and shared read-only by the threads.
 class Frame {
 public:
-  Frame(const Frame &) = delete; // its shader points into its own members
-  Frame &operator=(const Frame &) = delete;
-  Frame(const Scene &scene, const ReferenceOptions &options)
+  Frame(const Frame&) = delete; // its shader points into its own members
+  Frame& operator=(const Frame&) = delete;
+  Frame(const Scene& scene, const ReferenceOptions& options)
       : scene_(scene), options_(options), world_(build_world_geometry(scene)), bvh_(world_),
         camera_(scene.camera, scene.image.width, scene.image.height),
         lights_(expand_lights(scene, options.area_light_samples)),
         shader_(ShadeContext{scene_, world_, bvh_, camera_, lights_, options_}),
         grid_(grid_size(options.samples > 0 ? options.samples : scene.render.samples)) {}
 
-  glm::dvec3 pixel(int x, int y, Scratch &scratch) const;
+  glm::dvec3 pixel(int x, int y, Scratch& scratch) const;
 
 private:
   static int grid_size(int samples);
-  bool opaque(const SurfaceHit &hit) const;
-  glm::dvec3 sample_color(const Ray &ray, Scratch &scratch) const;
-  glm::dvec3 sample_aov(const Ray &ray, Scratch &scratch) const;
-  glm::dvec3 triangle_id_at(double sx, double sy, Scratch &scratch) const;
+  bool opaque(const SurfaceHit& hit) const;
+  glm::dvec3 sample_color(const Ray& ray, Scratch& scratch) const;
+  glm::dvec3 sample_aov(const Ray& ray, Scratch& scratch) const;
+  glm::dvec3 triangle_id_at(double sx, double sy, Scratch& scratch) const;
 
-  const Scene &scene_;
-  const ReferenceOptions &options_;
+  const Scene& scene_;
+  const ReferenceOptions& options_;
   WorldGeometry world_;
   EmbreeBvh bvh_;
   CameraFrame camera_;
@@ -76,28 +76,26 @@ private:
 int Frame::grid_size(int samples) {
   const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples))));
   if (samples < 1 || k * k != samples)
-    throw std::invalid_argument("samples must be a square (1, 4, 16, ...), got " +
-                                std::to_string(samples));
+    throw std::invalid_argument("samples must be a square (1, 4, 16, ...), got " + std::to_string(samples));
   return k;
 }
 
-bool Frame::opaque(const SurfaceHit &hit) const {
+bool Frame::opaque(const SurfaceHit& hit) const {
   if (scene_.render.transparency == Transparency::none)
     return true; // alpha ignored: every surface is opaque
-  const Object &object = *world_.objects[hit.tri.object].object;
+  const Object& object = *world_.objects[hit.tri.object].object;
   return scene_.materials[object.material_of(hit.tri.prim)].alpha >= 1.0f;
 }
 
 // The nearest opaque surface (or the background), with the transparent
 // surfaces in front of it (the max_layers nearest, if limited) blended over
 // it back to front: c = alpha * c_src + (1 - alpha) * c_dst.
-glm::dvec3 Frame::sample_color(const Ray &ray, Scratch &scratch) const {
+glm::dvec3 Frame::sample_color(const Ray& ray, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
-  const auto &hits = scratch.hits;
-  const auto first_opaque =
-      std::find_if(hits.begin(), hits.end(), [&](const SurfaceHit &h) { return opaque(h); });
-  glm::dvec3 c = first_opaque == hits.end() ? glm::dvec3(scene_.image.background)
-                                            : shader_.shade(*first_opaque, false).color;
+  const auto& hits = scratch.hits;
+  const auto first_opaque = std::find_if(hits.begin(), hits.end(), [&](const SurfaceHit& h) { return opaque(h); });
+  glm::dvec3 c =
+      first_opaque == hits.end() ? glm::dvec3(scene_.image.background) : shader_.shade(*first_opaque, false).color;
   std::size_t layers = static_cast<std::size_t>(first_opaque - hits.begin());
   if (options_.max_layers > 0)
     layers = std::min(layers, static_cast<std::size_t>(options_.max_layers));
@@ -110,11 +108,11 @@ glm::dvec3 Frame::sample_color(const Ray &ray, Scratch &scratch) const {
 
 // AOVs describe the nearest visible surface (transparent or not), unblended;
 // 0 where the ray sees no surface.
-glm::dvec3 Frame::sample_aov(const Ray &ray, Scratch &scratch) const {
+glm::dvec3 Frame::sample_aov(const Ray& ray, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
   if (scratch.hits.empty())
     return glm::dvec3(0.0);
-  const SurfaceHit &hit = scratch.hits.front();
+  const SurfaceHit& hit = scratch.hits.front();
   if (options_.aov == Aov::depth)
     return glm::dvec3(hit.depth);
   const Shaded s = shader_.shade(hit, options_.aov == Aov::shadow);
@@ -140,7 +138,7 @@ glm::dvec3 Frame::sample_aov(const Ray &ray, Scratch &scratch) const {
 
 // id + 1 as three bytes, low byte in red (0 = background), so it survives
 // an 8-bit PNG exactly: ((id + 1) >> 8k & 255) / 255 in channel k.
-glm::dvec3 Frame::triangle_id_at(double sx, double sy, Scratch &scratch) const {
+glm::dvec3 Frame::triangle_id_at(double sx, double sy, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, camera_.ray_through(sx, sy), scratch.refs, scratch.hits);
   if (scratch.hits.empty())
     return glm::dvec3(0.0);
@@ -148,7 +146,7 @@ glm::dvec3 Frame::triangle_id_at(double sx, double sy, Scratch &scratch) const {
   return glm::dvec3(code & 255u, (code >> 8) & 255u, (code >> 16) & 255u) / 255.0;
 }
 
-glm::dvec3 Frame::pixel(int x, int y, Scratch &scratch) const {
+glm::dvec3 Frame::pixel(int x, int y, Scratch& scratch) const {
   if (options_.aov == Aov::triangle_id) // ids do not average: the pixel centre decides
     return triangle_id_at(x + 0.5, y + 0.5, scratch);
   glm::dvec3 sum(0.0);
@@ -160,7 +158,7 @@ glm::dvec3 Frame::pixel(int x, int y, Scratch &scratch) const {
   return sum / static_cast<double>(grid_ * grid_);
 }
 
-void render_rows(const Frame &frame, FloatImage &image, std::atomic<int> &next_row) {
+void render_rows(const Frame& frame, FloatImage& image, std::atomic<int>& next_row) {
   Scratch scratch;
   for (int y = next_row++; y < image.height; y = next_row++)
     for (int x = 0; x < image.width; ++x) {
@@ -173,25 +171,25 @@ void render_rows(const Frame &frame, FloatImage &image, std::atomic<int> &next_r
 } // namespace
 
 std::optional<Aov> parse_aov(std::string_view name) {
-  for (const auto &[aov, text] : kAovNames)
+  for (const auto& [aov, text] : kAovNames)
     if (name == text)
       return aov;
   return std::nullopt;
 }
 
-const char *aov_name(Aov aov) {
-  for (const auto &[value, text] : kAovNames)
+const char* aov_name(Aov aov) {
+  for (const auto& [value, text] : kAovNames)
     if (value == aov)
       return text;
   return "?";
 }
 
-FloatImage render_reference(const Scene &scene, const ReferenceOptions &options) {
+FloatImage render_reference(const Scene& scene, const ReferenceOptions& options) {
   const Frame frame(scene, options);
   FloatImage image = make_float_image(scene.image.width, scene.image.height, 3);
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int count = std::clamp(options.threads > 0 ? options.threads : static_cast<int>(hw), 1,
-                               std::max(1, image.height));
+  const int count =
+      std::clamp(options.threads > 0 ? options.threads : static_cast<int>(hw), 1, std::max(1, image.height));
   std::atomic<int> next_row{0};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -206,7 +204,7 @@ FloatImage render_reference(const Scene &scene, const ReferenceOptions &options)
         next_row = image.height; // stop the others early
       }
     });
-  for (std::thread &t : threads)
+  for (std::thread& t : threads)
     t.join();
   if (error)
     std::rethrow_exception(error);

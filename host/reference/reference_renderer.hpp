@@ -16,21 +16,10 @@ namespace clr::ref {
 using clr::FloatImage;
 
 // What each pixel holds (docs/aov.md). `color` is the shaded, blended image.
-enum class Aov {
-  color,
-  normal,
-  depth,
-  albedo,
-  diffuse,
-  specular,
-  ambient,
-  emission,
-  shadow,
-  triangle_id
-};
+enum class Aov { color, normal, depth, albedo, diffuse, specular, ambient, emission, shadow, triangle_id };
 
 std::optional<Aov> parse_aov(std::string_view name); // "normal", "triangle-id", ...
-const char *aov_name(Aov aov);
+const char* aov_name(Aov aov);
 
 struct ReferenceOptions {
   Aov aov = Aov::color;
@@ -51,17 +40,16 @@ struct ReferenceOptions {
 // Epsilons, as fractions of the diagonal D of the scene's world bounding box
 // (D = 1 for an empty or single-point scene).
 struct ReferenceEpsilons {
-  static constexpr double shadow_offset = 1e-5; // shadow-ray origin offset along the face normal
+  static constexpr double shadow_offset = 1e-5;      // shadow-ray origin offset along the face normal
   static constexpr double min_light_distance = 1e-9; // s below this: s = this, l = n
-  static constexpr double on_plane = 1e-5; // planar_shadows_on_plane_only: |plane distance| <= this
-  static constexpr double attenuation_floor =
-      1e-12; // kc + kl*s + kq*s^2 is at least this (absolute)
+  static constexpr double on_plane = 1e-5;           // planar_shadows_on_plane_only: |plane distance| <= this
+  static constexpr double attenuation_floor = 1e-12; // kc + kl*s + kq*s^2 is at least this (absolute)
 };
 
 // Linear float RGB, scene.image.width x height, row 0 at the top.
 // Throws std::invalid_argument for scenes it cannot render (bad indices,
 // degenerate camera, non-square sample count) and std::runtime_error for
 // Embree failures.
-FloatImage render_reference(const Scene &scene, const ReferenceOptions &options = {});
+FloatImage render_reference(const Scene& scene, const ReferenceOptions& options = {});
 
 } // namespace clr::ref

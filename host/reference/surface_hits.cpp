@@ -13,23 +13,23 @@ namespace {
 // Image-space gradient (d/dx, d/dy, y down) of edge function j->k, up to a
 // positive factor. Perspective: e = dot(d, cross(A_j, A_k)) with d affine in
 // the image point; orthographic: the origin moves, de/do = cross(d, P_k - P_j).
-glm::dvec2 edge_gradient(const CameraFrame &camera, const Ray &ray, const glm::dvec3 &cross_jk,
-                         const glm::dvec3 &pj, const glm::dvec3 &pk) {
+glm::dvec2 edge_gradient(const CameraFrame& camera, const Ray& ray, const glm::dvec3& cross_jk, const glm::dvec3& pj,
+                         const glm::dvec3& pk) {
   const glm::dvec3 g = camera.orthographic() ? glm::cross(ray.dir, pk - pj) : cross_jk;
   return {glm::dot(camera.right(), g), -glm::dot(camera.up(), g)};
 }
 
 // Whether a sample on edge i (its edge function exactly 0) is covered:
 // the top-left rule, as nudging the sample by (eps, eps^2).
-bool on_edge_covered(const glm::dvec2 &inside_gradient) {
+bool on_edge_covered(const glm::dvec2& inside_gradient) {
   return inside_gradient.x > 0.0 || (inside_gradient.x == 0.0 && inside_gradient.y > 0.0);
 }
 
 } // namespace
 
-std::optional<SurfaceHit> exact_hit(const WorldGeometry &world, const CameraFrame &camera,
-                                    const Ray &ray, TriangleRef tri) {
-  const WorldObject &wo = world.objects[tri.object];
+std::optional<SurfaceHit> exact_hit(const WorldGeometry& world, const CameraFrame& camera, const Ray& ray,
+                                    TriangleRef tri) {
+  const WorldObject& wo = world.objects[tri.object];
   const glm::dvec3 p[3] = {wo.vertex(tri.prim, 0), wo.vertex(tri.prim, 1), wo.vertex(tri.prim, 2)};
   // Vertices relative to the ray origin, computed the same way for every
   // triangle, so a shared edge's function is exactly negated in its neighbour.
@@ -64,9 +64,8 @@ std::optional<SurfaceHit> exact_hit(const WorldGeometry &world, const CameraFram
   return hit;
 }
 
-void visible_surfaces(const WorldGeometry &world, const EmbreeBvh &bvh, const CameraFrame &camera,
-                      const Ray &ray, std::vector<TriangleRef> &scratch,
-                      std::vector<SurfaceHit> &out) {
+void visible_surfaces(const WorldGeometry& world, const EmbreeBvh& bvh, const CameraFrame& camera, const Ray& ray,
+                      std::vector<TriangleRef>& scratch, std::vector<SurfaceHit>& out) {
   scratch.clear();
   out.clear();
   bvh.all_hits(ray.origin, ray.dir, scratch);
@@ -76,7 +75,7 @@ void visible_surfaces(const WorldGeometry &world, const EmbreeBvh &bvh, const Ca
   const std::size_t reported = scratch.size();
   for (std::size_t r = 0; r < reported; ++r) {
     const TriangleRef tri = scratch[r];
-    const WorldObject &wo = world.objects[tri.object];
+    const WorldObject& wo = world.objects[tri.object];
     for (int c = 0; c < 3; ++c) {
       const std::uint32_t w = wo.weld[wo.mesh->triangles[tri.prim][c]];
       for (std::uint32_t i = wo.ring_begin[w]; i < wo.ring_begin[w + 1]; ++i)
@@ -85,7 +84,7 @@ void visible_surfaces(const WorldGeometry &world, const EmbreeBvh &bvh, const Ca
   }
   std::sort(scratch.begin(), scratch.end());
   scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-  for (const TriangleRef &tri : scratch) {
+  for (const TriangleRef& tri : scratch) {
     std::optional<SurfaceHit> hit = exact_hit(world, camera, ray, tri);
     if (!hit || hit->t < 0.0)
       continue;
@@ -96,7 +95,7 @@ void visible_surfaces(const WorldGeometry &world, const EmbreeBvh &bvh, const Ca
       continue;
     out.push_back(*hit);
   }
-  std::sort(out.begin(), out.end(), [](const SurfaceHit &a, const SurfaceHit &b) {
+  std::sort(out.begin(), out.end(), [](const SurfaceHit& a, const SurfaceHit& b) {
     return a.depth != b.depth ? a.depth < b.depth : a.id < b.id;
   });
 }

@@ -31,14 +31,13 @@ struct SurfaceHit {
 // covered: strictly inside, or on an edge that is top-left in image space
 // (interior to its right, or below a horizontal edge). Edge-on triangles
 // cover nothing.
-std::optional<SurfaceHit> exact_hit(const WorldGeometry &world, const CameraFrame &camera,
-                                    const Ray &ray, TriangleRef tri);
+std::optional<SurfaceHit> exact_hit(const WorldGeometry& world, const CameraFrame& camera, const Ray& ray,
+                                    TriangleRef tri);
 
 // Every surface the camera sees along `ray`: culled back faces and hits
 // outside [near, far] in view depth removed, sorted nearest first (ties by
 // triangle id). `scratch` is reused between calls.
-void visible_surfaces(const WorldGeometry &world, const EmbreeBvh &bvh, const CameraFrame &camera,
-                      const Ray &ray, std::vector<TriangleRef> &scratch,
-                      std::vector<SurfaceHit> &out);
+void visible_surfaces(const WorldGeometry& world, const EmbreeBvh& bvh, const CameraFrame& camera, const Ray& ray,
+                      std::vector<TriangleRef>& scratch, std::vector<SurfaceHit>& out);
 
 } // namespace clr::ref

@@ -9,19 +9,19 @@
 namespace clr::ref {
 namespace {
 
-glm::dvec3 safe_normalize(const glm::dvec3 &v, const glm::dvec3 &fallback) {
+glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback) {
   const double len = glm::length(v);
   return len > 1e-12 && std::isfinite(len) ? v / len : fallback;
 }
 
 } // namespace
 
-SurfaceShader::SurfaceShader(const ShadeContext &ctx)
+SurfaceShader::SurfaceShader(const ShadeContext& ctx)
     : ctx_(ctx), eps_offset_(ReferenceEpsilons::shadow_offset * ctx.world.diagonal),
       min_distance_(ReferenceEpsilons::min_light_distance * ctx.world.diagonal),
       on_plane_(ReferenceEpsilons::on_plane * ctx.world.diagonal) {}
 
-Shading SurfaceShader::model_of(const SurfaceHit &hit) const {
+Shading SurfaceShader::model_of(const SurfaceHit& hit) const {
   if (!ctx_.options.follow_shading_model)
     return Shading::phong;
   return ctx_.world.objects[hit.tri.object].object->shading;
@@ -32,11 +32,10 @@ Shading SurfaceShader::model_of(const SurfaceHit &hit) const {
 // in screen space, whose weights are b_i * w_i / sum(b_j * w_j) (w = view depth).
 // Triangles reaching behind the near plane (clipped by a rasterizer) keep the
 // 3D weights.
-glm::dvec3 SurfaceShader::weights(const SurfaceHit &hit) const {
-  if (!ctx_.options.follow_shading_model || ctx_.scene.render.perspective_correct ||
-      ctx_.camera.orthographic())
+glm::dvec3 SurfaceShader::weights(const SurfaceHit& hit) const {
+  if (!ctx_.options.follow_shading_model || ctx_.scene.render.perspective_correct || ctx_.camera.orthographic())
     return hit.bary;
-  const WorldObject &wo = ctx_.world.objects[hit.tri.object];
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   glm::dvec3 w;
   for (int k = 0; k < 3; ++k) {
     const double depth = ctx_.camera.depth(wo.vertex(hit.tri.prim, k));
@@ -48,14 +47,14 @@ glm::dvec3 SurfaceShader::weights(const SurfaceHit &hit) const {
 }
 
 // The face normal, flipped on back faces so it faces the viewer's side.
-glm::dvec3 SurfaceShader::oriented_face_normal(const SurfaceHit &hit) const {
+glm::dvec3 SurfaceShader::oriented_face_normal(const SurfaceHit& hit) const {
   const glm::dvec3 n = ctx_.world.objects[hit.tri.object].face_normals[hit.tri.prim];
   return hit.front ? n : -n;
 }
 
 // A vertex normal (the face normal where the mesh has none), flipped on back faces.
-glm::dvec3 SurfaceShader::vertex_normal(const SurfaceHit &hit, int corner) const {
-  const WorldObject &wo = ctx_.world.objects[hit.tri.object];
+glm::dvec3 SurfaceShader::vertex_normal(const SurfaceHit& hit, int corner) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   const glm::dvec3 face = wo.face_normals[hit.tri.prim];
   glm::dvec3 n = wo.normals[wo.mesh->triangles[hit.tri.prim][corner]];
   if (n == glm::dvec3(0.0))
@@ -63,8 +62,8 @@ glm::dvec3 SurfaceShader::vertex_normal(const SurfaceHit &hit, int corner) const
   return hit.front ? n : -n;
 }
 
-SurfaceShader::Corner SurfaceShader::phong_point(const SurfaceHit &hit, const glm::dvec3 &w) const {
-  const WorldObject &wo = ctx_.world.objects[hit.tri.object];
+SurfaceShader::Corner SurfaceShader::phong_point(const SurfaceHit& hit, const glm::dvec3& w) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   glm::dvec3 n(0.0), p(0.0);
   for (int k = 0; k < 3; ++k) {
     n += w[k] * vertex_normal(hit, k);
@@ -76,16 +75,13 @@ SurfaceShader::Corner SurfaceShader::phong_point(const SurfaceHit &hit, const gl
   return {p, n, ctx_.camera.view_vector(p)};
 }
 
-SurfaceShader::EvalPoints SurfaceShader::eval_points(const SurfaceHit &hit, Shading model,
-                                                     const glm::dvec3 &w) const {
-  const WorldObject &wo = ctx_.world.objects[hit.tri.object];
+SurfaceShader::EvalPoints SurfaceShader::eval_points(const SurfaceHit& hit, Shading model, const glm::dvec3& w) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   EvalPoints at;
   if (model == Shading::phong) {
     at.corner[0] = phong_point(hit, w);
   } else if (model == Shading::flat) {
-    const glm::dvec3 c =
-        (wo.vertex(hit.tri.prim, 0) + wo.vertex(hit.tri.prim, 1) + wo.vertex(hit.tri.prim, 2)) /
-        3.0;
+    const glm::dvec3 c = (wo.vertex(hit.tri.prim, 0) + wo.vertex(hit.tri.prim, 1) + wo.vertex(hit.tri.prim, 2)) / 3.0;
     at.corner[0] = {c, oriented_face_normal(hit), ctx_.camera.view_vector(c)};
   } else {
     at.count = 3;
@@ -98,19 +94,18 @@ SurfaceShader::EvalPoints SurfaceShader::eval_points(const SurfaceHit &hit, Shad
   return at;
 }
 
-LightTerms SurfaceShader::terms(const Emitter &e, const EvalPoints &at, double ns) const {
+LightTerms SurfaceShader::terms(const Emitter& e, const EvalPoints& at, double ns) const {
   LightTerms sum;
   for (int k = 0; k < at.count; ++k) {
-    const Corner &c = at.corner[k];
-    const LightTerms t =
-        light_terms(e, c.p, c.n, c.v, ns, ctx_.scene.render.reflection, min_distance_);
+    const Corner& c = at.corner[k];
+    const LightTerms t = light_terms(e, c.p, c.n, c.v, ns, ctx_.scene.render.reflection, min_distance_);
     sum.diffuse += at.weight[k] * t.diffuse;
     sum.specular += at.weight[k] * t.specular;
   }
   return sum;
 }
 
-double SurfaceShader::visibility(const Emitter &e, const SurfaceHit &hit) const {
+double SurfaceShader::visibility(const Emitter& e, const SurfaceHit& hit) const {
   if (e.shadow == ShadowMethod::none)
     return 1.0;
   if (ctx_.options.planar_shadows_on_plane_only && e.shadow == ShadowMethod::planar) {
@@ -135,9 +130,9 @@ double SurfaceShader::visibility(const Emitter &e, const SurfaceHit &hit) const 
   return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri) ? 0.0 : 1.0;
 }
 
-Shaded SurfaceShader::shade(const SurfaceHit &hit, bool with_shadow_aov) const {
-  const WorldObject &wo = ctx_.world.objects[hit.tri.object];
-  const Material &m = ctx_.scene.materials[wo.object->material_of(hit.tri.prim)];
+Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
+  const Material& m = ctx_.scene.materials[wo.object->material_of(hit.tri.prim)];
   const glm::dvec3 kd(m.kd), ks(m.ks);
   const Shading model = model_of(hit);
   const glm::dvec3 w = weights(hit);
@@ -151,7 +146,7 @@ Shaded SurfaceShader::shade(const SurfaceHit &hit, bool with_shadow_aov) const {
   out.normal = model == Shading::gouraud ? phong_point(hit, w).n : at.corner[0].n;
   double shadow_sum = 0.0;
   int shadow_count = 0;
-  for (const Emitter &e : ctx_.lights.emitters) {
+  for (const Emitter& e : ctx_.lights.emitters) {
     const LightTerms t = terms(e, at, m.ns);
     const bool aov_light = with_shadow_aov && e.light == ctx_.lights.first_shadowed_light;
     if (!t.nonzero() && !aov_light)

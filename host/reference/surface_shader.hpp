@@ -27,30 +27,30 @@ struct Shaded {
 };
 
 struct ShadeContext {
-  const Scene &scene;
-  const WorldGeometry &world;
-  const EmbreeBvh &bvh;
-  const CameraFrame &camera;
-  const LightSet &lights;
-  const ReferenceOptions &options;
+  const Scene& scene;
+  const WorldGeometry& world;
+  const EmbreeBvh& bvh;
+  const CameraFrame& camera;
+  const LightSet& lights;
+  const ReferenceOptions& options;
 };
 
 class SurfaceShader {
 public:
-  explicit SurfaceShader(const ShadeContext &ctx);
+  explicit SurfaceShader(const ShadeContext& ctx);
   // `with_shadow_aov`: also trace the first shadowed light where it adds nothing.
-  Shaded shade(const SurfaceHit &hit, bool with_shadow_aov) const;
+  Shaded shade(const SurfaceHit& hit, bool with_shadow_aov) const;
   // Exact visibility (0 or 1) of one emitter from the hit point.
-  double visibility(const Emitter &e, const SurfaceHit &hit) const;
+  double visibility(const Emitter& e, const SurfaceHit& hit) const;
 
 private:
   struct Corner { // one evaluation point of the equation
     glm::dvec3 p, n, v;
   };
-  Shading model_of(const SurfaceHit &hit) const;
-  glm::dvec3 weights(const SurfaceHit &hit) const;
-  glm::dvec3 vertex_normal(const SurfaceHit &hit, int corner) const;
-  glm::dvec3 oriented_face_normal(const SurfaceHit &hit) const;
+  Shading model_of(const SurfaceHit& hit) const;
+  glm::dvec3 weights(const SurfaceHit& hit) const;
+  glm::dvec3 vertex_normal(const SurfaceHit& hit, int corner) const;
+  glm::dvec3 oriented_face_normal(const SurfaceHit& hit) const;
   // Where the equation is evaluated: the centroid (flat), the hit (phong) or
   // the three vertices with their interpolation weights (gouraud).
   struct EvalPoints {
@@ -58,9 +58,9 @@ private:
     double weight[3] = {1.0, 0.0, 0.0};
     int count = 1;
   };
-  Corner phong_point(const SurfaceHit &hit, const glm::dvec3 &w) const;
-  EvalPoints eval_points(const SurfaceHit &hit, Shading model, const glm::dvec3 &w) const;
-  LightTerms terms(const Emitter &e, const EvalPoints &at, double ns) const;
+  Corner phong_point(const SurfaceHit& hit, const glm::dvec3& w) const;
+  EvalPoints eval_points(const SurfaceHit& hit, Shading model, const glm::dvec3& w) const;
+  LightTerms terms(const Emitter& e, const EvalPoints& at, double ns) const;
 
   ShadeContext ctx_;
   double eps_offset_, min_distance_, on_plane_;

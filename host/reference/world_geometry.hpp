@@ -12,22 +12,19 @@
 namespace clr::ref {
 
 struct WorldObject {
-  const Object *object = nullptr;
-  const Mesh *mesh = nullptr;
-  std::vector<glm::dvec3> positions; // per vertex, world space
-  std::vector<glm::dvec3> normals;   // per vertex, world space, unit or zero (zero: face normal)
-  std::vector<glm::dvec3>
-      face_normals; // per triangle, normalize(cross(p1-p0, p2-p0)); zero if degenerate
-  std::uint32_t first_triangle_id = 0; // global id of triangle 0 of this object
+  const Object* object = nullptr;
+  const Mesh* mesh = nullptr;
+  std::vector<glm::dvec3> positions;    // per vertex, world space
+  std::vector<glm::dvec3> normals;      // per vertex, world space, unit or zero (zero: face normal)
+  std::vector<glm::dvec3> face_normals; // per triangle, normalize(cross(p1-p0, p2-p0)); zero if degenerate
+  std::uint32_t first_triangle_id = 0;  // global id of triangle 0 of this object
   // The triangles around each vertex position (vertices welded by exact world
   // position), CSR: ring_tris[ring_begin[w] .. ring_begin[w+1]) for welded id w.
   std::vector<std::uint32_t> weld;       // per vertex: welded id
   std::vector<std::uint32_t> ring_begin; // per welded id, plus one
   std::vector<std::uint32_t> ring_tris;
 
-  glm::dvec3 vertex(std::uint32_t prim, int corner) const {
-    return positions[mesh->triangles[prim][corner]];
-  }
+  glm::dvec3 vertex(std::uint32_t prim, int corner) const { return positions[mesh->triangles[prim][corner]]; }
 };
 
 struct WorldGeometry {
@@ -41,6 +38,6 @@ struct WorldGeometry {
 // ... in Scene::objects order (the rasterizer's input order and tie-break key).
 // Throws std::invalid_argument naming the object for out-of-range vertex or
 // material indices and per-vertex arrays of the wrong size.
-WorldGeometry build_world_geometry(const Scene &scene);
+WorldGeometry build_world_geometry(const Scene& scene);
 
 } // namespace clr::ref

@@ -69,8 +69,7 @@ void apply_quality_preset(Scene& scene, std::string_view preset) {
   else if (preset == "exact")
     exact(scene);
   else
-    throw std::invalid_argument("unknown quality preset '" + std::string(preset) +
-                                "' (one of draft, balanced, exact)");
+    throw std::invalid_argument("unknown quality preset '" + std::string(preset) + "' (one of draft, balanced, exact)");
 }
 
 } // namespace clr

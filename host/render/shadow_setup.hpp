@@ -26,9 +26,9 @@ struct ShadowFace {
 struct ShadowSlot {
   Emitter emitter;
   ShadowMethod method = ShadowMethod::none;
-  int resolution = 0, pcf = 1; // map
-  double bias = -1;            // map: world units; < 0: default
-  glm::dvec4 plane{0, 1, 0, 0}; // planar (unit normal)
+  int resolution = 0, pcf = 1;   // map
+  double bias = -1;              // map: world units; < 0: default
+  glm::dvec4 plane{0, 1, 0, 0};  // planar (unit normal)
   int planar_bit = -1;           // planar: bit in planar_mask (< 32)
   int volume_plane = -1;         // volume: plane of volume_stencil
   double volume_reach = 0;       // volume: extrusion distance beyond every receiver
@@ -48,7 +48,7 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
 std::vector<int> objects_in_plane(const Scene& scene, const glm::dvec4& plane);
 
 // Device records of every slot for a camera whose world -> view matrix is `camera_view`.
-void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view,
-                    std::vector<clr_ShadowLight>& lights, std::vector<clr_ShadowView>& views);
+void shadow_records(const ShadowPlan& plan, const glm::dmat4& camera_view, std::vector<clr_ShadowLight>& lights,
+                    std::vector<clr_ShadowView>& views);
 
 } // namespace clr

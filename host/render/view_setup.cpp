@@ -45,8 +45,8 @@ clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std
   return v;
 }
 
-std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry,
-                                           const glm::dmat4& view, bool cull_back_faces) {
+std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry, const glm::dmat4& view,
+                                           bool cull_back_faces) {
   std::vector<clr_ObjectXform> out;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& obj = scene.objects[i];
@@ -114,9 +114,8 @@ std::vector<Emitter> scene_emitters(const Scene& scene) {
       const Light& l = scene.lights[i];
       if (l.type != type)
         continue;
-      std::vector<glm::dvec3> positions = type == LightType::directional
-                                              ? std::vector<glm::dvec3>{l.position}
-                                              : area_light_sample_positions(l);
+      std::vector<glm::dvec3> positions =
+          type == LightType::directional ? std::vector<glm::dvec3>{l.position} : area_light_sample_positions(l);
       for (std::size_t k = 0; k < positions.size(); ++k) {
         Emitter e;
         e.type = type;
@@ -151,8 +150,7 @@ LightSetup light_setup(const Scene& scene, const glm::dmat4& view) {
     if (l.type == LightType::ambient)
       for (int c = 0; c < 3; ++c)
         out.params.ambient[c] += l.rgb_intensity()[c];
-    if (out.params.aov_shadow_count == 0 && l.type != LightType::ambient &&
-        l.shadow.method != ShadowMethod::none) {
+    if (out.params.aov_shadow_count == 0 && l.type != LightType::ambient && l.shadow.method != ShadowMethod::none) {
       for (const Emitter& e : out.emitters)
         if (e.scene_light == int(i) && e.sample == 0)
           out.params.aov_shadow_first = std::uint32_t(e.slot);

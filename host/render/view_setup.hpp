@@ -20,17 +20,17 @@ glm::dmat4 look_at(const glm::dvec3& eye, const glm::dvec3& target, const glm::d
 clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std::uint32_t height);
 
 // One clr_ObjectXform per object for the view `view` (world -> view).
-std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry,
-                                           const glm::dmat4& view, bool cull_back_faces);
+std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry, const glm::dmat4& view,
+                                           bool cull_back_faces);
 
 // A light as the device sees it: an area light becomes its N point (or spot)
 // samples, each with I_l / N and its own shadow slot (docs/scene-format-extensions.md).
 struct Emitter {
   LightType type = LightType::point;
   glm::dvec3 position{0.0}, direction{0, -1, 0}; // world space; direction unit
-  int scene_light = 0; // index into scene.lights
-  int sample = 0;      // area-light sample index (0 for a plain light)
-  int slot = -1;       // shadow slot, -1: no shadow
+  int scene_light = 0;                           // index into scene.lights
+  int sample = 0;                                // area-light sample index (0 for a plain light)
+  int slot = -1;                                 // shadow slot, -1: no shadow
 };
 
 // Every emitter of the scene, in device order (point, spot, directional),

@@ -27,14 +27,14 @@ std::vector<int> row_lengths(int samples) {
 
 } // namespace
 
-void area_light_axes(const glm::dvec3 &direction, glm::dvec3 &u, glm::dvec3 &v) {
+void area_light_axes(const glm::dvec3& direction, glm::dvec3& u, glm::dvec3& v) {
   const glm::dvec3 d = glm::normalize(direction);
   const glm::dvec3 a = std::abs(d.y) > 0.9999 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
   u = glm::normalize(glm::cross(a, d));
   v = glm::cross(d, u);
 }
 
-std::vector<glm::dvec3> area_light_sample_positions(const Light &light, int samples) {
+std::vector<glm::dvec3> area_light_sample_positions(const Light& light, int samples) {
   if (light.type == LightType::ambient || light.type == LightType::directional)
     return {};
   if (!light.area || samples <= 1)
@@ -56,7 +56,7 @@ std::vector<glm::dvec3> area_light_sample_positions(const Light &light, int samp
   return points;
 }
 
-std::vector<glm::dvec3> area_light_sample_positions(const Light &light) {
+std::vector<glm::dvec3> area_light_sample_positions(const Light& light) {
   return area_light_sample_positions(light, light.area ? light.area->samples : 1);
 }
 

@@ -30,13 +30,13 @@ namespace clr {
 
 // The light's own pattern: area->samples points (one point, at `position`,
 // when the light has no area). Empty for ambient and directional lights.
-std::vector<glm::dvec3> area_light_sample_positions(const Light &light);
+std::vector<glm::dvec3> area_light_sample_positions(const Light& light);
 
 // The same pattern with `samples` points instead of the light's own count
 // (the reference uses it for the many-sample limit).
-std::vector<glm::dvec3> area_light_sample_positions(const Light &light, int samples);
+std::vector<glm::dvec3> area_light_sample_positions(const Light& light, int samples);
 
 // The rectangle's width and height axes (U, V above) for a light direction.
-void area_light_axes(const glm::dvec3 &direction, glm::dvec3 &u, glm::dvec3 &v);
+void area_light_axes(const glm::dvec3& direction, glm::dvec3& u, glm::dvec3& v);
 
 } // namespace clr

@@ -15,8 +15,7 @@ namespace {
 
 bool is_identifier(std::string_view key) {
   return !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
 }
 
@@ -36,7 +35,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string unknown_key_reason(std::string_view key, const std::vector<std::string_view> &allowed) {
+std::string unknown_key_reason(std::string_view key, const std::vector<std::string_view>& allowed) {
   if (const auto best = closest(key, allowed))
     return "unknown key (did you mean " + quote(*best) + "?)";
   std::string list;
@@ -48,16 +47,14 @@ std::string unknown_key_reason(std::string_view key, const std::vector<std::stri
 
 } // namespace
 
-std::string child_path(const std::string &parent, std::string_view key) {
+std::string child_path(const std::string& parent, std::string_view key) {
   if (!is_identifier(key))
     return parent + "[" +
-           nlohmann::json(std::string(key))
-               .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
-           "]";
+           nlohmann::json(std::string(key)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "]";
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
-std::string index_path(const std::string &parent, std::size_t index) {
+std::string index_path(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
@@ -96,9 +93,9 @@ Range left_open(double lo, double hi) {
   return {lo, hi, true, false};
 }
 
-std::string describe(const nlohmann::json &v) {
+std::string describe(const nlohmann::json& v) {
   if (v.is_string())
-    return "string " + quote(v.get_ref<const std::string &>());
+    return "string " + quote(v.get_ref<const std::string&>());
   if (v.is_number())
     return "number " + format_number(v.get<double>());
   if (v.is_null())
@@ -115,8 +112,7 @@ bool is_extension_key(std::string_view key) {
   return key.starts_with("x_");
 }
 
-std::optional<std::string_view> closest(std::string_view key,
-                                        const std::vector<std::string_view> &candidates) {
+std::optional<std::string_view> closest(std::string_view key, const std::vector<std::string_view>& candidates) {
   std::optional<std::string_view> best;
   std::size_t best_distance = SIZE_MAX;
   for (const std::string_view c : candidates) {
@@ -130,7 +126,7 @@ std::optional<std::string_view> closest(std::string_view key,
   return best;
 }
 
-void Node::fail(const std::string &reason) const {
+void Node::fail(const std::string& reason) const {
   throw SceneError(*file_, path_, reason);
 }
 
@@ -143,7 +139,7 @@ double Node::number() const {
   return v;
 }
 
-double Node::number(const Range &range) const {
+double Node::number(const Range& range) const {
   const double v = number();
   if (!range.contains(v))
     fail(format_number(v) + " is out of range " + range.text());
@@ -155,8 +151,7 @@ long long Node::integer(long long lo, long long hi) const {
   if (v != std::floor(v))
     fail("expected an integer, got " + format_number(v));
   if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-    fail(format_number(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) +
-         "]");
+    fail(format_number(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<long long>(v);
 }
 
@@ -166,14 +161,14 @@ bool Node::boolean() const {
   return value_->get<bool>();
 }
 
-const std::string &Node::string() const {
+const std::string& Node::string() const {
   if (!value_->is_string())
     fail("expected a string, got " + describe(*value_));
-  return value_->get_ref<const std::string &>();
+  return value_->get_ref<const std::string&>();
 }
 
-const std::string &Node::choice(std::initializer_list<std::string_view> options) const {
-  const std::string &s = string();
+const std::string& Node::choice(std::initializer_list<std::string_view> options) const {
+  const std::string& s = string();
   if (std::find(options.begin(), options.end(), s) != options.end())
     return s;
   std::string list;
@@ -182,11 +177,11 @@ const std::string &Node::choice(std::initializer_list<std::string_view> options)
   fail(quote(s) + " is not one of " + list);
 }
 
-std::vector<double> Node::numbers(std::size_t count, const Range &range) const {
+std::vector<double> Node::numbers(std::size_t count, const Range& range) const {
   if (!value_->is_array() || value_->size() != count)
     fail("expected an array of " + std::to_string(count) + " numbers, got " + describe(*value_));
   std::vector<double> out;
-  for (const Node &e : elements())
+  for (const Node& e : elements())
     out.push_back(e.number(range));
   return out;
 }
@@ -196,7 +191,7 @@ glm::dvec3 Node::vec3() const {
   return {v[0], v[1], v[2]};
 }
 
-glm::dvec3 Node::colour(const Range &range) const {
+glm::dvec3 Node::colour(const Range& range) const {
   if (value_->is_number())
     return glm::dvec3(number(range));
   if (!value_->is_array() || value_->size() != 3)
@@ -214,10 +209,10 @@ std::vector<Node> Node::elements() const {
   return out;
 }
 
-Object::Object(const Node &node, const std::vector<std::string_view> &allowed) : node_(node) {
+Object::Object(const Node& node, const std::vector<std::string_view>& allowed) : node_(node) {
   if (!node.json().is_object())
     node.fail("expected an object, got " + describe(node.json()));
-  for (const auto &[key, value] : node.json().items()) {
+  for (const auto& [key, value] : node.json().items()) {
     if (is_extension_key(key) || std::find(allowed.begin(), allowed.end(), key) != allowed.end())
       continue;
     throw SceneError(node.file(), child_path(node.path(), key), unknown_key_reason(key, allowed));
@@ -242,7 +237,7 @@ Node Object::require(std::string_view key) const {
   return *n;
 }
 
-void reject_key(const Node &object, std::string_view key, const std::string &reason) {
+void reject_key(const Node& object, std::string_view key, const std::string& reason) {
   if (object.json().is_object() && object.json().contains(key))
     throw SceneError(object.file(), child_path(object.path(), key), reason);
 }

@@ -14,8 +14,8 @@
 namespace clr::json_reader {
 
 // "a.b" / "a[\"odd key\"]" and "a[3]": the path notation of messages and overrides.
-std::string child_path(const std::string &parent, std::string_view key);
-std::string index_path(const std::string &parent, std::size_t index);
+std::string child_path(const std::string& parent, std::string_view key);
+std::string index_path(const std::string& parent, std::size_t index);
 
 // An interval of allowed numbers, printed as in the contract: (0, 90], [0, 1], >= 0.
 struct Range {
@@ -31,37 +31,37 @@ Range open(double lo, double hi);      // (lo, hi)
 Range left_open(double lo, double hi); // (lo, hi]
 
 // A short human description of a JSON value for "expected X, got Y" messages.
-std::string describe(const nlohmann::json &value);
+std::string describe(const nlohmann::json& value);
 
 class Node {
 public:
-  Node(const nlohmann::json &value, std::string path, const std::string &file)
+  Node(const nlohmann::json& value, std::string path, const std::string& file)
       : value_(&value), path_(std::move(path)), file_(&file) {}
 
-  const nlohmann::json &json() const { return *value_; }
-  const std::string &path() const { return path_; }
-  const std::string &file() const { return *file_; }
-  [[noreturn]] void fail(const std::string &reason) const;
+  const nlohmann::json& json() const { return *value_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return *file_; }
+  [[noreturn]] void fail(const std::string& reason) const;
 
   double number() const; // any finite number
-  double number(const Range &range) const;
+  double number(const Range& range) const;
   long long integer(long long lo, long long hi) const; // integral value in [lo, hi]
   bool boolean() const;
-  const std::string &string() const;
+  const std::string& string() const;
   // One of `options`; the message lists them otherwise.
-  const std::string &choice(std::initializer_list<std::string_view> options) const;
-  std::vector<double> numbers(std::size_t count, const Range &range = {}) const;
+  const std::string& choice(std::initializer_list<std::string_view> options) const;
+  std::vector<double> numbers(std::size_t count, const Range& range = {}) const;
   glm::dvec3 vec3() const;
   // A colour: a number c (= [c, c, c]) or a 3-array, every component in `range`.
-  glm::dvec3 colour(const Range &range) const;
+  glm::dvec3 colour(const Range& range) const;
   std::vector<Node> elements() const; // of an array
   bool is_array() const { return value_->is_array(); }
   bool is_number() const { return value_->is_number(); }
 
 private:
-  const nlohmann::json *value_;
+  const nlohmann::json* value_;
   std::string path_;
-  const std::string *file_;
+  const std::string* file_;
 };
 
 // A JSON object whose keys must be in `allowed` or start with "x_" (free for
@@ -69,8 +69,8 @@ private:
 // read, so a misspelt key is reported as such rather than as a missing one.
 class Object {
 public:
-  Object(const Node &node, const std::vector<std::string_view> &allowed);
-  const Node &node() const { return node_; }
+  Object(const Node& node, const std::vector<std::string_view>& allowed);
+  const Node& node() const { return node_; }
   bool has(std::string_view key) const;
   std::optional<Node> get(std::string_view key) const;
   Node require(std::string_view key) const; // fails "missing required key" when absent
@@ -81,12 +81,11 @@ private:
 
 // Fails when the object node has `key`, with `reason` (for keys that are valid
 // elsewhere but not here, e.g. "cutoff" on a point light).
-void reject_key(const Node &object, std::string_view key, const std::string &reason);
+void reject_key(const Node& object, std::string_view key, const std::string& reason);
 
 bool is_extension_key(std::string_view key);
 
 // The candidate `key` most likely misspells (edit distance <= max(2, length / 3)), if any.
-std::optional<std::string_view> closest(std::string_view key,
-                                        const std::vector<std::string_view> &candidates);
+std::optional<std::string_view> closest(std::string_view key, const std::vector<std::string_view>& candidates);
 
 } // namespace clr::json_reader

@@ -44,7 +44,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-void split(std::string_view line, Tokens &out) {
+void split(std::string_view line, Tokens& out) {
   out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
@@ -60,7 +60,7 @@ void split(std::string_view line, Tokens &out) {
 
 // Calls fn(line_number, line) for each line; \n, \r\n and a lone \r all end a
 // line (tinyobjloader accepts all three, so the scanner must see the same lines).
-template <class Fn> void for_each_line(std::string_view text, Fn &&fn) {
+template <class Fn> void for_each_line(std::string_view text, Fn&& fn) {
   std::size_t number = 0, pos = 0;
   while (pos < text.size()) {
     const std::size_t end = std::min(text.find_first_of("\r\n", pos), text.size());
@@ -92,7 +92,7 @@ std::optional<long long> parse_int(std::string_view tok) {
   return v;
 }
 
-std::string read_file(const fs::path &file, const std::string &label) {
+std::string read_file(const fs::path& file, const std::string& label) {
   std::error_code ec;
   if (fs::is_directory(file, ec))
     throw SceneError(label, "", "is a directory, not a file");
@@ -129,10 +129,8 @@ public:
   }
 
 private:
-  [[noreturn]] void fail(const std::string &reason) const {
-    throw SceneError(label_, line_at(line_), reason);
-  }
-  [[noreturn]] void fail_value(std::string_view key, const std::string &reason) const {
+  [[noreturn]] void fail(const std::string& reason) const { throw SceneError(label_, line_at(line_), reason); }
+  [[noreturn]] void fail_value(std::string_view key, const std::string& reason) const {
     fail("material " + quote(cur_->m.name) + ": " + std::string(key) + " " + reason);
   }
 
@@ -143,8 +141,8 @@ private:
     const std::string_view key = tok_[0];
     if (key == "newmtl")
       return begin_material(trim(trim(line).substr(6)));
-    const bool known = key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Ns" ||
-                       key == "d" || key == "Tr";
+    const bool known =
+        key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Ns" || key == "d" || key == "Tr";
     if (!known)
       return; // illum, Ni, Tf, map_*, ...: not part of the contract, ignored
     if (!cur_)
@@ -172,7 +170,7 @@ private:
   void finish_material() {
     if (!cur_)
       return;
-    Material &m = cur_->m;
+    Material& m = cur_->m;
     if (!cur_->has_ka)
       m.ka = m.kd; // the contract: ka defaults to kd
     if (!cur_->has_d && cur_->has_tr)
@@ -189,10 +187,9 @@ private:
     if (!v)
       fail_value(key, quote(tok_[index]) + " is not a number");
     if (!std::isfinite(*v) || *v < lo || *v > hi)
-      fail_value(key,
-                 format_number(*v) + " is out of range " +
-                     (hi == HUGE_VAL ? ">= " + format_number(lo)
-                                     : "[" + format_number(lo) + ", " + format_number(hi) + "]"));
+      fail_value(key, format_number(*v) + " is out of range " +
+                          (hi == HUGE_VAL ? ">= " + format_number(lo)
+                                          : "[" + format_number(lo) + ", " + format_number(hi) + "]"));
     if (tok_.size() > index + 1)
       fail_value(key, "has extra values after " + std::string(tok_[index]));
     return static_cast<float>(*v);
@@ -213,7 +210,7 @@ private:
         fail_value(key, format_number(*v) + " is out of range [0, 1]");
       c[k] = static_cast<float>(*v);
     }
-    Material &m = cur_->m;
+    Material& m = cur_->m;
     (key == "Ka" ? m.ka : key == "Kd" ? m.kd : key == "Ks" ? m.ks : m.ke) = c;
     if (key == "Ka")
       cur_->has_ka = true;
@@ -244,7 +241,7 @@ private:
 // Per index kind (v, vt, vn): how many are defined so far. OBJ indices refer
 // to elements defined before the face (relative ones by definition).
 struct IndexKind {
-  const char *name;
+  const char* name;
   std::size_t count = 0;
 };
 
@@ -272,9 +269,7 @@ public:
   static constexpr std::uint32_t no_usemtl = UINT32_MAX;
 
 private:
-  [[noreturn]] void fail(const std::string &reason) const {
-    throw SceneError(label_, line_at(line_), reason);
-  }
+  [[noreturn]] void fail(const std::string& reason) const { throw SceneError(label_, line_at(line_), reason); }
 
   void statement(std::string_view line) {
     split(line, tok_);
@@ -297,12 +292,12 @@ private:
   }
 
   // `v x y z [w | r g b]` or `vn x y z`: every value a finite float.
-  void coordinates(const char *key, std::size_t min, std::size_t max, IndexKind &kind) {
+  void coordinates(const char* key, std::size_t min, std::size_t max, IndexKind& kind) {
     const std::size_t n = tok_.size() - 1;
     if (n < min || n > max)
       fail(quote(key) + " needs " +
-           (min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max)) +
-           " numbers, got " + std::to_string(n));
+           (min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max)) + " numbers, got " +
+           std::to_string(n));
     for (std::size_t i = 1; i <= n; ++i) {
       const auto v = parse_real(tok_[i]);
       if (!v)
@@ -335,8 +330,7 @@ private:
     reference(tok.substr(0, s1), v_, tok);
     if (slashes == 0)
       return note_missing_normal();
-    const std::string_view vt =
-        tok.substr(s1 + 1, slashes == 2 ? s2 - s1 - 1 : std::string_view::npos);
+    const std::string_view vt = tok.substr(s1 + 1, slashes == 2 ? s2 - s1 - 1 : std::string_view::npos);
     if (!vt.empty())
       reference(vt, vt_, tok);
     if (slashes == 1)
@@ -344,7 +338,7 @@ private:
     reference(tok.substr(s2 + 1), vn_, tok);
   }
 
-  void reference(std::string_view index, IndexKind &kind, std::string_view tok) {
+  void reference(std::string_view index, IndexKind& kind, std::string_view tok) {
     const auto i = parse_int(index);
     if (!i)
       fail("face vertex " + quote(tok) + ": " + quote(index) + " is not an integer index");
@@ -352,9 +346,8 @@ private:
       fail("face vertex " + quote(tok) + ": index 0 is invalid (OBJ indices start at 1)");
     const long long count = static_cast<long long>(kind.count);
     if (*i < 0 && -*i > count)
-      fail("face vertex " + quote(tok) + ": relative " + kind.name + " index " +
-           std::to_string(*i) + " reaches before the first (" + std::to_string(kind.count) +
-           " defined so far)");
+      fail("face vertex " + quote(tok) + ": relative " + kind.name + " index " + std::to_string(*i) +
+           " reaches before the first (" + std::to_string(kind.count) + " defined so far)");
     if (*i > count)
       fail("face refers to " + std::string(kind.name) + " " + std::to_string(*i) + " but only " +
            std::to_string(kind.count) + " are defined before it");
@@ -382,13 +375,13 @@ private:
 
 // ---------------------------------------------------------------- OBJ assembly
 
-std::string child_label(const std::string &obj_label, const std::string &name) {
+std::string child_label(const std::string& obj_label, const std::string& name) {
   return (fs::path(obj_label).parent_path() / name).lexically_normal().generic_string();
 }
 
 // The MTL file names of one `mtllib` statement: the whole rest of the line when
 // that names a file (names with spaces), else its blank-separated words.
-std::vector<std::string> mtllib_names(const fs::path &dir, const std::string &rest) {
+std::vector<std::string> mtllib_names(const fs::path& dir, const std::string& rest) {
   std::error_code ec;
   if (rest.empty() || fs::is_regular_file(dir / rest, ec))
     return rest.empty() ? std::vector<std::string>{} : std::vector<std::string>{rest};
@@ -398,11 +391,11 @@ std::vector<std::string> mtllib_names(const fs::path &dir, const std::string &re
 }
 
 // Loads every MTL the OBJ names (each file once) into obj.materials.
-void load_materials(const ObjScanner &scan, const fs::path &file, ObjData &obj) {
+void load_materials(const ObjScanner& scan, const fs::path& file, ObjData& obj) {
   std::set<fs::path> loaded;
   std::map<std::string, std::string> defined_in; // material name -> MTL label
-  for (const auto &[line, rest] : scan.mtllibs) {
-    for (const std::string &name : mtllib_names(file.parent_path(), rest)) {
+  for (const auto& [line, rest] : scan.mtllibs) {
+    for (const std::string& name : mtllib_names(file.parent_path(), rest)) {
       const fs::path path = (file.parent_path() / name).lexically_normal();
       const std::string label = child_label(obj.label, name);
       std::error_code ec;
@@ -410,12 +403,12 @@ void load_materials(const ObjScanner &scan, const fs::path &file, ObjData &obj) 
         throw SceneError(obj.label, line_at(line), "mtllib file " + quote(label) + " not found");
       if (!loaded.insert(path).second)
         continue;
-      for (Material &m : load_mtl(path, label)) {
+      for (Material& m : load_mtl(path, label)) {
         const auto [it, added] = defined_in.emplace(m.name, label);
         if (!added)
           throw SceneError(obj.label, line_at(line),
-                           "material " + quote(m.name) + " is defined in both " +
-                               quote(it->second) + " and " + quote(label));
+                           "material " + quote(m.name) + " is defined in both " + quote(it->second) + " and " +
+                               quote(label));
         m.name = obj.label + ":" + m.name;
         obj.materials.push_back(std::move(m));
       }
@@ -424,9 +417,9 @@ void load_materials(const ObjScanner &scan, const fs::path &file, ObjData &obj) 
 }
 
 // usemtl name index -> index into obj.materials (or default_material).
-std::vector<std::uint32_t> resolve_usemtl(const ObjScanner &scan, ObjData &obj) {
+std::vector<std::uint32_t> resolve_usemtl(const ObjScanner& scan, ObjData& obj) {
   std::vector<std::uint32_t> index;
-  for (const std::string &name : scan.usemtl_names) {
+  for (const std::string& name : scan.usemtl_names) {
     const std::string full = obj.label + ":" + name;
     std::uint32_t found = ObjData::default_material;
     for (std::size_t i = 0; i < obj.materials.size(); ++i)
@@ -444,7 +437,7 @@ struct TinyObj {
   std::vector<tinyobj::shape_t> shapes;
 };
 
-TinyObj run_tinyobjloader(const std::string &text, const std::string &label) {
+TinyObj run_tinyobjloader(const std::string& text, const std::string& label) {
   TinyObj t;
   std::vector<tinyobj::material_t> unused; // MTL files are read by MtlParser
   std::string warn, err;
@@ -460,29 +453,26 @@ TinyObj run_tinyobjloader(const std::string &text, const std::string &label) {
 // Faces in tinyobjloader's output, in file order (shapes keep file order). The
 // corner counts come from the scanner: tinyobjloader stores them as unsigned
 // char, which wraps for faces of more than 255 corners.
-void assemble(const TinyObj &t, const ObjScanner &scan, const std::vector<std::uint32_t> &usemtl,
-              ObjData &obj) {
-  std::vector<const tinyobj::index_t *> corners;
+void assemble(const TinyObj& t, const ObjScanner& scan, const std::vector<std::uint32_t>& usemtl, ObjData& obj) {
+  std::vector<const tinyobj::index_t*> corners;
   std::size_t total_faces = 0;
-  for (const tinyobj::shape_t &s : t.shapes) {
+  for (const tinyobj::shape_t& s : t.shapes) {
     total_faces += s.mesh.num_face_vertices.size();
-    for (const tinyobj::index_t &i : s.mesh.indices)
+    for (const tinyobj::index_t& i : s.mesh.indices)
       corners.push_back(&i);
   }
   std::size_t expected = 0;
   for (const std::uint32_t n : scan.face_sizes)
     expected += n;
   if (total_faces != scan.face_sizes.size() || corners.size() != expected ||
-      t.attrib.vertices.size() != 3 * scan.positions() ||
-      t.attrib.normals.size() != 3 * scan.normals())
-    throw SceneError(obj.label, "",
-                     "tinyobjloader and the validating scanner disagree on this file");
+      t.attrib.vertices.size() != 3 * scan.positions() || t.attrib.normals.size() != 3 * scan.normals())
+    throw SceneError(obj.label, "", "tinyobjloader and the validating scanner disagree on this file");
 
   std::size_t next = 0;
   for (std::size_t f = 0; f < scan.face_sizes.size(); ++f) {
     std::vector<ObjCorner> face(scan.face_sizes[f]);
-    for (ObjCorner &c : face) {
-      const tinyobj::index_t &i = *corners[next++];
+    for (ObjCorner& c : face) {
+      const tinyobj::index_t& i = *corners[next++];
       if (i.vertex_index < 0 || static_cast<std::size_t>(i.vertex_index) >= scan.positions() ||
           i.normal_index >= static_cast<int>(scan.normals()))
         throw SceneError(obj.label, "", "face index out of range after parsing");
@@ -490,53 +480,49 @@ void assemble(const TinyObj &t, const ObjScanner &scan, const std::vector<std::u
       c.vn = i.normal_index < 0 ? ObjData::no_normal : static_cast<std::uint32_t>(i.normal_index);
     }
     const std::uint32_t m = scan.face_material[f];
-    const std::uint32_t material =
-        m == ObjScanner::no_usemtl ? ObjData::default_material : usemtl[m];
+    const std::uint32_t material = m == ObjScanner::no_usemtl ? ObjData::default_material : usemtl[m];
     for (std::size_t k = 1; k + 1 < face.size(); ++k) { // the contract's fan (0, k, k+1)
       obj.triangles.push_back({face[0], face[k], face[k + 1]});
       obj.tri_material.push_back(material);
     }
   }
   for (std::size_t i = 0; i < scan.positions(); ++i)
-    obj.positions.emplace_back(t.attrib.vertices[3 * i], t.attrib.vertices[3 * i + 1],
-                               t.attrib.vertices[3 * i + 2]);
+    obj.positions.emplace_back(t.attrib.vertices[3 * i], t.attrib.vertices[3 * i + 1], t.attrib.vertices[3 * i + 2]);
   for (std::size_t i = 0; i < scan.normals(); ++i)
-    obj.normals.emplace_back(t.attrib.normals[3 * i], t.attrib.normals[3 * i + 1],
-                             t.attrib.normals[3 * i + 2]);
+    obj.normals.emplace_back(t.attrib.normals[3 * i], t.attrib.normals[3 * i + 1], t.attrib.normals[3 * i + 2]);
 }
 
 // ---------------------------------------------------------------- Mesh building
 
-glm::vec3 renormalised(const glm::vec3 &n) {
+glm::vec3 renormalised(const glm::vec3& n) {
   const glm::dvec3 d(n);
   const double len = glm::length(d);
   return len > 0 && std::isfinite(len) ? glm::vec3(d / len) : glm::vec3(0.0f);
 }
 
-Mesh file_normal_mesh(const ObjData &obj) {
+Mesh file_normal_mesh(const ObjData& obj) {
   Mesh mesh;
   std::unordered_map<std::uint64_t, std::uint32_t> vertex_of;
-  auto vertex = [&](const ObjCorner &c) {
+  auto vertex = [&](const ObjCorner& c) {
     const std::uint64_t key = (std::uint64_t(c.v) << 32) | c.vn;
-    const auto [it, added] =
-        vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+    const auto [it, added] = vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
     if (added) {
       mesh.positions.push_back(obj.positions[c.v]);
       mesh.normals.push_back(renormalised(obj.normals[c.vn]));
     }
     return it->second;
   };
-  for (const auto &t : obj.triangles) {
+  for (const auto& t : obj.triangles) {
     const std::uint32_t a = vertex(t[0]), b = vertex(t[1]), c = vertex(t[2]);
     mesh.triangles.emplace_back(a, b, c);
   }
   return mesh;
 }
 
-Mesh computed_normal_mesh(const ObjData &obj, NormalWeighting weighting) {
+Mesh computed_normal_mesh(const ObjData& obj, NormalWeighting weighting) {
   Mesh mesh;
   mesh.positions = obj.positions;
-  for (const auto &t : obj.triangles)
+  for (const auto& t : obj.triangles)
     mesh.triangles.emplace_back(t[0].v, t[1].v, t[2].v);
   mesh.normals = compute_vertex_normals(mesh.positions, mesh.triangles, weighting);
   return mesh;
@@ -544,11 +530,11 @@ Mesh computed_normal_mesh(const ObjData &obj, NormalWeighting weighting) {
 
 } // namespace
 
-std::vector<Material> load_mtl(const fs::path &file, const std::string &label) {
+std::vector<Material> load_mtl(const fs::path& file, const std::string& label) {
   return MtlParser(label).parse(read_file(file, label));
 }
 
-ObjData load_obj(const fs::path &file, const std::string &label) {
+ObjData load_obj(const fs::path& file, const std::string& label) {
   const std::string text = read_file(file, label);
   ObjScanner scan(label);
   scan.scan(text);
@@ -562,17 +548,15 @@ ObjData load_obj(const fs::path &file, const std::string &label) {
   return obj;
 }
 
-Mesh build_mesh(const ObjData &obj, NormalSource normals) {
+Mesh build_mesh(const ObjData& obj, NormalSource normals) {
   if (normals == NormalSource::mesh && !obj.all_corners_have_normals())
-    throw SceneError(
-        obj.label, line_at(obj.first_line_without_normal),
-        "face corner without a normal (vn), but \"normals\": \"mesh\" needs one on every corner");
-  const bool from_file = normals == NormalSource::mesh ||
-                         (normals == NormalSource::file_or_area && obj.all_corners_have_normals());
+    throw SceneError(obj.label, line_at(obj.first_line_without_normal),
+                     "face corner without a normal (vn), but \"normals\": \"mesh\" needs one on every corner");
+  const bool from_file =
+      normals == NormalSource::mesh || (normals == NormalSource::file_or_area && obj.all_corners_have_normals());
   Mesh mesh = from_file ? file_normal_mesh(obj)
-                        : computed_normal_mesh(obj, normals == NormalSource::file_or_area
-                                                        ? NormalWeighting::area
-                                                        : weighting_of(normals));
+                        : computed_normal_mesh(obj, normals == NormalSource::file_or_area ? NormalWeighting::area
+                                                                                          : weighting_of(normals));
   mesh.source = obj.label;
   mesh.tri_material = obj.tri_material;
   return mesh;

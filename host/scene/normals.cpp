@@ -21,7 +21,7 @@ NormalWeighting weighting_of(NormalSource source) {
   }
 }
 
-double corner_angle(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c) {
+double corner_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 u = b - a, v = c - a;
   if (glm::dot(u, u) == 0.0 || glm::dot(v, v) == 0.0)
     return 0.0;
@@ -29,7 +29,7 @@ double corner_angle(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &
   return std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v));
 }
 
-bool is_zero_area(const glm::dvec3 &p0, const glm::dvec3 &p1, const glm::dvec3 &p2) {
+bool is_zero_area(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2) {
   const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
   // Relative test: float inputs rounded into double leave tiny non-zero crosses on
   // collinear corners, and their "normal" would be noise.
@@ -41,7 +41,7 @@ namespace {
 struct Accumulator {
   glm::dvec3 sum{0.0};
   double magnitude = 0.0; // sum of |contribution|, to recognise cancellation
-  void add(const glm::dvec3 &v) {
+  void add(const glm::dvec3& v) {
     sum += v;
     magnitude += glm::length(v);
   }
@@ -55,7 +55,7 @@ struct Accumulator {
 };
 
 // The three per-corner contributions of one non-degenerate triangle.
-void add_triangle(const glm::dvec3 (&p)[3], NormalWeighting weighting, Accumulator *acc[3]) {
+void add_triangle(const glm::dvec3 (&p)[3], NormalWeighting weighting, Accumulator* acc[3]) {
   const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
   const glm::dvec3 unit = cross / glm::length(cross);
   for (int k = 0; k < 3; ++k) {
@@ -76,15 +76,13 @@ void add_triangle(const glm::dvec3 (&p)[3], NormalWeighting weighting, Accumulat
 } // namespace
 
 std::vector<glm::vec3> compute_vertex_normals(std::span<const glm::vec3> positions,
-                                              std::span<const glm::uvec3> triangles,
-                                              NormalWeighting weighting) {
+                                              std::span<const glm::uvec3> triangles, NormalWeighting weighting) {
   std::vector<Accumulator> acc(positions.size());
-  for (const glm::uvec3 &t : triangles) {
-    const glm::dvec3 p[3] = {glm::dvec3(positions[t[0]]), glm::dvec3(positions[t[1]]),
-                             glm::dvec3(positions[t[2]])};
+  for (const glm::uvec3& t : triangles) {
+    const glm::dvec3 p[3] = {glm::dvec3(positions[t[0]]), glm::dvec3(positions[t[1]]), glm::dvec3(positions[t[2]])};
     if (is_zero_area(p[0], p[1], p[2]))
       continue;
-    Accumulator *corners[3] = {&acc[t[0]], &acc[t[1]], &acc[t[2]]};
+    Accumulator* corners[3] = {&acc[t[0]], &acc[t[1]], &acc[t[2]]};
     add_triangle(p, weighting, corners);
   }
   std::vector<glm::vec3> normals(positions.size());

@@ -25,13 +25,12 @@ NormalWeighting weighting_of(NormalSource source);
 // skipped; a vertex with no usable face (or whose contributions cancel) gets
 // (0, 0, 0). Triangle indices must be < positions.size().
 std::vector<glm::vec3> compute_vertex_normals(std::span<const glm::vec3> positions,
-                                              std::span<const glm::uvec3> triangles,
-                                              NormalWeighting weighting);
+                                              std::span<const glm::uvec3> triangles, NormalWeighting weighting);
 
 // The corner angle (radians) at `a` of triangle (a, b, c); 0 for a zero-length edge.
-double corner_angle(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c);
+double corner_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
 
 // True when the triangle has (numerically) zero area: |e1 x e2| <= 1e-12 |e1| |e2|.
-bool is_zero_area(const glm::dvec3 &p0, const glm::dvec3 &p1, const glm::dvec3 &p2);
+bool is_zero_area(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2);
 
 } // namespace clr

@@ -16,19 +16,17 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 
 struct Builder {
   Mesh mesh;
-  std::uint32_t vertex(const glm::dvec3 &p, const glm::dvec3 &n) {
+  std::uint32_t vertex(const glm::dvec3& p, const glm::dvec3& n) {
     mesh.positions.emplace_back(p);
     mesh.normals.emplace_back(n);
     return static_cast<std::uint32_t>(mesh.positions.size() - 1);
   }
-  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh.triangles.emplace_back(a, b, c);
-  }
+  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { mesh.triangles.emplace_back(a, b, c); }
   void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     triangle(a, b, c);
     triangle(a, c, d);
   }
-  Mesh finish(const char *source) {
+  Mesh finish(const char* source) {
     mesh.source = std::string("primitive:") + source;
     mesh.tri_material.assign(mesh.triangles.size(), 0);
     return std::move(mesh);
@@ -52,7 +50,7 @@ Mesh make_plane(double sx, double sz) {
   return b.finish("plane");
 }
 
-Mesh make_cube(const glm::dvec3 &size) {
+Mesh make_cube(const glm::dvec3& size) {
   // Per face: outward normal n and tangents u, v with u x v = n, so the corner
   // order (-u-v, +u-v, +u+v, -u+v) is counter-clockwise seen from outside.
   struct Face {
@@ -63,7 +61,7 @@ Mesh make_cube(const glm::dvec3 &size) {
                          {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}}};
   const glm::dvec3 half = size / 2.0;
   Builder b;
-  for (const Face &f : faces) {
+  for (const Face& f : faces) {
     std::uint32_t c[4];
     const double su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1};
     for (int k = 0; k < 4; ++k)
@@ -77,14 +75,11 @@ Mesh make_sphere(double radius, int segments, int rings) {
   Builder b;
   const auto north = b.vertex({0, radius, 0}, {0, 1, 0});
   // ring(i, j): latitude ring i in 1..rings-1 (from the north pole), slice j.
-  auto ring = [&](int i, int j) {
-    return static_cast<std::uint32_t>(1 + (i - 1) * segments + j % segments);
-  };
+  auto ring = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * segments + j % segments); };
   for (int i = 1; i < rings; ++i) {
     const double theta = std::numbers::pi * i / rings;
     for (int j = 0; j < segments; ++j) {
-      const glm::dvec3 n =
-          std::sin(theta) * around_y(two_pi * j / segments) + glm::dvec3(0, std::cos(theta), 0);
+      const glm::dvec3 n = std::sin(theta) * around_y(two_pi * j / segments) + glm::dvec3(0, std::cos(theta), 0);
       b.vertex(radius * n, n);
     }
   }
@@ -108,9 +103,7 @@ Mesh make_torus(double radius, double tube, int segments, int rings) {
       b.vertex(radius * radial + tube * n, n);
     }
   }
-  auto at = [&](int i, int j) {
-    return static_cast<std::uint32_t>((i % segments) * rings + j % rings);
-  };
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % segments) * rings + j % rings); };
   for (int i = 0; i < segments; ++i)
     for (int j = 0; j < rings; ++j)
       b.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
@@ -146,20 +139,19 @@ Mesh make_cylinder(double radius, double height, int segments) {
   return b.finish("cylinder");
 }
 
-void weld_and_recompute_normals(Mesh &mesh, NormalWeighting weighting) {
+void weld_and_recompute_normals(Mesh& mesh, NormalWeighting weighting) {
   // Exact float equality: the generators compute shared positions identically.
-  auto key = [](const glm::vec3 &p) { return std::make_tuple(p.x, p.y, p.z); };
+  auto key = [](const glm::vec3& p) { return std::make_tuple(p.x, p.y, p.z); };
   std::map<std::tuple<float, float, float>, std::uint32_t> index;
   std::vector<std::uint32_t> remap(mesh.positions.size());
   std::vector<glm::vec3> welded;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const auto [it, added] =
-        index.try_emplace(key(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()));
+    const auto [it, added] = index.try_emplace(key(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()));
     if (added)
       welded.push_back(mesh.positions[i]);
     remap[i] = it->second;
   }
-  for (glm::uvec3 &t : mesh.triangles)
+  for (glm::uvec3& t : mesh.triangles)
     t = glm::uvec3(remap[t[0]], remap[t[1]], remap[t[2]]);
   mesh.positions = std::move(welded);
   mesh.normals = compute_vertex_normals(mesh.positions, mesh.triangles, weighting);

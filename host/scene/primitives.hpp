@@ -37,7 +37,7 @@ constexpr unsigned long long max_scene_triangles = 1ull << 25;
 Mesh make_plane(double sx, double sz);
 // Axis-aligned box centred on the origin with edge lengths `size`: 24 vertices
 // (4 per face, face normals), 12 triangles.
-Mesh make_cube(const glm::dvec3 &size);
+Mesh make_cube(const glm::dvec3& size);
 // UV sphere, poles on y: one vertex per pole, (rings - 1) * segments others,
 // 2 * segments * (rings - 1) triangles. Needs segments >= 3, rings >= 2.
 Mesh make_sphere(double radius, int segments, int rings);
@@ -51,6 +51,6 @@ Mesh make_cylinder(double radius, double height, int segments);
 // Replaces a primitive's analytic normals by computed ones, with the OBJ
 // semantics of scene-format.md: corners at the same position are merged first
 // (normals are per position), so a recomputed cube has smooth corner normals.
-void weld_and_recompute_normals(Mesh &mesh, NormalWeighting weighting);
+void weld_and_recompute_normals(Mesh& mesh, NormalWeighting weighting);
 
 } // namespace clr

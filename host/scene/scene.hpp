@@ -25,8 +25,8 @@ enum class Projection { perspective, orthographic };
 struct Camera {
   glm::dvec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
   Projection projection = Projection::perspective;
-  double fov_y_deg = 45;     // perspective: full vertical field of view
-  double ortho_height = 2;   // orthographic: view height in world units
+  double fov_y_deg = 45;   // perspective: full vertical field of view
+  double ortho_height = 2; // orthographic: view height in world units
   double near = 0.1, far = 100;
 };
 
@@ -58,9 +58,9 @@ struct Light {
   glm::vec3 color{1.0f};
   float intensity = 1.0f;
   glm::dvec3 position{0, 0, 0};
-  glm::dvec3 direction{0, -1, 0}; // directional/spot: the direction light travels in (unit length)
-  double cutoff_deg = 90;         // spot half-angle, (0, 90]
-  double exponent = 0;            // spot fall-off exponent, >= 0
+  glm::dvec3 direction{0, -1, 0};  // directional/spot: the direction light travels in (unit length)
+  double cutoff_deg = 90;          // spot half-angle, (0, 90]
+  double exponent = 0;             // spot fall-off exponent, >= 0
   glm::dvec3 attenuation{0, 0, 1}; // [kc, kl, kq]
   Shadow shadow;
   std::optional<AreaLight> area;
@@ -79,20 +79,20 @@ enum class Cull { back, none };
 // per position index, as the contract says), one per (position, normal) pair
 // when the file's normals are used.
 struct Mesh {
-  std::string source;                     // file path or "primitive:sphere" (messages)
-  std::vector<glm::vec3> positions;       // per vertex
-  std::vector<glm::vec3> normals;         // per vertex, unit length or zero (zero: use face normal)
-  std::vector<glm::uvec3> triangles;      // vertex indices, counter-clockwise = front
+  std::string source;                      // file path or "primitive:sphere" (messages)
+  std::vector<glm::vec3> positions;        // per vertex
+  std::vector<glm::vec3> normals;          // per vertex, unit length or zero (zero: use face normal)
+  std::vector<glm::uvec3> triangles;       // vertex indices, counter-clockwise = front
   std::vector<std::uint32_t> tri_material; // per triangle: index into Scene::materials
 };
 
 struct Object {
   std::shared_ptr<const Mesh> mesh;
-  glm::dmat4 model{1.0};          // object -> world
+  glm::dmat4 model{1.0}; // object -> world
   Shading shading = Shading::phong;
   Cull cull = Cull::back;
   bool casts_shadows = true;
-  bool transparent = false;       // any of its materials has alpha < 1
+  bool transparent = false; // any of its materials has alpha < 1
   // Scene-level `material` of the object: overrides the mesh's (MTL) per-triangle
   // materials. Meshes are shared between objects, so the override lives here.
   std::int32_t material_override = -1; // index into Scene::materials, -1: none
@@ -115,7 +115,7 @@ struct Render {
 };
 
 struct Scene {
-  std::string path;     // the scene file, for messages
+  std::string path; // the scene file, for messages
   Image image;
   Camera camera;
   std::vector<Material> materials; // named scene materials, then MTL materials, then the default

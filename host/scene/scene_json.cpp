@@ -25,19 +25,19 @@ namespace fs = std::filesystem;
 namespace jr = json_reader;
 using nlohmann::json;
 
-constexpr const char *format_id = "clraster-scene/1";
+constexpr const char* format_id = "clraster-scene/1";
 constexpr long long max_image_side = 16384;
 constexpr long long max_image_samples = 1LL << 28; // width * height * samples
 
 // ------------------------------------------------------------ vector helpers
 
-double max_abs(const glm::dvec3 &v) {
+double max_abs(const glm::dvec3& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
 // The unit vector along v, scaled first so huge or tiny components neither
 // overflow nor underflow; fails on a zero vector.
-glm::dvec3 unit_vector(const jr::Node &node, const glm::dvec3 &v) {
+glm::dvec3 unit_vector(const jr::Node& node, const glm::dvec3& v) {
   const double m = max_abs(v);
   if (!(m > 0))
     node.fail("has zero length");
@@ -49,7 +49,7 @@ glm::dvec3 unit_vector(const jr::Node &node, const glm::dvec3 &v) {
 
 // ------------------------------------------------------------ image, camera, render
 
-Image parse_image(const jr::Node &node) {
+Image parse_image(const jr::Node& node) {
   const jr::Object o(node, {"width", "height", "background"});
   Image image;
   image.width = static_cast<int>(o.require("width").integer(1, max_image_side));
@@ -59,19 +59,17 @@ Image parse_image(const jr::Node &node) {
   return image;
 }
 
-void check_image_size(const jr::Node &node, const Image &image, const Render &render) {
+void check_image_size(const jr::Node& node, const Image& image, const Render& render) {
   const long long samples = 1LL * image.width * image.height * render.samples;
   if (samples > max_image_samples)
     node.fail(std::to_string(image.width) + " x " + std::to_string(image.height) + " pixels x " +
-              std::to_string(render.samples) + " samples is an absurd image size (" +
-              std::to_string(samples) +
+              std::to_string(render.samples) + " samples is an absurd image size (" + std::to_string(samples) +
               " samples; at most 2^28 = " + std::to_string(max_image_samples) + ")");
 }
 
-void parse_projection(const jr::Object &o, Camera &c) {
+void parse_projection(const jr::Object& o, Camera& c) {
   const std::string projection =
-      o.has("projection") ? o.require("projection").choice({"perspective", "orthographic"})
-                          : "perspective";
+      o.has("projection") ? o.require("projection").choice({"perspective", "orthographic"}) : "perspective";
   // Both keys are validated whatever the projection, so an override that
   // switches `projection` keeps the file valid.
   if (const auto fov = o.get("fov_y"))
@@ -84,36 +82,35 @@ void parse_projection(const jr::Object &o, Camera &c) {
   }
 }
 
-void parse_clip_planes(const jr::Object &o, Camera &c) {
+void parse_clip_planes(const jr::Object& o, Camera& c) {
   const auto near = o.get("near"), far = o.get("far");
   if (near)
     c.near = near->number(jr::above(0));
   if (far)
     c.far = far->number(jr::above(0));
   if (!(c.far > c.near)) {
-    const jr::Node &at = far ? *far : *near;
-    at.fail("near (" + format_number(c.near) + ") must be less than far (" + format_number(c.far) +
-            ")" + (far ? "" : "; far defaults to 100"));
+    const jr::Node& at = far ? *far : *near;
+    at.fail("near (" + format_number(c.near) + ") must be less than far (" + format_number(c.far) + ")" +
+            (far ? "" : "; far defaults to 100"));
   }
 }
 
-void check_view(const jr::Object &o, const Camera &c) {
+void check_view(const jr::Object& o, const Camera& c) {
   const jr::Node target = o.require("target");
   const glm::dvec3 dir = c.target - c.eye;
   if (!std::isfinite(max_abs(dir)))
     target.fail("target - eye overflows");
   if (max_abs(dir) == 0)
     target.fail("equals eye, so the camera has no view direction");
-  const jr::Node up = o.has("up") ? o.require("up")
-                                  : jr::Node(o.node().json(), jr::child_path(o.node().path(), "up"),
-                                             o.node().file());
+  const jr::Node up =
+      o.has("up") ? o.require("up") : jr::Node(o.node().json(), jr::child_path(o.node().path(), "up"), o.node().file());
   const glm::dvec3 u = unit_vector(up, c.up);
   const glm::dvec3 d = unit_vector(target, dir);
   if (glm::length(glm::cross(u, d)) < 1e-6)
     up.fail("is parallel to the view direction (target - eye)");
 }
 
-Camera parse_camera(const jr::Node &node) {
+Camera parse_camera(const jr::Node& node) {
   const jr::Object o(node, {"eye", "target", "up", "projection", "fov_y", "height", "near", "far"});
   Camera c;
   c.eye = o.require("eye").vec3();
@@ -126,16 +123,15 @@ Camera parse_camera(const jr::Node &node) {
   return c;
 }
 
-Render parse_render(const jr::Node &node) {
+Render parse_render(const jr::Node& node) {
   const jr::Object o(node, {"reflection", "transparency", "samples", "perspective_correct"});
   Render r;
   if (const auto refl = o.get("reflection"))
-    r.reflection = refl->choice({"phong", "blinn-phong"}) == "phong" ? Reflection::phong
-                                                                     : Reflection::blinn_phong;
+    r.reflection = refl->choice({"phong", "blinn-phong"}) == "phong" ? Reflection::phong : Reflection::blinn_phong;
   if (const auto t = o.get("transparency")) {
     const jr::Object to(*t, {"method", "max_layers"});
     if (const auto m = to.get("method")) {
-      const std::string &s = m->choice({"linked-list", "sorted", "weighted", "none"});
+      const std::string& s = m->choice({"linked-list", "sorted", "weighted", "none"});
       r.transparency = s == "linked-list" ? Transparency::linked_list
                        : s == "sorted"    ? Transparency::sorted
                        : s == "weighted"  ? Transparency::weighted
@@ -156,7 +152,7 @@ Render parse_render(const jr::Node &node) {
 
 // ------------------------------------------------------------ materials
 
-Material parse_material(const jr::Node &node, const std::string &name) {
+Material parse_material(const jr::Node& node, const std::string& name) {
   const jr::Object o(node, {"ka", "kd", "ks", "ke", "ns", "alpha"});
   const jr::Range unit = jr::closed(0, 1);
   Material m;
@@ -179,9 +175,8 @@ Material parse_material(const jr::Node &node, const std::string &name) {
 
 // ------------------------------------------------------------ lights
 
-const std::vector<std::string_view> all_light_keys = {
-    "type",   "color",    "intensity",   "position", "direction",
-    "cutoff", "exponent", "attenuation", "shadow",   "area"};
+const std::vector<std::string_view> all_light_keys = {"type",   "color",    "intensity",   "position", "direction",
+                                                      "cutoff", "exponent", "attenuation", "shadow",   "area"};
 
 std::vector<std::string_view> light_keys(LightType type) {
   switch (type) {
@@ -197,7 +192,7 @@ std::vector<std::string_view> light_keys(LightType type) {
   return all_light_keys;
 }
 
-AreaLight parse_area(const jr::Node &node, LightType type) {
+AreaLight parse_area(const jr::Node& node, LightType type) {
   if (type != LightType::point && type != LightType::spot)
     node.fail("an area light needs a position (point or spot light)");
   const jr::Object o(node, {"size", "samples"});
@@ -210,10 +205,10 @@ AreaLight parse_area(const jr::Node &node, LightType type) {
   return a;
 }
 
-Shadow parse_shadow(const jr::Node &node, LightType type, std::optional<AreaLight> &area) {
+Shadow parse_shadow(const jr::Node& node, LightType type, std::optional<AreaLight>& area) {
   const jr::Object o(node, {"method", "resolution", "bias", "pcf", "plane", "area"});
   Shadow s;
-  const std::string &method = o.require("method").choice({"none", "map", "volume", "planar"});
+  const std::string& method = o.require("method").choice({"none", "map", "volume", "planar"});
   s.method = method == "none"     ? ShadowMethod::none
              : method == "map"    ? ShadowMethod::map
              : method == "volume" ? ShadowMethod::volume
@@ -242,29 +237,28 @@ Shadow parse_shadow(const jr::Node &node, LightType type, std::optional<AreaLigh
   return s;
 }
 
-LightType parse_light_type(const jr::Node &node) {
+LightType parse_light_type(const jr::Node& node) {
   if (!node.json().is_object())
     node.fail("expected a light object, got " + jr::describe(node.json()));
   const auto it = node.json().find("type");
-  const jr::Node type(it == node.json().end() ? node.json() : *it,
-                      jr::child_path(node.path(), "type"), node.file());
+  const jr::Node type(it == node.json().end() ? node.json() : *it, jr::child_path(node.path(), "type"), node.file());
   if (it == node.json().end())
     type.fail("missing required key (ambient, point, directional or spot)");
-  const std::string &t = type.choice({"ambient", "point", "directional", "spot"});
+  const std::string& t = type.choice({"ambient", "point", "directional", "spot"});
   return t == "ambient"       ? LightType::ambient
          : t == "point"       ? LightType::point
          : t == "directional" ? LightType::directional
                               : LightType::spot;
 }
 
-const char *light_type_name(LightType t) {
+const char* light_type_name(LightType t) {
   return t == LightType::ambient       ? "an ambient"
          : t == LightType::point       ? "a point"
          : t == LightType::directional ? "a directional"
                                        : "a spot";
 }
 
-void parse_light_geometry(const jr::Object &o, Light &l) {
+void parse_light_geometry(const jr::Object& o, Light& l) {
   if (l.type == LightType::point || l.type == LightType::spot)
     l.position = o.require("position").vec3();
   if (l.type == LightType::directional || l.type == LightType::spot) {
@@ -284,14 +278,13 @@ void parse_light_geometry(const jr::Object &o, Light &l) {
   }
 }
 
-Light parse_light(const jr::Node &node) {
+Light parse_light(const jr::Node& node) {
   Light l;
   l.type = parse_light_type(node);
   const std::vector<std::string_view> allowed = light_keys(l.type);
   for (const std::string_view key : all_light_keys)
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      jr::reject_key(node, key,
-                     "does not apply to " + std::string(light_type_name(l.type)) + " light");
+      jr::reject_key(node, key, "does not apply to " + std::string(light_type_name(l.type)) + " light");
   const jr::Object o(node, allowed);
   if (const auto c = o.get("color"))
     l.color = glm::vec3(c->colour(jr::at_least(0)));
@@ -310,7 +303,7 @@ Light parse_light(const jr::Node &node) {
 
 // ------------------------------------------------------------ transforms
 
-glm::dmat4 parse_matrix(const jr::Node &node) {
+glm::dmat4 parse_matrix(const jr::Node& node) {
   const std::vector<double> v = node.numbers(16);
   glm::dmat4 m;
   for (int c = 0; c < 4; ++c)
@@ -325,14 +318,14 @@ glm::dmat4 parse_matrix(const jr::Node &node) {
   return m;
 }
 
-glm::dvec3 parse_scale(const jr::Node &node) {
+glm::dvec3 parse_scale(const jr::Node& node) {
   const glm::dvec3 s = node.is_number() ? glm::dvec3(node.number()) : node.vec3();
   if (s.x == 0 || s.y == 0 || s.z == 0)
     node.fail("a zero scale makes the object degenerate");
   return s;
 }
 
-glm::dmat4 parse_transform(const jr::Node &node) {
+glm::dmat4 parse_transform(const jr::Node& node) {
   const jr::Object o(node, {"translate", "rotate", "scale", "matrix"});
   if (const auto m = o.get("matrix")) {
     if (o.has("translate") || o.has("rotate") || o.has("scale"))
@@ -354,12 +347,11 @@ glm::dmat4 parse_transform(const jr::Node &node) {
 
 // ------------------------------------------------------------ objects and meshes
 
-const std::vector<std::string_view> object_keys = {
-    "mesh", "primitive", "material", "transform", "shading", "normals", "cull", "casts_shadows"};
-const std::vector<std::string_view> primitive_param_keys = {"size",   "radius",   "tube",
-                                                            "height", "segments", "rings"};
+const std::vector<std::string_view> object_keys = {"mesh",    "primitive", "material", "transform",
+                                                   "shading", "normals",   "cull",     "casts_shadows"};
+const std::vector<std::string_view> primitive_param_keys = {"size", "radius", "tube", "height", "segments", "rings"};
 
-std::vector<std::string_view> primitive_params(const std::string &kind) {
+std::vector<std::string_view> primitive_params(const std::string& kind) {
   if (kind == "plane" || kind == "cube")
     return {"size"};
   if (kind == "sphere")
@@ -371,15 +363,15 @@ std::vector<std::string_view> primitive_params(const std::string &kind) {
   return {};
 }
 
-NormalSource parse_normals(const jr::Node &node) {
-  const std::string &s = node.choice({"mesh", "average", "area", "angle"});
+NormalSource parse_normals(const jr::Node& node) {
+  const std::string& s = node.choice({"mesh", "average", "area", "angle"});
   return s == "mesh"      ? NormalSource::mesh
          : s == "average" ? NormalSource::average
          : s == "area"    ? NormalSource::area
                           : NormalSource::angle;
 }
 
-const char *normals_name(NormalSource n) {
+const char* normals_name(NormalSource n) {
   switch (n) {
   case NormalSource::file_or_area:
     return "default";
@@ -417,17 +409,16 @@ struct Geometry {
 
 class SceneBuilder {
 public:
-  SceneBuilder(const fs::path &base_dir, const std::string &file)
-      : base_dir_(base_dir), file_(file) {
+  SceneBuilder(const fs::path& base_dir, const std::string& file) : base_dir_(base_dir), file_(file) {
     scene_.path = file;
   }
 
-  Scene &scene() { return scene_; }
+  Scene& scene() { return scene_; }
 
-  void parse_materials(const jr::Node &node) {
+  void parse_materials(const jr::Node& node) {
     if (!node.json().is_object())
       node.fail("expected an object of named materials, got " + jr::describe(node.json()));
-    for (const auto &[name, value] : node.json().items()) {
+    for (const auto& [name, value] : node.json().items()) {
       if (jr::is_extension_key(name))
         continue; // free for extensions and comments here too
       const jr::Node m(value, jr::child_path(node.path(), name), file_);
@@ -438,22 +429,19 @@ public:
     }
   }
 
-  void parse_object(const jr::Node &node) {
+  void parse_object(const jr::Node& node) {
     if (!node.json().is_object())
       node.fail("expected an object, got " + jr::describe(node.json()));
-    const bool has_mesh = node.json().contains("mesh"),
-               has_primitive = node.json().contains("primitive");
+    const bool has_mesh = node.json().contains("mesh"), has_primitive = node.json().contains("primitive");
     if (has_mesh == has_primitive)
-      node.fail(has_mesh ? "has both 'mesh' and 'primitive' (choose one)"
-                         : "needs either 'mesh' or 'primitive'");
+      node.fail(has_mesh ? "has both 'mesh' and 'primitive' (choose one)" : "needs either 'mesh' or 'primitive'");
     const std::string kind = has_primitive ? primitive_kind(node) : "";
     std::vector<std::string_view> allowed = object_keys;
     const std::vector<std::string_view> params = primitive_params(kind);
     allowed.insert(allowed.end(), params.begin(), params.end());
     for (const std::string_view key : primitive_param_keys)
       if (std::find(params.begin(), params.end(), key) == params.end())
-        jr::reject_key(node, key,
-                       has_mesh ? "applies only to primitives" : "does not apply to a " + kind);
+        jr::reject_key(node, key, has_mesh ? "applies only to primitives" : "does not apply to a " + kind);
     const jr::Object o(node, allowed);
     PendingObject p = parse_object_settings(o);
     p.geometry = has_mesh ? load_mesh(o, p.normals) : make_primitive(o, kind, p.normals);
@@ -465,7 +453,7 @@ public:
     Material fallback;
     fallback.name = "(default)";
     scene_.materials.push_back(fallback);
-    for (PendingObject &p : pending_) {
+    for (PendingObject& p : pending_) {
       p.object.mesh = final_mesh(p);
       if (p.material)
         p.object.material_override = static_cast<std::int32_t>(*p.material);
@@ -479,12 +467,12 @@ public:
   }
 
 private:
-  std::string primitive_kind(const jr::Node &node) const {
+  std::string primitive_kind(const jr::Node& node) const {
     const jr::Node k(node.json()["primitive"], jr::child_path(node.path(), "primitive"), file_);
     return k.choice({"plane", "cube", "sphere", "torus", "cylinder"});
   }
 
-  PendingObject parse_object_settings(const jr::Object &o) {
+  PendingObject parse_object_settings(const jr::Object& o) {
     PendingObject p;
     p.path = o.node().path();
     if (const auto m = o.get("material"))
@@ -492,10 +480,8 @@ private:
     if (const auto t = o.get("transform"))
       p.object.model = parse_transform(*t);
     if (const auto s = o.get("shading")) {
-      const std::string &v = s->choice({"flat", "gouraud", "phong"});
-      p.object.shading = v == "flat"      ? Shading::flat
-                         : v == "gouraud" ? Shading::gouraud
-                                          : Shading::phong;
+      const std::string& v = s->choice({"flat", "gouraud", "phong"});
+      p.object.shading = v == "flat" ? Shading::flat : v == "gouraud" ? Shading::gouraud : Shading::phong;
     }
     if (const auto n = o.get("normals"))
       p.normals = parse_normals(*n);
@@ -506,13 +492,13 @@ private:
     return p;
   }
 
-  std::uint32_t material_reference(const jr::Node &node) const {
-    const std::string &name = node.string();
+  std::uint32_t material_reference(const jr::Node& node) const {
+    const std::string& name = node.string();
     const auto it = material_index_.find(name);
     if (it != material_index_.end())
       return it->second;
     std::vector<std::string_view> names;
-    for (const auto &[n, i] : material_index_)
+    for (const auto& [n, i] : material_index_)
       names.push_back(n);
     if (const auto best = jr::closest(name, names))
       node.fail("unknown material " + quote(name) + " (did you mean " + quote(*best) + "?)");
@@ -520,21 +506,19 @@ private:
     for (const std::string_view n : names)
       list += (list.empty() ? "" : ", ") + quote(n);
     node.fail("unknown material " + quote(name) +
-              (names.empty() ? " (the scene defines no materials)"
-                             : " (the scene defines " + list + ")"));
+              (names.empty() ? " (the scene defines no materials)" : " (the scene defines " + list + ")"));
   }
 
   // Loads the OBJ once per file and returns its geometry key.
-  std::string load_mesh(const jr::Object &o, NormalSource normals) {
+  std::string load_mesh(const jr::Object& o, NormalSource normals) {
     const jr::Node node = o.require("mesh");
-    const std::string &rel = node.string();
+    const std::string& rel = node.string();
     if (rel.empty())
       node.fail("empty mesh path");
     const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir_ / rel;
     const std::string label = path.lexically_normal().generic_string();
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext != ".obj")
       node.fail(quote(label) + ": only Wavefront OBJ (.obj) meshes are supported");
     std::error_code ec;
@@ -544,44 +528,40 @@ private:
     const std::string key = "obj:" + (ec ? label : canonical.generic_string());
     if (!geometry_.count(key))
       add_obj(node, path, label, key);
-    const ObjData &obj = *geometry_.at(key).obj;
+    const ObjData& obj = *geometry_.at(key).obj;
     if (normals == NormalSource::mesh && !obj.all_corners_have_normals())
-      o.require("normals").fail(
-          obj.label + ": line " + std::to_string(obj.first_line_without_normal) +
-          ": a face corner has no normal (vn), but \"mesh\" needs one on every corner");
+      o.require("normals").fail(obj.label + ": line " + std::to_string(obj.first_line_without_normal) +
+                                ": a face corner has no normal (vn), but \"mesh\" needs one on every corner");
     return key;
   }
 
-  void add_obj(const jr::Node &node, const fs::path &path, const std::string &label,
-               const std::string &key) {
+  void add_obj(const jr::Node& node, const fs::path& path, const std::string& label, const std::string& key) {
     Geometry g;
     try {
       g.obj = load_obj(path, label);
-    } catch (const SceneError &e) {
+    } catch (const SceneError& e) {
       node.fail(e.what()); // "<scene>: objects[i].mesh: <obj>: line n: reason"
     }
     g.material_base = static_cast<std::uint32_t>(scene_.materials.size());
-    for (const Material &m : g.obj->materials)
+    for (const Material& m : g.obj->materials)
       scene_.materials.push_back(m);
-    for (const std::string &name : g.obj->unknown_materials)
+    for (const std::string& name : g.obj->unknown_materials)
       unknown_usemtl_[key].push_back(name);
     geometry_.emplace(key, std::move(g));
   }
 
-  std::string make_primitive(const jr::Object &o, const std::string &kind, NormalSource normals) {
+  std::string make_primitive(const jr::Object& o, const std::string& kind, NormalSource normals) {
     std::string key = "primitive:" + kind;
     for (const std::string_view param : primitive_params(kind))
       if (const auto v = o.get(param))
-        key += " " + std::string(param) + "=" +
-               v->json().dump(-1, ' ', false, json::error_handler_t::replace);
+        key += " " + std::string(param) + "=" + v->json().dump(-1, ' ', false, json::error_handler_t::replace);
     key += std::string(" normals=") + normals_name(normals);
     if (!geometry_.count(key)) {
       Geometry g;
       g.primitive = generate(o, kind, primitive_triangles_);
       if (normals != NormalSource::file_or_area && normals != NormalSource::mesh)
         weld_and_recompute_normals(*g.primitive, weighting_of(normals));
-      std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(),
-                ObjData::default_material);
+      std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(), ObjData::default_material);
       geometry_.emplace(key, std::move(g));
     }
     return key;
@@ -591,7 +571,7 @@ private:
   // distinct primitive mesh of the scene so far, which may not exceed
   // primitive_defaults::max_scene_triangles (checked before any allocation: a
   // few maximal tessellations would otherwise need tens of GB).
-  static Mesh generate(const jr::Object &o, const std::string &kind, std::uint64_t &budget_used) {
+  static Mesh generate(const jr::Object& o, const std::string& kind, std::uint64_t& budget_used) {
     namespace d = primitive_defaults;
     auto positive = [&](std::string_view key, double fallback) {
       const auto v = o.get(key);
@@ -609,12 +589,14 @@ private:
       budget_used += triangles;
     };
     if (kind == "sphere" || kind == "torus" || kind == "cylinder") {
-      const std::uint64_t seg = static_cast<std::uint64_t>(count("segments", 3, kind == "sphere" ? d::sphere_segments
-                                                                           : kind == "torus" ? d::torus_segments
-                                                                                             : d::cylinder_segments));
+      const std::uint64_t seg = static_cast<std::uint64_t>(count("segments", 3,
+                                                                 kind == "sphere"  ? d::sphere_segments
+                                                                 : kind == "torus" ? d::torus_segments
+                                                                                   : d::cylinder_segments));
       const std::uint64_t rings =
-          kind == "cylinder" ? 0 : static_cast<std::uint64_t>(count("rings", kind == "sphere" ? 2 : 3,
-                                                                    kind == "sphere" ? d::sphere_rings : d::torus_rings));
+          kind == "cylinder" ? 0
+                             : static_cast<std::uint64_t>(count("rings", kind == "sphere" ? 2 : 3,
+                                                                kind == "sphere" ? d::sphere_rings : d::torus_rings));
       spend(kind == "sphere" ? 2 * seg * (rings - 1) : kind == "torus" ? 2 * seg * rings : 4 * seg);
     } else {
       spend(kind == "plane" ? 2 : 12);
@@ -625,8 +607,7 @@ private:
         const double s = size->number(jr::above(0));
         return make_plane(s, s);
       }
-      const std::vector<double> s =
-          size ? size->numbers(2, jr::above(0)) : std::vector<double>(2, d::plane_size);
+      const std::vector<double> s = size ? size->numbers(2, jr::above(0)) : std::vector<double>(2, d::plane_size);
       return make_plane(s[0], s[1]);
     }
     if (kind == "cube") {
@@ -639,14 +620,12 @@ private:
       return make_cube({s[0], s[1], s[2]});
     }
     if (kind == "sphere")
-      return make_sphere(positive("radius", d::sphere_radius),
-                         count("segments", 3, d::sphere_segments),
+      return make_sphere(positive("radius", d::sphere_radius), count("segments", 3, d::sphere_segments),
                          count("rings", 2, d::sphere_rings));
     if (kind == "torus")
       return make_torus(positive("radius", d::torus_radius), positive("tube", d::torus_tube),
                         count("segments", 3, d::torus_segments), count("rings", 3, d::torus_rings));
-    return make_cylinder(positive("radius", d::cylinder_radius),
-                         positive("height", d::cylinder_height),
+    return make_cylinder(positive("radius", d::cylinder_radius), positive("height", d::cylinder_height),
                          count("segments", 3, d::cylinder_segments));
   }
 
@@ -654,41 +633,39 @@ private:
   // normals mode: tri_material holds the MTL materials (or the default) as
   // Scene::materials indices; a scene-level `material` is the object's
   // material_override and leaves the shared mesh alone.
-  std::shared_ptr<const Mesh> final_mesh(const PendingObject &p) {
+  std::shared_ptr<const Mesh> final_mesh(const PendingObject& p) {
     const std::string key = p.geometry + " normals=" + normals_name(p.normals);
     if (const auto it = meshes_.find(key); it != meshes_.end())
       return it->second;
-    const Geometry &g = geometry_.at(p.geometry);
+    const Geometry& g = geometry_.at(p.geometry);
     Mesh mesh = g.obj ? build_mesh(*g.obj, p.normals) : *g.primitive;
-    for (std::uint32_t &m : mesh.tri_material)
+    for (std::uint32_t& m : mesh.tri_material)
       m = m == ObjData::default_material ? default_material_ : g.material_base + m;
     auto shared = std::make_shared<const Mesh>(std::move(mesh));
     meshes_.emplace(key, shared);
     return shared;
   }
 
-  void warn_unknown_usemtl(const PendingObject &p) {
+  void warn_unknown_usemtl(const PendingObject& p) {
     const auto it = unknown_usemtl_.find(p.geometry);
     if (it == unknown_usemtl_.end())
       return;
-    for (const std::string &name : it->second) {
-      const std::string w =
-          file_ + ": " + p.path + ".mesh: " + geometry_.at(p.geometry).obj->label + ": usemtl " +
-          quote(name) +
-          " names no material of its mtllib files; those faces use the default material";
+    for (const std::string& name : it->second) {
+      const std::string w = file_ + ": " + p.path + ".mesh: " + geometry_.at(p.geometry).obj->label + ": usemtl " +
+                            quote(name) +
+                            " names no material of its mtllib files; those faces use the default material";
       if (warned_.insert(p.geometry + "\n" + name).second) // once per file and name
         scene_.warnings.push_back(w);
     }
   }
 
   // The contract: an object is transparent when any of its materials has alpha < 1.
-  bool is_transparent(const Object &object) const {
+  bool is_transparent(const Object& object) const {
     if (object.material_override >= 0)
       return scene_.materials[static_cast<std::size_t>(object.material_override)].alpha < 1.0f;
-    const std::vector<std::uint32_t> &tri = object.mesh->tri_material;
+    const std::vector<std::uint32_t>& tri = object.mesh->tri_material;
     std::set<std::uint32_t> used(tri.begin(), tri.end());
-    return std::any_of(used.begin(), used.end(),
-                       [&](std::uint32_t m) { return scene_.materials[m].alpha < 1.0f; });
+    return std::any_of(used.begin(), used.end(), [&](std::uint32_t m) { return scene_.materials[m].alpha < 1.0f; });
   }
 
   fs::path base_dir_;
@@ -704,12 +681,12 @@ private:
   std::uint32_t default_material_ = 0;
 };
 
-void check_format(const jr::Node &root) {
+void check_format(const jr::Node& root) {
   const auto it = root.json().find("format");
   const jr::Node f(it == root.json().end() ? root.json() : *it, "format", root.file());
   if (it == root.json().end())
     f.fail("missing required key (expected \"" + std::string(format_id) + "\")");
-  const std::string &s = f.string();
+  const std::string& s = f.string();
   if (s != format_id)
     f.fail(quote(s) + " is not a supported format (expected \"" + std::string(format_id) + "\")");
 }
@@ -720,7 +697,7 @@ void check_format(const jr::Node &root) {
 // with its JSON path, from the parser's event stream.
 class DuplicateKeyCheck {
 public:
-  bool operator()(int, json::parse_event_t event, json &parsed) {
+  bool operator()(int, json::parse_event_t event, json& parsed) {
     switch (event) {
     case json::parse_event_t::object_start:
       stack_.emplace_back().array = false;
@@ -729,7 +706,7 @@ public:
       stack_.emplace_back().array = true;
       break;
     case json::parse_event_t::key: {
-      Frame &f = stack_.back();
+      Frame& f = stack_.back();
       f.key = parsed.get<std::string>();
       if (!f.keys.insert(f.key).second && duplicate_.empty())
         duplicate_ = path();
@@ -746,7 +723,7 @@ public:
     }
     return true;
   }
-  const std::string &duplicate() const { return duplicate_; }
+  const std::string& duplicate() const { return duplicate_; }
 
 private:
   struct Frame {
@@ -761,7 +738,7 @@ private:
   }
   std::string path() const {
     std::string p;
-    for (const Frame &f : stack_)
+    for (const Frame& f : stack_)
       p = f.array ? jr::index_path(p, f.index) : jr::child_path(p, f.key);
     return p;
   }
@@ -776,7 +753,7 @@ std::string one_line(std::string s) {
 }
 
 // nlohmann's message without its "[json.exception.parse_error.101] " prefix.
-std::string json_reason(const json::exception &e) {
+std::string json_reason(const json::exception& e) {
   std::string s = e.what();
   if (!s.empty() && s.front() == '[') {
     const std::size_t end = s.find("] ");
@@ -786,23 +763,21 @@ std::string json_reason(const json::exception &e) {
   return one_line(s);
 }
 
-json parse_scene_text(const std::string &text, const std::string &label) {
+json parse_scene_text(const std::string& text, const std::string& label) {
   auto check = std::make_shared<DuplicateKeyCheck>();
   json doc;
   try {
-    doc = json::parse(text, [check](int depth, json::parse_event_t event, json &parsed) {
-      return (*check)(depth, event, parsed);
-    });
-  } catch (const json::exception &e) {
+    doc = json::parse(
+        text, [check](int depth, json::parse_event_t event, json& parsed) { return (*check)(depth, event, parsed); });
+  } catch (const json::exception& e) {
     throw SceneError(label, "", "invalid JSON: " + json_reason(e));
   }
   if (!check->duplicate().empty())
-    throw SceneError(label, check->duplicate(),
-                     "duplicate key (JSON would silently keep only the last)");
+    throw SceneError(label, check->duplicate(), "duplicate key (JSON would silently keep only the last)");
   return doc;
 }
 
-std::string read_text(const fs::path &path, const std::string &label) {
+std::string read_text(const fs::path& path, const std::string& label) {
   std::error_code ec;
   if (!fs::exists(path, ec))
     throw SceneError(label, "", "scene file not found");
@@ -822,8 +797,7 @@ struct PathSegment {
   std::string key;
 };
 
-template <class Fail>
-PathSegment bracket_segment(const std::string &path, std::size_t &i, const Fail &fail) {
+template <class Fail> PathSegment bracket_segment(const std::string& path, std::size_t& i, const Fail& fail) {
   const std::size_t close = path[i + 1] == '"' ? path.find("\"]", i + 2) : path.find(']', i);
   if (close == std::string::npos)
     fail("unclosed '[' in the path");
@@ -831,7 +805,7 @@ PathSegment bracket_segment(const std::string &path, std::size_t &i, const Fail 
   if (path[i + 1] == '"') { // ["odd key"], as messages print keys that are not identifiers
     try {
       seg.key = json::parse(path.substr(i + 1, close + 1 - (i + 1))).get<std::string>();
-    } catch (const json::exception &) {
+    } catch (const json::exception&) {
       fail("bad quoted key in the path");
     }
     i = close + 2;
@@ -846,8 +820,7 @@ PathSegment bracket_segment(const std::string &path, std::size_t &i, const Fail 
   return seg;
 }
 
-template <class Fail>
-std::vector<PathSegment> parse_override_path(const std::string &path, const Fail &fail) {
+template <class Fail> std::vector<PathSegment> parse_override_path(const std::string& path, const Fail& fail) {
   std::vector<PathSegment> segments;
   std::size_t i = 0;
   while (i < path.size()) {
@@ -872,31 +845,30 @@ std::vector<PathSegment> parse_override_path(const std::string &path, const Fail
   return segments;
 }
 
-std::string trimmed(const std::string &s) {
+std::string trimmed(const std::string& s) {
   const std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
 } // namespace
 
-void apply_override(json &doc, const std::string &assignment, const std::string &file_label) {
+void apply_override(json& doc, const std::string& assignment, const std::string& file_label) {
   const std::string where = "override " + quote(assignment);
-  const auto fail = [&](const std::string &reason) { throw SceneError(file_label, where, reason); };
+  const auto fail = [&](const std::string& reason) { throw SceneError(file_label, where, reason); };
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos)
     fail("expected path=value (e.g. render.samples=4)");
-  const std::vector<PathSegment> segments =
-      parse_override_path(trimmed(assignment.substr(0, eq)), fail);
-  json *cur = &doc;
+  const std::vector<PathSegment> segments = parse_override_path(trimmed(assignment.substr(0, eq)), fail);
+  json* cur = &doc;
   std::string walked;
-  for (const PathSegment &seg : segments) {
+  for (const PathSegment& seg : segments) {
     const std::string name = walked.empty() ? "the scene" : walked;
     if (seg.is_index) {
       if (!cur->is_array())
         fail(name + " is " + jr::describe(*cur) + ", not an array");
       if (seg.index >= cur->size())
-        fail(jr::index_path(walked, seg.index) + " does not exist (" + name + " has " +
-             std::to_string(cur->size()) + " elements)");
+        fail(jr::index_path(walked, seg.index) + " does not exist (" + name + " has " + std::to_string(cur->size()) +
+             " elements)");
       cur = &(*cur)[seg.index];
       walked = jr::index_path(walked, seg.index);
     } else {
@@ -911,22 +883,21 @@ void apply_override(json &doc, const std::string &assignment, const std::string 
   const std::string text = assignment.substr(eq + 1);
   try {
     *cur = json::parse(text);
-  } catch (const json::parse_error &) {
+  } catch (const json::parse_error&) {
     *cur = text; // not JSON: the value is the text itself
-  } catch (const json::exception &e) {
+  } catch (const json::exception& e) {
     fail("value " + quote(text) + ": " + json_reason(e));
   }
 }
 
-Scene load_scene_json(const json &doc, const fs::path &base_dir, const std::string &file_label) {
+Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::string& file_label) {
   const jr::Node root(doc, "", file_label);
   if (!doc.is_object())
     root.fail("a scene must be a JSON object, got " + jr::describe(doc));
   check_format(root);
-  const jr::Object o(root,
-                     {"format", "image", "camera", "materials", "lights", "objects", "render"});
+  const jr::Object o(root, {"format", "image", "camera", "materials", "lights", "objects", "render"});
   SceneBuilder b(base_dir, file_label);
-  Scene &scene = b.scene();
+  Scene& scene = b.scene();
   const jr::Node image = o.require("image");
   scene.image = parse_image(image);
   if (const auto r = o.get("render"))
@@ -936,19 +907,19 @@ Scene load_scene_json(const json &doc, const fs::path &base_dir, const std::stri
   if (const auto m = o.get("materials"))
     b.parse_materials(*m);
   if (const auto lights = o.get("lights"))
-    for (const jr::Node &l : lights->elements())
+    for (const jr::Node& l : lights->elements())
       scene.lights.push_back(parse_light(l));
   if (const auto objects = o.get("objects"))
-    for (const jr::Node &obj : objects->elements())
+    for (const jr::Node& obj : objects->elements())
       b.parse_object(obj);
   b.finish();
   return std::move(scene);
 }
 
-Scene load_scene_file(const fs::path &path, const std::vector<std::string> &overrides) {
+Scene load_scene_file(const fs::path& path, const std::vector<std::string>& overrides) {
   const std::string label = path.generic_string();
   json doc = parse_scene_text(read_text(path, label), label);
-  for (const std::string &o : overrides)
+  for (const std::string& o : overrides)
     apply_override(doc, o, label);
   return load_scene_json(doc, path.parent_path(), label);
 }

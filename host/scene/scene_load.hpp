@@ -19,8 +19,7 @@ Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::
 
 // Validates JSON already in memory; relative mesh paths resolve against
 // `base_dir`; `file_label` names the source in error messages.
-Scene load_scene_json(const nlohmann::json& doc, const std::filesystem::path& base_dir,
-                      const std::string& file_label);
+Scene load_scene_json(const nlohmann::json& doc, const std::filesystem::path& base_dir, const std::string& file_label);
 
 // Applies one "path=value" override to `doc` (value parsed as JSON, else as a string).
 void apply_override(nlohmann::json& doc, const std::string& assignment, const std::string& file_label);

@@ -7,16 +7,18 @@
 
 /* items: 9 floats each (p.xyz, n.xyz, v.xyz, all view space), 16-aligned count. */
 __kernel void lighting_probe(__global const float* items, __global const uint* item_material,
-                             __global const clr_Material* mats, __global const clr_Light* lights,
-                             uint light, __global float* out, uint block_count) {
+                             __global const clr_Material* mats, __global const clr_Light* lights, uint light,
+                             __global float* out, uint block_count) {
   uint block = get_global_id(0);
   if (block >= block_count)
     return;
   uint16 i = (uint16)(block * 16) + (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   uint16 b = i * 9u;
   clr_v3 p = v3(CLR_GATHER16_ARRAY(items, b), CLR_GATHER16_ARRAY(items, b + 1u), CLR_GATHER16_ARRAY(items, b + 2u));
-  clr_v3 n = v3(CLR_GATHER16_ARRAY(items, b + 3u), CLR_GATHER16_ARRAY(items, b + 4u), CLR_GATHER16_ARRAY(items, b + 5u));
-  clr_v3 v = v3(CLR_GATHER16_ARRAY(items, b + 6u), CLR_GATHER16_ARRAY(items, b + 7u), CLR_GATHER16_ARRAY(items, b + 8u));
+  clr_v3 n =
+      v3(CLR_GATHER16_ARRAY(items, b + 3u), CLR_GATHER16_ARRAY(items, b + 4u), CLR_GATHER16_ARRAY(items, b + 5u));
+  clr_v3 v =
+      v3(CLR_GATHER16_ARRAY(items, b + 6u), CLR_GATHER16_ARRAY(items, b + 7u), CLR_GATHER16_ARRAY(items, b + 8u));
   clr_Mat16 m = clr_material_gather(mats, vload16(block, item_material));
   clr_v3 c = clr_light_contribution(lights + light, p, n, v, &m);
   vstore16(c.x, block, out);

@@ -50,7 +50,9 @@ Pixels read_pixels(const fs::path& path) {
   return p;
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 // Runs a shell command, returns its exit status (-1 if it did not exit normally).
 int run(const std::string& command) {
@@ -80,8 +82,8 @@ TEST(Gallery, SmallGalleryRendersEverySceneIntoTheContactSheet) {
   const fs::path out = scratch_dir("gallery");
   const fs::path log = out / "gallery.log";
   const std::string command = "bash " + quoted(source_dir() / "scripts" / "gallery.sh") + " " +
-                              quoted(clraster_binary()) + " " + quoted(out / "sheet") + " --small > " +
-                              quoted(log) + " 2>&1";
+                              quoted(clraster_binary()) + " " + quoted(out / "sheet") + " --small > " + quoted(log) +
+                              " 2>&1";
   ASSERT_EQ(run(command), 0) << command << "\n" << read_text(log);
 
   // One render per scene, at a quarter of the scene's size (rounded up).
@@ -154,8 +156,8 @@ TEST(Gallery, TermScenesAreFiniteAndAddUpToTheFullModel) {
   for (const char* name : names) {
     const fs::path exr = out / (std::string(name) + ".exr");
     const std::string command = quoted(clraster_binary()) + " render " +
-                                quoted(source_dir() / "scenes" / "lecture" / (std::string(name) + ".json")) +
-                                " -o " + quoted(exr) + " --width 160 --height 100 --set image.background=0 > " +
+                                quoted(source_dir() / "scenes" / "lecture" / (std::string(name) + ".json")) + " -o " +
+                                quoted(exr) + " --width 160 --height 100 --set image.background=0 > " +
                                 quoted(out / "render.log") + " 2>&1";
     ASSERT_EQ(run(command), 0) << command << "\n" << read_text(out / "render.log");
     img.push_back(read_pixels(exr));

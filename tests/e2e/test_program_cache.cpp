@@ -320,8 +320,9 @@ TEST(ProgramCache, ExpandedSourceContainsEveryIncludedFile) {
         std::istringstream hl(h.text);
         std::string l;
         while (std::getline(hl, l))
-          if (!std::regex_search(l, include))
+          if (!std::regex_search(l, include)) {
             EXPECT_NE(expanded.find(l + "\n"), std::string::npos) << f.name << " lacks a line of " << header;
+          }
       }
     }
   }

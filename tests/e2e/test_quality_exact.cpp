@@ -180,8 +180,7 @@ TEST(QualityExact, TransparencyWithin1e4OnInteriorPixels) {
     Scene approx_scene = deep_glass_scene(m, 16);
     approx_scene.render.samples = 16;
     MaskedError approx = masked_error(render(approx_scene), want, interior, 1e-4f);
-    RecordProperty(m == Transparency::weighted ? "weighted_max" : "linked_list_16_max",
-                   std::to_string(approx.max_abs));
+    RecordProperty(m == Transparency::weighted ? "weighted_max" : "linked_list_16_max", std::to_string(approx.max_abs));
     EXPECT_GT(approx.max_abs, 2e-4f) << int(m);
   }
 }

@@ -33,8 +33,9 @@ TEST(ShadingModels, FlatGivesOneColourPerTriangle) {
         continue;
       ++pixels;
       auto [it, fresh] = seen.emplace(code, color.at(x, y));
-      if (!fresh)
+      if (!fresh) {
         ASSERT_EQ(it->second, color.at(x, y)) << "triangle " << code - 1 << " at " << x << "," << y;
+      }
     }
   EXPECT_GT(seen.size(), 30u);
   EXPECT_GT(pixels, 1000);

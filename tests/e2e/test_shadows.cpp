@@ -240,8 +240,9 @@ TEST(PlanarShadows, ExactOnThePlaneAbsentElsewhere) {
     Image vis = render(s, "shadow");
     std::vector<int> obj = reference_objects(s);
     for (std::size_t i = 0; i < obj.size(); ++i)
-      if (obj[i] == 1)
+      if (obj[i] == 1) {
         ASSERT_EQ(vis.rgb[3 * i], 1.0f) << "pixel " << i;
+      }
   }
 }
 
@@ -294,8 +295,9 @@ TEST(PlanarShadows, ClippedToTheReceiversExtent) {
   Image color = render(s);
   std::vector<int> obj = reference_objects(s);
   for (std::size_t i = 0; i < obj.size(); ++i)
-    if (obj[i] < 0)
+    if (obj[i] < 0) {
       ASSERT_EQ(glm::vec3(color.rgb[3 * i], color.rgb[3 * i + 1], color.rgb[3 * i + 2]), s.image.background);
+    }
   MaskCompare r = compare_mask(s, 0, 1);
   EXPECT_GT(r.shadowed, 50);
   EXPECT_EQ(r.far_mismatches, 0);

@@ -25,9 +25,7 @@ HarnessVertex project(double x, double y, double z) {
 constexpr double kFloor = 0.3;
 std::vector<HarnessTri> floor_grid(int n, double x_ext, double z0, double z1) {
   std::vector<HarnessTri> tris;
-  auto p = [&](int i, int j) {
-    return project(-x_ext + 2 * x_ext * i / n, -kFloor, z0 + (z1 - z0) * j / n);
-  };
+  auto p = [&](int i, int j) { return project(-x_ext + 2 * x_ext * i / n, -kFloor, z0 + (z1 - z0) * j / n); };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       tris.push_back({{p(i, j), p(i + 1, j), p(i + 1, j + 1)}});

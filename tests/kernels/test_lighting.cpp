@@ -61,13 +61,13 @@ protected:
     upload(b_mats, dm);
     upload(b_lights, ls.lights);
     b_out.reserve(ctx(), 3 * n);
-    std::vector<std::string> defines = {"CLR_HAS_POINT", "CLR_HAS_SPOT", "CLR_HAS_DIRECTIONAL",
-                                        "CLR_HAS_SPECULAR", "CLR_HAS_ATTENUATION"};
+    std::vector<std::string> defines = {"CLR_HAS_POINT", "CLR_HAS_SPOT", "CLR_HAS_DIRECTIONAL", "CLR_HAS_SPECULAR",
+                                        "CLR_HAS_ATTENUATION"};
     if (blinn)
       defines.push_back("CLR_BLINN");
     cl::Kernel k = cache().kernel("probe/lighting_probe.cl", defines, "lighting_probe");
-    set_args(k, b_items.buffer(), b_mat.buffer(), b_mats.buffer(), b_lights.buffer(), cl_uint(0),
-             b_out.buffer(), cl_uint(n / 16));
+    set_args(k, b_items.buffer(), b_mat.buffer(), b_mats.buffer(), b_lights.buffer(), cl_uint(0), b_out.buffer(),
+             cl_uint(n / 16));
     Launcher l(queue());
     l.launch("probe", k, cl::NDRange(n / 16), cl::NDRange(1));
     l.collect();
@@ -80,8 +80,7 @@ protected:
 
   // Checks every case against the double evaluation with a tolerance that
   // grows with the exponent (a float dot product's rounding, raised to ns).
-  void check(const Light& light, bool blinn, const std::vector<Material>& mats,
-             const std::vector<Case>& cases) {
+  void check(const Light& light, bool blinn, const std::vector<Material>& mats, const std::vector<Case>& cases) {
     std::vector<glm::vec3> got = run(light, blinn, mats, cases);
     Scene s;
     s.lights.push_back(light);
@@ -90,8 +89,7 @@ protected:
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const Case& c = cases[i];
       const Material& m = mats[c.material];
-      ref::LightTerms t = ref::light_terms(set.emitters[0], glm::dvec3(c.p), glm::dvec3(c.n),
-                                           glm::dvec3(c.v), m.ns,
+      ref::LightTerms t = ref::light_terms(set.emitters[0], glm::dvec3(c.p), glm::dvec3(c.n), glm::dvec3(c.v), m.ns,
                                            blinn ? Reflection::blinn_phong : Reflection::phong, 1e-6);
       glm::dvec3 want = glm::dvec3(m.kd) * t.diffuse + glm::dvec3(m.ks) * t.specular;
       double tol = 2e-5 + 3e-7 * std::max(1.0, double(m.ns));

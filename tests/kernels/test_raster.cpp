@@ -231,8 +231,8 @@ TEST(Raster, DepthOnlyRebuildLeavesNothingOfTheEarlierMap) {
       ASSERT_EQ(rebuilt.depth[i], fresh.depth[i]) << "sample " << x << "," << y;
       drawn += fresh.depth[i] != CLR_DEPTH_CLEAR;
     }
-  EXPECT_GT(drawn, 50);                          // the small triangle is there
-  EXPECT_LT(drawn, kW * kH / 4);                 // and most of the map is empty
+  EXPECT_GT(drawn, 50);          // the small triangle is there
+  EXPECT_LT(drawn, kW * kH / 4); // and most of the map is empty
   // And the earlier build itself came out whole (every tile stored).
   HarnessResult earlier = run_raster(o.earlier, RasterMode::depth_only, fresh_options);
   for (int y = 0; y < kH; ++y)

@@ -34,10 +34,9 @@ Scene test_scene(std::mt19937& rng, bool ortho) {
   s.camera.projection = ortho ? Projection::orthographic : Projection::perspective;
   s.camera.ortho_height = 6;
   s.materials.push_back(Material{});
-  glm::dmat4 transforms[3] = {
-      glm::dmat4(1.0),
-      glm::rotate(glm::translate(glm::dmat4(1.0), {1, -2, 0.5}), 0.7, glm::dvec3(0.3, 1, 0.2)),
-      glm::scale(glm::dmat4(1.0), {-1.5, 0.5, 2.0})}; // mirrored, non-uniform
+  glm::dmat4 transforms[3] = {glm::dmat4(1.0),
+                              glm::rotate(glm::translate(glm::dmat4(1.0), {1, -2, 0.5}), 0.7, glm::dvec3(0.3, 1, 0.2)),
+                              glm::scale(glm::dmat4(1.0), {-1.5, 0.5, 2.0})}; // mirrored, non-uniform
   for (const glm::dmat4& t : transforms) {
     Object o;
     o.mesh = random_mesh(rng, 37); // not a multiple of the 16-vertex block

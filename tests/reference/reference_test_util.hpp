@@ -31,16 +31,14 @@ inline Material emissive(glm::vec3 ke, float alpha = 1.0f) {
 }
 
 // A UV sphere with exact (analytic) vertex normals, counter-clockwise from outside.
-inline std::shared_ptr<Mesh> uv_sphere(double radius, int segments, int rings,
-                                       std::uint32_t material = 0) {
+inline std::shared_ptr<Mesh> uv_sphere(double radius, int segments, int rings, std::uint32_t material = 0) {
   auto mesh = std::make_shared<Mesh>();
   mesh->source = "test:sphere";
   for (int r = 0; r <= rings; ++r) {
     const double theta = std::numbers::pi * r / rings; // from +y down
     for (int s = 0; s <= segments; ++s) {
       const double phi = 2.0 * std::numbers::pi * s / segments;
-      const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
-                         -std::sin(theta) * std::sin(phi));
+      const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
       mesh->positions.push_back(glm::vec3(radius * n));
       mesh->normals.push_back(glm::vec3(n));
     }
@@ -58,8 +56,7 @@ inline std::shared_ptr<Mesh> uv_sphere(double radius, int segments, int rings,
 }
 
 // The quad p0 p1 p2 p3 (counter-clockwise seen from the front), two triangles.
-inline std::shared_ptr<Mesh> quad(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3,
-                                  std::uint32_t material = 0) {
+inline std::shared_ptr<Mesh> quad(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, std::uint32_t material = 0) {
   auto mesh = std::make_shared<Mesh>();
   mesh->source = "test:quad";
   mesh->positions = {p0, p1, p2, p3};
@@ -119,7 +116,7 @@ inline Scene basic_scene(int w, int h, glm::dvec3 eye = {0, 0, 5}, double fov_y 
 // An orthographic camera looking straight down -y from height 10 at the
 // origin: image x is world +x, image y (down) is world +z; the view is
 // `extent` world units high.
-inline void top_down_ortho(Scene &s, double extent) {
+inline void top_down_ortho(Scene& s, double extent) {
   s.camera.projection = Projection::orthographic;
   s.camera.eye = {0, 10, 0};
   s.camera.target = {0, 0, 0};
@@ -130,7 +127,7 @@ inline void top_down_ortho(Scene &s, double extent) {
 }
 
 // World (x, z) of the centre of pixel (px, py) for top_down_ortho.
-inline glm::dvec2 top_down_point(const Scene &s, double px, double py) {
+inline glm::dvec2 top_down_point(const Scene& s, double px, double py) {
   const double half_h = 0.5 * s.camera.ortho_height;
   const double half_w = half_h * s.image.width / s.image.height;
   const double ndc_x = 2.0 * (px + 0.5) / s.image.width - 1.0;
@@ -154,7 +151,7 @@ inline Light point_light(glm::dvec3 position, float intensity = 1.0f) {
   return l;
 }
 
-inline glm::dvec3 rgb(const FloatImage &img, int x, int y) {
+inline glm::dvec3 rgb(const FloatImage& img, int x, int y) {
   return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)};
 }
 

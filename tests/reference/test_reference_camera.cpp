@@ -19,7 +19,7 @@ Scene square_scene(int w, int h) {
   return s;
 }
 
-int covered_in_row(const FloatImage &img, int y) {
+int covered_in_row(const FloatImage& img, int y) {
   int n = 0;
   for (int x = 0; x < img.width; ++x)
     n += img.at(x, y, 0) > 0.5f;
@@ -191,7 +191,7 @@ TEST(ReferenceCamera, LargeWorldOffsetKeepsPrecision) {
   far.camera.eye += offset;
   far.camera.target += offset;
   far.lights[0].position += offset;
-  for (Object &o : far.objects)
+  for (Object& o : far.objects)
     o.model = glm::translate(glm::dmat4(1.0), offset);
   const FloatImage moved = ref::render_reference(far, {});
   int differing = 0;
@@ -201,9 +201,9 @@ TEST(ReferenceCamera, LargeWorldOffsetKeepsPrecision) {
 }
 
 TEST(ReferenceCamera, AovNamesRoundTrip) {
-  for (ref::Aov a : {ref::Aov::color, ref::Aov::normal, ref::Aov::depth, ref::Aov::albedo,
-                     ref::Aov::diffuse, ref::Aov::specular, ref::Aov::ambient, ref::Aov::emission,
-                     ref::Aov::shadow, ref::Aov::triangle_id})
+  for (ref::Aov a :
+       {ref::Aov::color, ref::Aov::normal, ref::Aov::depth, ref::Aov::albedo, ref::Aov::diffuse, ref::Aov::specular,
+        ref::Aov::ambient, ref::Aov::emission, ref::Aov::shadow, ref::Aov::triangle_id})
     EXPECT_EQ(ref::parse_aov(ref::aov_name(a)), a);
   EXPECT_FALSE(ref::parse_aov("bogus"));
 }

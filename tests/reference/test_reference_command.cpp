@@ -13,7 +13,7 @@ namespace clr {
 namespace {
 
 // An emissive square filling the middle of a 32 x 32 view over a grey background.
-constexpr const char *kScene = R"({
+constexpr const char* kScene = R"({
   "format": "clraster-scene/1",
   "image": { "width": 32, "height": 32, "background": 0.25 },
   "camera": { "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45, "near": 0.1, "far": 100 },
@@ -28,8 +28,7 @@ TEST(ReferenceCommand, WritesPngAndExr) {
   const auto dir = test::scratch_dir("reference_command");
   std::ofstream(dir / "scene.json") << kScene;
   std::ostringstream out, err;
-  ASSERT_EQ(run_reference_command(dir / "scene.json", dir / "out.png", {}, out, err), 0)
-      << err.str();
+  ASSERT_EQ(run_reference_command(dir / "scene.json", dir / "out.png", {}, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("out.png"), std::string::npos);
   const FloatImage png = read_image(dir / "out.png");
   ASSERT_EQ(png.width, 32);

@@ -14,7 +14,7 @@ constexpr int kW = 64, kH = 48;
 
 // A white Lambert floor (kd = 1) of half-size 10 under a top-down camera that
 // sees 8 x 6 world units.
-Scene floor_scene(const Material &m = matte(glm::vec3(1.0f))) {
+Scene floor_scene(const Material& m = matte(glm::vec3(1.0f))) {
   Scene s = basic_scene(kW, kH);
   top_down_ortho(s, 6.0);
   s.materials = {m};
@@ -140,7 +140,7 @@ TEST(ReferenceLights, FlatAndGouraudEvaluationPoints) {
   mesh->normals.assign(3, glm::vec3(0, 1, 0));
   mesh->triangles = {{0, 1, 2}};
   mesh->tri_material = {0};
-  const auto lambert = [&](const glm::dvec3 &p) {
+  const auto lambert = [&](const glm::dvec3& p) {
     const glm::dvec3 d = light - p;
     const double s2 = glm::dot(d, d);
     return 3.0 * (d.y / std::sqrt(s2)) / s2;

@@ -20,8 +20,7 @@ Scene box_scene(ShadowMethod method = ShadowMethod::map) {
   Scene s = basic_scene(kW, kH);
   top_down_ortho(s, 6.0);
   s.materials = {matte(glm::vec3(1.0f))};
-  s.objects = {object_of(floor_quad(10.0f)),
-               object_of(box({-0.5f, 0.2f, -0.5f}, {0.5f, 1.0f, 0.5f}))};
+  s.objects = {object_of(floor_quad(10.0f)), object_of(box({-0.5f, 0.2f, -0.5f}, {0.5f, 1.0f, 0.5f}))};
   Light l = point_light({0, kLightY, 0}, 16.0f);
   l.shadow.method = method;
   s.lights = {l};
@@ -33,7 +32,7 @@ double shadow_edge_x() {
   return kBoxHalf * kLightY / (kLightY - kBoxTop);
 }
 
-bool floor_lit(const FloatImage &img, int x, int y) {
+bool floor_lit(const FloatImage& img, int x, int y) {
   return img.at(x, y, 0) > 0.05f;
 }
 
@@ -104,8 +103,7 @@ TEST(ReferenceShadow, PlanarShadowsOnlyOnTheirPlaneWhenAsked) {
   Scene s = basic_scene(kW, kH);
   top_down_ortho(s, 6.0);
   s.materials = {matte(glm::vec3(1.0f))};
-  s.objects = {object_of(floor_quad(10.0f)), object_of(floor_quad(1.5f, 1.0f)),
-               object_of(floor_quad(0.3f, 2.0f))};
+  s.objects = {object_of(floor_quad(10.0f)), object_of(floor_quad(1.5f, 1.0f)), object_of(floor_quad(0.3f, 2.0f))};
   Light l = point_light({0, kLightY, 0}, 16.0f);
   l.shadow.method = ShadowMethod::planar;
   l.shadow.plane = {0, 1, 0, 0};
@@ -138,7 +136,7 @@ TEST(ReferenceShadow, AreaLightSamplePattern) {
   EXPECT_NEAR(grid[0].z, 1.75, 1e-12);
   EXPECT_NEAR(grid[1].x, 1.5, 1e-12);
   EXPECT_NEAR(grid[3].z, 2.25, 1e-12);
-  for (const auto &p : grid)
+  for (const auto& p : grid)
     EXPECT_NEAR(p.y, 5.0, 1e-12);
   const auto five = area_light_sample_positions(l, 5); // rows of 3 and 2
   ASSERT_EQ(five.size(), 5u);
@@ -162,7 +160,7 @@ TEST(ReferenceShadow, AreaLightIsTheMeanOfItsSamples) {
   const FloatImage soft = ref::render_reference(s, {});
   Scene points = s;
   points.lights.clear();
-  for (const glm::dvec3 &p : area_light_sample_positions(area)) {
+  for (const glm::dvec3& p : area_light_sample_positions(area)) {
     Light l = area;
     l.area.reset();
     l.position = p;

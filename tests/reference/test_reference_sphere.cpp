@@ -11,7 +11,7 @@ namespace {
 
 constexpr int kSize = 97; // odd: the centre pixel's ray is the optical axis
 
-Scene sphere_scene(const Material &m, glm::dvec3 eye = {0, 0, 5}) {
+Scene sphere_scene(const Material& m, glm::dvec3 eye = {0, 0, 5}) {
   Scene s = basic_scene(kSize, kSize, eye, 30);
   s.image.background = glm::vec3(0.25f);
   s.materials = {m};
@@ -20,7 +20,7 @@ Scene sphere_scene(const Material &m, glm::dvec3 eye = {0, 0, 5}) {
 }
 
 // The analytic unit sphere's hit along a unit ray, if any, with dot(n, -dir).
-bool sphere_hit(const glm::dvec3 &o, const glm::dvec3 &d, glm::dvec3 &p) {
+bool sphere_hit(const glm::dvec3& o, const glm::dvec3& d, glm::dvec3& p) {
   const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0, disc = b * b - c;
   if (disc < 0.0)
     return false;
@@ -45,8 +45,8 @@ TEST(ReferenceSphere, LambertUnderHeadOnDirectionalLight) {
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
       const glm::dvec3 o(0, 0, 5);
-      const glm::dvec3 d = glm::normalize(glm::dvec3((2.0 * (x + 0.5) / kSize - 1.0) * half,
-                                                     (1.0 - 2.0 * (y + 0.5) / kSize) * half, -1));
+      const glm::dvec3 d = glm::normalize(
+          glm::dvec3((2.0 * (x + 0.5) / kSize - 1.0) * half, (1.0 - 2.0 * (y + 0.5) / kSize) * half, -1));
       glm::dvec3 p;
       if (!sphere_hit(o, d, p) || glm::dot(p, -d) < 0.3)
         continue; // miss, or near the silhouette the facets shift the hit too much

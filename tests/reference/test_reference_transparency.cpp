@@ -21,7 +21,7 @@ Scene two_quads(bool red_first) {
   s.materials = {emissive(glm::vec3(kRed), kAlphaRed), emissive(glm::vec3(kBlue), kAlphaBlue)};
   Object red = object_of(quad({-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}, 0));
   Object blue = object_of(quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, 1));
-  for (Object *o : {&red, &blue}) {
+  for (Object* o : {&red, &blue}) {
     o->transparent = true;
     o->cull = Cull::none;
     o->casts_shadows = false;
@@ -30,7 +30,7 @@ Scene two_quads(bool red_first) {
   return s;
 }
 
-glm::dvec3 over(const glm::dvec3 &src, double alpha, const glm::dvec3 &dst) {
+glm::dvec3 over(const glm::dvec3& src, double alpha, const glm::dvec3& dst) {
   return alpha * src + (1.0 - alpha) * dst;
 }
 
@@ -51,10 +51,10 @@ TEST(ReferenceTransparency, ReversedTriangleOrderWithinOneMesh) {
   for (bool near_first : {true, false}) {
     Scene s = two_quads(true);
     auto mesh = std::make_shared<Mesh>();
-    const Mesh &red = *s.objects[0].mesh;
-    const Mesh &blue = *s.objects[1].mesh;
-    const Mesh &first = near_first ? red : blue;
-    const Mesh &second = near_first ? blue : red;
+    const Mesh& red = *s.objects[0].mesh;
+    const Mesh& blue = *s.objects[1].mesh;
+    const Mesh& first = near_first ? red : blue;
+    const Mesh& second = near_first ? blue : red;
     mesh->positions = first.positions;
     mesh->positions.insert(mesh->positions.end(), second.positions.begin(), second.positions.end());
     mesh->normals.assign(8, glm::vec3(0, 0, 1));

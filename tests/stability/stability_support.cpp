@@ -15,9 +15,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <memory>
-#include <gtest/gtest.h>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -185,8 +185,10 @@ RayReference ray_reference(const Scene& s, double margin) {
         lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x);
         lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
       }
-      int x0 = std::max(0, int(std::floor(lo_x - margin - 0.5))), x1 = std::min(ref.width - 1, int(std::ceil(hi_x + margin)));
-      int y0 = std::max(0, int(std::floor(lo_y - margin - 0.5))), y1 = std::min(ref.height - 1, int(std::ceil(hi_y + margin)));
+      int x0 = std::max(0, int(std::floor(lo_x - margin - 0.5))),
+          x1 = std::min(ref.width - 1, int(std::ceil(hi_x + margin)));
+      int y0 = std::max(0, int(std::floor(lo_y - margin - 0.5))),
+          y1 = std::min(ref.height - 1, int(std::ceil(hi_y + margin)));
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           Vec2 c{x + 0.5, y + 0.5};

@@ -3,8 +3,8 @@
 // exact double-precision ray count to compare with, and image checks.
 #pragma once
 
-#include "clraster/clraster.hpp"
 #include "clr_shared.h"
+#include "clraster/clraster.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>

@@ -26,17 +26,17 @@ Mesh degenerate_mesh(double far = 1e4) {
     return std::uint32_t(m.positions.size() - 1);
   };
   std::uint32_t a = v(-1, -1, 0), b = v(1, 0.5, 0), c = v(0.2, 1, 0.3);
-  m.triangles.push_back({a, a, a});                       // one vertex three times
-  m.triangles.push_back({a, a, b});                       // repeated vertex
+  m.triangles.push_back({a, a, a}); // one vertex three times
+  m.triangles.push_back({a, a, b}); // repeated vertex
   m.triangles.push_back({a, b, b});
   m.triangles.push_back({c, a, c});
-  std::uint32_t a2 = v(-1, -1, 0);                        // distinct indices, same position
+  std::uint32_t a2 = v(-1, -1, 0); // distinct indices, same position
   m.triangles.push_back({a, a2, b});
-  m.triangles.push_back({v(-1, -1, 0), v(0, 0, 0), v(1, 1, 0)});       // collinear, through sample centres
-  m.triangles.push_back({v(-2, 0, 0), v(0, 0, 0), v(2, 0, 0)});        // collinear, horizontal
-  m.triangles.push_back({v(0, -2, 0), v(0, 2, 0), v(0, 0.5, 0)});      // collinear, vertical, unordered
-  m.triangles.push_back({v(-1, 0.3, -1), v(0, 0.3, 2), v(1, 0.3, 5)}); // collinear in depth
-  m.triangles.push_back({v(0, 0, 6), v(0.1, 0.1, 0), v(0.2, 0.2, -6)}); // collinear across the near plane
+  m.triangles.push_back({v(-1, -1, 0), v(0, 0, 0), v(1, 1, 0)});         // collinear, through sample centres
+  m.triangles.push_back({v(-2, 0, 0), v(0, 0, 0), v(2, 0, 0)});          // collinear, horizontal
+  m.triangles.push_back({v(0, -2, 0), v(0, 2, 0), v(0, 0.5, 0)});        // collinear, vertical, unordered
+  m.triangles.push_back({v(-1, 0.3, -1), v(0, 0.3, 2), v(1, 0.3, 5)});   // collinear in depth
+  m.triangles.push_back({v(0, 0, 6), v(0.1, 0.1, 0), v(0.2, 0.2, -6)});  // collinear across the near plane
   m.triangles.push_back({v(-far, 1, -far), v(0, 1, 0), v(far, 1, far)}); // collinear, `far` long, behind the eye
   m.triangles.push_back({v(0.3, 0.3, 0), v(0.3 + 1e-7, 0.3 + 1e-7, 0), v(0.3 + 2e-7, 0.3 + 2e-7, 0)}); // tiny
   m.tri_material.assign(m.triangles.size(), 0);
@@ -59,8 +59,7 @@ TEST(Degenerate, ZeroAreaTrianglesCoverNoSample) {
                          (cull == Cull::back ? ", cull back" : ", cull none");
       EXPECT_EQ(c.total(), 0u) << what;
       EXPECT_EQ(c.counters.fragments, 0u) << what;
-      EXPECT_EQ(c.counters.culled + c.counters.outside + c.counters.clipped,
-                std::uint32_t(m.triangles.size())) << what;
+      EXPECT_EQ(c.counters.culled + c.counters.outside + c.counters.clipped, std::uint32_t(m.triangles.size())) << what;
     }
   }
 }
@@ -132,9 +131,9 @@ TEST(Degenerate, ZeroAreaTrianglesOnSampleCentresCoverNothing) {
     m.normals.emplace_back(0.0f, 0.0f, 1.0f);
     return std::uint32_t(m.positions.size() - 1);
   };
-  m.triangles.push_back({v(2.5, 10.5), v(20.5, 10.5), v(40.5, 10.5)}); // horizontal through centres
-  m.triangles.push_back({v(40.5, 10.5), v(2.5, 10.5), v(20.5, 10.5)}); // the other winding
-  m.triangles.push_back({v(7.5, 2.5), v(7.5, 50.5), v(7.5, 30.5)});    // vertical
+  m.triangles.push_back({v(2.5, 10.5), v(20.5, 10.5), v(40.5, 10.5)});  // horizontal through centres
+  m.triangles.push_back({v(40.5, 10.5), v(2.5, 10.5), v(20.5, 10.5)});  // the other winding
+  m.triangles.push_back({v(7.5, 2.5), v(7.5, 50.5), v(7.5, 30.5)});     // vertical
   m.triangles.push_back({v(12.5, 12.5), v(44.5, 44.5), v(30.5, 30.5)}); // diagonal through centres
   m.triangles.push_back({v(33.5, 20.5), v(33.5, 20.5), v(33.5, 20.5)}); // a point on a centre
   std::uint32_t a = v(50.5, 5.5), b = v(60.5, 5.5);
@@ -210,7 +209,8 @@ std::string scene_json(const std::string& objects, const std::string& extra_ligh
   "lights": [ { "type": "ambient", "color": 0.1 },
               { "type": "directional", "direction": [-0.4, -0.5, -1], "intensity": 0.9 })" +
          extra_lights + R"( ],
-  "objects": [ )" + objects + R"( ],
+  "objects": [ )" +
+         objects + R"( ],
   "render": { "transparency": { "method": "none" } }
 })";
 }
@@ -221,9 +221,8 @@ TEST(Degenerate, ObjDegenerateFacesRenderNothingAndNoNaNInTheExr) {
   auto dir = stability_scratch();
   // Quad (two faces) plus degenerate faces on the same and on collinear vertices.
   write_text(dir / "clean.obj", std::string(kQuadObj) + "f 1 2 3\nf 1 3 4\n");
-  write_text(dir / "dirty.obj", std::string(kQuadObj) +
-                                    "v 0 0 0\nv 0.5 0.5 0\nf 1 2 3\nf 1 3 4\nf 1 1 2\nf 3 3 3\n"
-                                    "f 1 5 3\nf 5 6 3\nf 2 2 4\n");
+  write_text(dir / "dirty.obj", std::string(kQuadObj) + "v 0 0 0\nv 0.5 0.5 0\nf 1 2 3\nf 1 3 4\nf 1 1 2\nf 3 3 3\n"
+                                                        "f 1 5 3\nf 5 6 3\nf 2 2 4\n");
   write_text(dir / "clean.json", scene_json(R"({ "mesh": "clean.obj", "material": "m" })"));
   write_text(dir / "dirty.json", scene_json(R"({ "mesh": "dirty.obj", "material": "m" })"));
   Scene clean = load_scene_file(dir / "clean.json"), dirty = load_scene_file(dir / "dirty.json");
@@ -235,8 +234,8 @@ TEST(Degenerate, ObjDegenerateFacesRenderNothingAndNoNaNInTheExr) {
   EXPECT_EQ(count_non_finite(b.rgb), 0u);
   EXPECT_EQ(a.rgb, b.rgb);
   // The written EXR through the CLI: same values, no NaN.
-  std::string cmd = "\"" + clraster_binary().string() + "\" render \"" + (dir / "dirty.json").string() +
-                    "\" -o \"" + (dir / "dirty.exr").string() + "\" > /dev/null";
+  std::string cmd = "\"" + clraster_binary().string() + "\" render \"" + (dir / "dirty.json").string() + "\" -o \"" +
+                    (dir / "dirty.exr").string() + "\" > /dev/null";
   ASSERT_EQ(run_command(cmd), 0) << cmd;
   FloatImage exr = read_image(dir / "dirty.exr");
   EXPECT_EQ(count_non_finite(exr.pixels), 0u);
@@ -288,8 +287,7 @@ struct NormalCase {
   Scene smooth, flat;
 };
 
-NormalCase zero_normal_scenes(const std::filesystem::path& dir, const std::string& vn,
-                              const std::string& shading) {
+NormalCase zero_normal_scenes(const std::filesystem::path& dir, const std::string& vn, const std::string& shading) {
   write_text(dir / "q.obj", std::string(kQuadObj) + vn + "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n");
   write_text(dir / "smooth.json",
              scene_json(R"({ "mesh": "q.obj", "material": "m", "normals": "mesh", "shading": ")" + shading + "\" }"));

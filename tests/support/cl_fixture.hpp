@@ -26,12 +26,8 @@ protected:
   cl::Context& ctx() { return cl_env().device.context(); }
   cl::CommandQueue& queue() { return cl_env().device.queue(); }
   ProgramCache& cache() { return cl_env().cache; }
-  template <class T> void upload(DeviceBuffer<T>& b, const std::vector<T>& data) {
-    b.upload(ctx(), queue(), data);
-  }
-  template <class T> std::vector<T> download(const DeviceBuffer<T>& b, std::size_t n) {
-    return b.download(queue(), n);
-  }
+  template <class T> void upload(DeviceBuffer<T>& b, const std::vector<T>& data) { b.upload(ctx(), queue(), data); }
+  template <class T> std::vector<T> download(const DeviceBuffer<T>& b, std::size_t n) { return b.download(queue(), n); }
 };
 
 } // namespace clr::test

@@ -6,14 +6,13 @@ namespace clr::test {
 namespace {
 
 // Twice the signed area of (a, b, p) in y-down sample space.
-std::int64_t orient(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
-                    std::int64_t px, std::int64_t py) {
+std::int64_t orient(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by, std::int64_t px,
+                    std::int64_t py) {
   return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
 }
 
 // Is edge (a, b) of the triangle with third vertex c a top or a left edge?
-bool top_or_left(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
-                 std::int64_t cx, std::int64_t cy) {
+bool top_or_left(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by, std::int64_t cx, std::int64_t cy) {
   if (ay == by)
     return cy > ay; // horizontal: top when the triangle lies below it (y grows downwards)
   // Not horizontal: left when the third vertex is to the right of the edge's

@@ -91,7 +91,7 @@ TEST(ImageCompare, SizeMismatchIsAOneLineError) {
   try {
     compare_images(make_float_image(4, 4), make_float_image(4, 5));
     FAIL();
-  } catch (const std::invalid_argument &e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "image sizes differ: 4x4x3 vs 4x5x3");
   }
 }
@@ -142,8 +142,7 @@ TEST(ImageCompare, FilesAndCommand) {
   CompareCliOptions opts;
   opts.diff = dir / "diff.png";
   opts.flip = false;
-  EXPECT_EQ(run_compare_command((dir / "a.png").string(), (dir / "b.png").string(), opts, out, err),
-            0);
+  EXPECT_EQ(run_compare_command((dir / "a.png").string(), (dir / "b.png").string(), opts, out, err), 0);
   EXPECT_NE(out.str().find("RMSE: "), std::string::npos);
   EXPECT_NE(out.str().find("PSNR: "), std::string::npos);
   EXPECT_NE(out.str().find("over threshold: "), std::string::npos);
@@ -154,18 +153,14 @@ TEST(ImageCompare, FilesAndCommand) {
   EXPECT_EQ(diff.width, 32);
 
   std::ostringstream out2, err2;
-  EXPECT_EQ(
-      run_compare_command((dir / "a.png").string(), (dir / "small.png").string(), opts, out2, err2),
-      1);
+  EXPECT_EQ(run_compare_command((dir / "a.png").string(), (dir / "small.png").string(), opts, out2, err2), 1);
   EXPECT_TRUE(out2.str().empty());
   const std::string message = err2.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1);
   EXPECT_NE(message.find("same size"), std::string::npos) << message;
 
   std::ostringstream out3, err3;
-  EXPECT_EQ(run_compare_command((dir / "missing.png").string(), (dir / "a.png").string(), opts,
-                                out3, err3),
-            1);
+  EXPECT_EQ(run_compare_command((dir / "missing.png").string(), (dir / "a.png").string(), opts, out3, err3), 1);
   EXPECT_NE(err3.str().find("missing.png"), std::string::npos);
 }
 

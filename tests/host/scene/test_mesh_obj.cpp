@@ -21,22 +21,22 @@ using ::testing::StartsWith;
 
 const fs::path assimp = "/usr/share/assimp/models";
 
-ObjData load_text(const std::string &name, const std::string &text,
-                  const std::string &mtl_name = "", const std::string &mtl = "") {
+ObjData load_text(const std::string& name, const std::string& text, const std::string& mtl_name = "",
+                  const std::string& mtl = "") {
   const fs::path dir = test::test_scratch(name);
   if (!mtl_name.empty())
     write_file(dir / mtl_name, mtl);
   return load_obj(write_file(dir / (name + ".obj"), text), name + ".obj");
 }
 
-std::string load_error(const std::string &name, const std::string &text,
-                       const std::string &mtl_name = "", const std::string &mtl = "") {
+std::string load_error(const std::string& name, const std::string& text, const std::string& mtl_name = "",
+                       const std::string& mtl = "") {
   return error_of([&] { load_text(name, text, mtl_name, mtl); });
 }
 
-std::vector<glm::uvec3> position_triangles(const ObjData &obj) {
+std::vector<glm::uvec3> position_triangles(const ObjData& obj) {
   std::vector<glm::uvec3> out;
-  for (const auto &t : obj.triangles)
+  for (const auto& t : obj.triangles)
     out.emplace_back(t[0].v, t[1].v, t[2].v);
   return out;
 }
@@ -80,13 +80,12 @@ TEST(SceneMeshObj, NegativeIndicesAreRelative) {
 }
 
 TEST(SceneMeshObj, AllIndexForms) {
-  const ObjData obj =
-      load_text("forms", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
-                         "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
-                         "f 1 2 3\nf 1/1 2/2 3/3\nf 1//1 2//2 3//3\nf 1/1/1 2/2/2 3/3/3\n"
-                         "f -3/-3/-3 -2//-2 -1/-1/-1\n");
+  const ObjData obj = load_text("forms", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                         "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
+                                         "f 1 2 3\nf 1/1 2/2 3/3\nf 1//1 2//2 3//3\nf 1/1/1 2/2/2 3/3/3\n"
+                                         "f -3/-3/-3 -2//-2 -1/-1/-1\n");
   ASSERT_EQ(obj.triangles.size(), 5u);
-  for (const auto &t : obj.triangles)
+  for (const auto& t : obj.triangles)
     EXPECT_EQ(glm::uvec3(t[0].v, t[1].v, t[2].v), glm::uvec3(0, 1, 2));
   EXPECT_EQ(obj.triangles[0][0].vn, ObjData::no_normal);
   EXPECT_EQ(obj.triangles[1][2].vn, ObjData::no_normal);
@@ -116,7 +115,7 @@ TEST(SceneMeshObj, FileNormalsGiveOneVertexPerPositionNormalPair) {
     EXPECT_EQ(m.positions.size(), 24u);
     EXPECT_EQ(m.triangles.size(), 12u);
     EXPECT_EQ(m.normals[0], glm::vec3(0, 0, -1)); // "vn 0 0 -2" renormalised
-    for (const glm::vec3 &n : m.normals)
+    for (const glm::vec3& n : m.normals)
       EXPECT_FLOAT_EQ(glm::length(n), 1.0f);
     // The first triangle (1, 4, 3) keeps its positions in order.
     EXPECT_EQ(m.positions[m.triangles[0][1]], glm::vec3(-1, 1, -1));
@@ -144,38 +143,34 @@ TEST(SceneMeshObj, DefaultNormalsFallBackToAreaWhenSomeCornerLacksOne) {
 }
 
 TEST(SceneMeshObj, ZeroLengthFileNormalStaysZero) {
-  const ObjData obj =
-      load_text("zero_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n");
+  const ObjData obj = load_text("zero_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n");
   const Mesh m = build_mesh(obj, NormalSource::mesh);
   EXPECT_EQ(m.normals[0], glm::vec3(0.0f));
 }
 
 TEST(SceneMeshObj, ZeroAreaFacesAreKept) {
-  const ObjData obj =
-      load_text("degenerate", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+  const ObjData obj = load_text("degenerate", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
   const Mesh m = build_mesh(obj, NormalSource::area);
   EXPECT_EQ(m.triangles.size(), 2u);
   EXPECT_EQ(m.normals[2], glm::vec3(0.0f)); // only on the zero-area face
   EXPECT_EQ(m.normals[0], glm::vec3(0, 0, 1));
 }
 
-const std::string mtl_text =
-    "# materials\n"
-    "newmtl full\nKa 0.1 0.2 0.3\nKd 0.4 0.5 0.6\nKs 0.7\nKe 0 0.1 0\nNs 10\nd 0.25\nillum 2\n"
-    "newmtl tr\nKd 0.5 0.5 0.5\nTr 0.3\n"
-    "newmtl both\nd 0.9\nTr 0.5\n"
-    "newmtl empty\n"
-    "newmtl with spaces in name\nKd 0 1 0\n";
+const std::string mtl_text = "# materials\n"
+                             "newmtl full\nKa 0.1 0.2 0.3\nKd 0.4 0.5 0.6\nKs 0.7\nKe 0 0.1 0\nNs 10\nd 0.25\nillum 2\n"
+                             "newmtl tr\nKd 0.5 0.5 0.5\nTr 0.3\n"
+                             "newmtl both\nd 0.9\nTr 0.5\n"
+                             "newmtl empty\n"
+                             "newmtl with spaces in name\nKd 0 1 0\n";
 
 TEST(SceneMeshObj, MtlMapping) {
-  const ObjData obj =
-      load_text("mtl",
-                std::string("mtllib m.mtl\n") + test::small_obj() +
-                    "usemtl full\nf 1 2 3\nusemtl tr\nf 1 2 3\nusemtl both\nf 1 2 3\n"
-                    "usemtl empty\nf 1 2 3\nusemtl with spaces in name\nf 1 2 3\n",
-                "m.mtl", mtl_text);
+  const ObjData obj = load_text("mtl",
+                                std::string("mtllib m.mtl\n") + test::small_obj() +
+                                    "usemtl full\nf 1 2 3\nusemtl tr\nf 1 2 3\nusemtl both\nf 1 2 3\n"
+                                    "usemtl empty\nf 1 2 3\nusemtl with spaces in name\nf 1 2 3\n",
+                                "m.mtl", mtl_text);
   ASSERT_EQ(obj.materials.size(), 5u);
-  const Material &full = obj.materials[0];
+  const Material& full = obj.materials[0];
   EXPECT_EQ(full.name, "mtl.obj:full");
   EXPECT_EQ(full.ka, glm::vec3(0.1f, 0.2f, 0.3f));
   EXPECT_EQ(full.kd, glm::vec3(0.4f, 0.5f, 0.6f));
@@ -183,11 +178,11 @@ TEST(SceneMeshObj, MtlMapping) {
   EXPECT_EQ(full.ke, glm::vec3(0, 0.1f, 0));
   EXPECT_EQ(full.ns, 10.0f);
   EXPECT_EQ(full.alpha, 0.25f);
-  const Material &tr = obj.materials[1];
+  const Material& tr = obj.materials[1];
   EXPECT_FLOAT_EQ(tr.alpha, 0.7f);               // Tr = 1 - d
   EXPECT_EQ(tr.ka, glm::vec3(0.5f));             // ka defaults to kd
   EXPECT_FLOAT_EQ(obj.materials[2].alpha, 0.9f); // d wins over Tr
-  const Material &empty = obj.materials[3];      // contract defaults
+  const Material& empty = obj.materials[3];      // contract defaults
   EXPECT_EQ(empty.kd, glm::vec3(0.8f));
   EXPECT_EQ(empty.ka, glm::vec3(0.8f));
   EXPECT_EQ(empty.ks, glm::vec3(0.0f));
@@ -197,14 +192,12 @@ TEST(SceneMeshObj, MtlMapping) {
   EXPECT_EQ(obj.materials[4].name, "mtl.obj:with spaces in name");
   // Per triangle: the quad (before any usemtl) uses the default, then one each.
   EXPECT_EQ(obj.tri_material,
-            (std::vector<std::uint32_t>{ObjData::default_material, ObjData::default_material, 0, 1,
-                                        2, 3, 4}));
+            (std::vector<std::uint32_t>{ObjData::default_material, ObjData::default_material, 0, 1, 2, 3, 4}));
   EXPECT_TRUE(obj.unknown_materials.empty());
 }
 
 TEST(SceneMeshObj, UnknownUsemtlUsesDefaultMaterial) {
-  const ObjData obj =
-      load_text("unknown_mtl", std::string(test::small_obj()) + "usemtl nothing\nf 1 2 3\n");
+  const ObjData obj = load_text("unknown_mtl", std::string(test::small_obj()) + "usemtl nothing\nf 1 2 3\n");
   EXPECT_EQ(obj.tri_material.back(), ObjData::default_material);
   EXPECT_EQ(obj.unknown_materials, std::vector<std::string>{"nothing"});
 }
@@ -215,21 +208,17 @@ TEST(SceneMeshObj, MtlErrorsNameFileLineAndMaterial) {
             "bad.mtl: line 2: material 'red': Kd 1.5 is out of range [0, 1]");
   EXPECT_THAT(load_error("mtl_ns", obj, "bad.mtl", "newmtl red\nNs -1\n"),
               HasSubstr("bad.mtl: line 2: material 'red': Ns -1 is out of range >= 0"));
-  EXPECT_THAT(load_error("mtl_d", obj, "bad.mtl", "newmtl red\nd 2\n"),
-              HasSubstr("material 'red': d 2"));
+  EXPECT_THAT(load_error("mtl_d", obj, "bad.mtl", "newmtl red\nd 2\n"), HasSubstr("material 'red': d 2"));
   EXPECT_THAT(load_error("mtl_tr", obj, "bad.mtl", "newmtl red\nTr -0.5\n"), HasSubstr("Tr -0.5"));
-  EXPECT_THAT(load_error("mtl_nan", obj, "bad.mtl", "newmtl red\nKs nan\n"),
-              HasSubstr("Ks nan is out of range"));
+  EXPECT_THAT(load_error("mtl_nan", obj, "bad.mtl", "newmtl red\nKs nan\n"), HasSubstr("Ks nan is out of range"));
   EXPECT_THAT(load_error("mtl_word", obj, "bad.mtl", "newmtl red\nKa 0.1 x 0.3\n"),
               HasSubstr("line 2: material 'red': Ka 'x' is not a number"));
-  EXPECT_THAT(load_error("mtl_two", obj, "bad.mtl", "newmtl red\nKa 0.1 0.3\n"),
-              HasSubstr("needs 1 or 3 numbers"));
+  EXPECT_THAT(load_error("mtl_two", obj, "bad.mtl", "newmtl red\nKa 0.1 0.3\n"), HasSubstr("needs 1 or 3 numbers"));
   EXPECT_THAT(load_error("mtl_before", obj, "bad.mtl", "Kd 0.5 0.5 0.5\n"),
               HasSubstr("bad.mtl: line 1: 'Kd' before any 'newmtl'"));
   EXPECT_THAT(load_error("mtl_twice", obj, "bad.mtl", "newmtl a\nnewmtl a\n"),
               HasSubstr("line 2: material 'a' is defined twice"));
-  EXPECT_THAT(load_error("mtl_spectral", obj, "bad.mtl", "newmtl a\nKd spectral x.rfl\n"),
-              HasSubstr("not supported"));
+  EXPECT_THAT(load_error("mtl_spectral", obj, "bad.mtl", "newmtl a\nKd spectral x.rfl\n"), HasSubstr("not supported"));
 }
 
 TEST(SceneMeshObj, MissingMtlFileIsAnError) {
@@ -241,28 +230,22 @@ TEST(SceneMeshObj, MalformedObjNamesFileAndLine) {
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   EXPECT_EQ(load_error("oob", tri + "f 1 2 4\n"),
             "oob.obj: line 4: face refers to vertex 4 but only 3 are defined before it");
-  EXPECT_THAT(load_error("neg", tri + "f -1 -2 -4\n"),
-              HasSubstr("neg.obj: line 4: face vertex '-4'"));
-  EXPECT_THAT(load_error("zero", tri + "f 0 1 2\n"),
-              HasSubstr("line 4: face vertex '0': index 0 is invalid"));
+  EXPECT_THAT(load_error("neg", tri + "f -1 -2 -4\n"), HasSubstr("neg.obj: line 4: face vertex '-4'"));
+  EXPECT_THAT(load_error("zero", tri + "f 0 1 2\n"), HasSubstr("line 4: face vertex '0': index 0 is invalid"));
   EXPECT_THAT(load_error("short", tri + "f 1 2\n"), HasSubstr("line 4: face has 2 vertices"));
   EXPECT_THAT(load_error("bare", tri + "f\n"), HasSubstr("line 4: face has 0 vertices"));
   EXPECT_THAT(load_error("word", tri + "f 1 two 3\n"), HasSubstr("'two' is not an integer index"));
   EXPECT_THAT(load_error("slashes", tri + "f 1/1/1/1 2 3\n"), HasSubstr("'1/1/1/1' is malformed"));
   EXPECT_THAT(load_error("trailing", tri + "f 1/ 2 3\n"), HasSubstr("'1/' is malformed"));
-  EXPECT_THAT(load_error("vt_oob", tri + "f 1/1 2/1 3/1\n"),
-              HasSubstr("refers to texture coordinate 1"));
+  EXPECT_THAT(load_error("vt_oob", tri + "f 1/1 2/1 3/1\n"), HasSubstr("refers to texture coordinate 1"));
   EXPECT_THAT(load_error("vn_oob", tri + "vn 0 0 1\nf 1//1 2//2 3//1\n"),
               HasSubstr("line 5: face refers to normal 2 but only 1 are defined before it"));
   EXPECT_THAT(load_error("nan", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"),
               HasSubstr("nan.obj: line 2: 'v' value 'nan' is not a finite float"));
-  EXPECT_THAT(load_error("inf", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"),
-              HasSubstr("'1e39' is not a finite float"));
-  EXPECT_THAT(load_error("text", "v 0 0 0\nv 1 0 zero\n"),
-              HasSubstr("line 2: 'v' value 'zero' is not a number"));
+  EXPECT_THAT(load_error("inf", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"), HasSubstr("'1e39' is not a finite float"));
+  EXPECT_THAT(load_error("text", "v 0 0 0\nv 1 0 zero\n"), HasSubstr("line 2: 'v' value 'zero' is not a number"));
   EXPECT_THAT(load_error("few", "v 0 0\n"), HasSubstr("line 1: 'v' needs 3 to 7 numbers, got 2"));
-  EXPECT_THAT(load_error("vn_nan", tri + "vn 0 inf 1\nf 1 2 3\n"),
-              HasSubstr("line 4: 'vn' value 'inf'"));
+  EXPECT_THAT(load_error("vn_nan", tri + "vn 0 inf 1\nf 1 2 3\n"), HasSubstr("line 4: 'vn' value 'inf'"));
   EXPECT_THAT(load_error("vn_two", tri + "vn 0 1\n"), HasSubstr("'vn' needs 3 numbers, got 2"));
   EXPECT_EQ(load_error("empty", ""), "empty.obj: contains no faces");
   EXPECT_EQ(load_error("points", tri + "p 1 2 3\nl 1 2\n"), "points.obj: contains no faces");
@@ -270,8 +253,7 @@ TEST(SceneMeshObj, MalformedObjNamesFileAndLine) {
 
 TEST(SceneMeshObj, MissingFile) {
   const fs::path dir = test::test_scratch();
-  EXPECT_EQ(error_of([&] { load_obj(dir / "nothing.obj", "nothing.obj"); }),
-            "nothing.obj: cannot open file");
+  EXPECT_EQ(error_of([&] { load_obj(dir / "nothing.obj", "nothing.obj"); }), "nothing.obj: cannot open file");
   EXPECT_EQ(error_of([&] { load_obj(dir, "dir.obj"); }), "dir.obj: is a directory, not a file");
 }
 
@@ -284,10 +266,9 @@ TEST(SceneMeshObj, ForwardReferencesAreRejected) {
 // produce in-range triangles or throw SceneError, and its scanner and
 // tinyobjloader must never disagree about a file the scanner accepted.
 TEST(SceneMeshObj, RandomTextNeverCrashesOrDisagrees) {
-  const char *corners[] = {"1", "2", "3", "-1", "-2", "1//1", "2//1", "-1//-1", "3//-1"};
-  const char *words[] = {"v",   "vn",   "vt",    "f", "1",      "0.5", "1e3", "x",
-                         "1/1", "1//1", "3/1/1", "#", "usemtl", "g",   "s",   "o",
-                         "nan", "/",    "-4",    "0", "1/",     "//1", "+1",  "1e99"};
+  const char* corners[] = {"1", "2", "3", "-1", "-2", "1//1", "2//1", "-1//-1", "3//-1"};
+  const char* words[] = {"v",      "vn", "vt", "f", "1",   "0.5", "1e3", "x", "1/1", "1//1", "3/1/1", "#",
+                         "usemtl", "g",  "s",  "o", "nan", "/",   "-4",  "0", "1/",  "//1",  "+1",    "1e99"};
   const fs::path dir = test::test_scratch();
   std::uint32_t state = 12345;
   auto next = [&] { return state = state * 1664525u + 1013904223u; };
@@ -310,10 +291,10 @@ TEST(SceneMeshObj, RandomTextNeverCrashesOrDisagrees) {
     const fs::path file = write_file(dir / "r.obj", text);
     try {
       const Mesh m = build_mesh(load_obj(file, "r.obj"), NormalSource::file_or_area);
-      for (const glm::uvec3 &t : m.triangles)
+      for (const glm::uvec3& t : m.triangles)
         ASSERT_LT(std::max({t[0], t[1], t[2]}), m.positions.size()) << text;
       ++loaded;
-    } catch (const SceneError &e) {
+    } catch (const SceneError& e) {
       ASSERT_THAT(e.what(), StartsWith("r.obj: ")) << text;
       ASSERT_THAT(e.what(), Not(HasSubstr("disagree"))) << text;
     }
@@ -334,8 +315,7 @@ TEST(SceneMeshObj, AssimpInvalidModelsAreRejected) {
             "malformed.obj: line 23: face refers to vertex 12 but only 8 are defined before it");
   EXPECT_EQ(error_of([] { load_obj(assimp / "invalid/malformed2.obj", "malformed2.obj"); }),
             "malformed2.obj: line 23: face has 0 vertices (a face needs at least 3)");
-  EXPECT_EQ(error_of([] { load_obj(assimp / "invalid/empty.obj", "empty.obj"); }),
-            "empty.obj: contains no faces");
+  EXPECT_EQ(error_of([] { load_obj(assimp / "invalid/empty.obj", "empty.obj"); }), "empty.obj: contains no faces");
 }
 
 TEST(SceneMeshObj, AssimpBoxAndSpider) {
@@ -365,7 +345,7 @@ TEST(SceneMeshObj, AssimpLongFace) {
 TEST(SceneMeshObj, AssimpObjModelsLoadOrFailCleanly) {
   require_assimp();
   int loaded = 0, rejected = 0;
-  for (const auto &entry : fs::directory_iterator(assimp / "OBJ")) {
+  for (const auto& entry : fs::directory_iterator(assimp / "OBJ")) {
     if (entry.path().extension() != ".obj")
       continue;
     const std::string name = entry.path().filename().string();
@@ -373,10 +353,10 @@ TEST(SceneMeshObj, AssimpObjModelsLoadOrFailCleanly) {
       const ObjData obj = load_obj(entry.path(), name);
       const Mesh m = build_mesh(obj, NormalSource::file_or_area);
       EXPECT_FALSE(m.triangles.empty()) << name;
-      for (const glm::uvec3 &t : m.triangles)
+      for (const glm::uvec3& t : m.triangles)
         ASSERT_LT(std::max({t[0], t[1], t[2]}), m.positions.size()) << name;
       ++loaded;
-    } catch (const SceneError &e) {
+    } catch (const SceneError& e) {
       EXPECT_THAT(e.what(), HasSubstr(name)) << "the message names the file";
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
       ++rejected;
@@ -390,10 +370,8 @@ TEST(SceneMeshObj, AssimpBrokenNumbersAndEncodings) {
   require_assimp();
   EXPECT_THAT(error_of([] { load_obj(assimp / "OBJ/number_formats.obj", "nf.obj"); }),
               HasSubstr("nf.obj: line 11: 'v' value '3.1+e2' is not a number"));
-  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/box_UTF16BE.obj", "utf16.obj"); }),
-            "utf16.obj: contains no faces");
-  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/testpoints.obj", "pts.obj"); }),
-            "pts.obj: contains no faces");
+  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/box_UTF16BE.obj", "utf16.obj"); }), "utf16.obj: contains no faces");
+  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/testpoints.obj", "pts.obj"); }), "pts.obj: contains no faces");
 }
 
 // ---------------------------------------------------------------- shared models
@@ -401,15 +379,13 @@ TEST(SceneMeshObj, AssimpBrokenNumbersAndEncodings) {
 TEST(SceneMeshObj, SharedModelsLoadWithExpectedTriangleCounts) {
   // Counts from the files themselves: sum over faces of (corners - 2).
   const std::map<std::string, std::size_t> expected = {
-      {"beast.obj", 64618},     {"cow.obj", 5804},
-      {"fandisk.obj", 12946},   {"homer.obj", 12000},
-      {"nefertiti.obj", 99938}, {"ogre.obj", 124008},
-      {"spot.obj", 5856},       {"stanford-bunny.obj", 69451},
+      {"beast.obj", 64618},     {"cow.obj", 5804},    {"fandisk.obj", 12946}, {"homer.obj", 12000},
+      {"nefertiti.obj", 99938}, {"ogre.obj", 124008}, {"spot.obj", 5856},     {"stanford-bunny.obj", 69451},
       {"suzanne.obj", 968},     {"teapot.obj", 6320}};
   if (!fs::exists(test::models_dir()))
     GTEST_SKIP() << "no ../shared/models";
   int checked = 0;
-  for (const auto &entry : fs::directory_iterator(test::models_dir())) {
+  for (const auto& entry : fs::directory_iterator(test::models_dir())) {
     if (entry.path().extension() != ".obj")
       continue;
     const std::string name = entry.path().filename().string();

@@ -14,11 +14,10 @@ namespace {
 // A: (p0, p1, p2) in z = 0, normal +z, |cross| = 2, angles 90, 26.57, 63.43 deg.
 // B: (p0, p3, p2) in x = 0, normal -x, |cross| = 1, angles 90, 45, 45 deg.
 // D: (p0, p4, p1) is collinear (zero area) and must be skipped. p5 is unused.
-const std::vector<glm::vec3> positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0},
-                                          {0, 0, 1}, {1, 0, 0}, {5, 5, 5}};
+const std::vector<glm::vec3> positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 0}, {5, 5, 5}};
 const std::vector<glm::uvec3> triangles = {{0, 1, 2}, {0, 3, 2}, {0, 4, 1}};
 
-void expect_near(const glm::vec3 &a, const glm::vec3 &b) {
+void expect_near(const glm::vec3& a, const glm::vec3& b) {
   EXPECT_NEAR(a.x, b.x, 1e-6f);
   EXPECT_NEAR(a.y, b.y, 1e-6f);
   EXPECT_NEAR(a.z, b.z, 1e-6f);
@@ -74,14 +73,14 @@ TEST(SceneNormals, OppositeFacesCancelToZero) {
   const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const std::vector<glm::uvec3> t = {{0, 1, 2}, {0, 2, 1}};
   for (const auto w : {NormalWeighting::average, NormalWeighting::area, NormalWeighting::angle})
-    for (const glm::vec3 &n : compute_vertex_normals(p, t, w))
+    for (const glm::vec3& n : compute_vertex_normals(p, t, w))
       expect_near(n, {0, 0, 0});
 }
 
 TEST(SceneNormals, RepeatedIndexTriangleIsSkipped) {
   const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const std::vector<glm::uvec3> t = {{0, 1, 1}};
-  for (const glm::vec3 &n : compute_vertex_normals(p, t, NormalWeighting::area))
+  for (const glm::vec3& n : compute_vertex_normals(p, t, NormalWeighting::area))
     expect_near(n, {0, 0, 0});
 }
 

@@ -11,33 +11,31 @@
 namespace clr {
 namespace {
 
-glm::dvec3 face_normal(const Mesh &m, const glm::uvec3 &t) {
+glm::dvec3 face_normal(const Mesh& m, const glm::uvec3& t) {
   const glm::dvec3 a(m.positions[t[0]]), b(m.positions[t[1]]), c(m.positions[t[2]]);
   return glm::cross(b - a, c - a);
 }
 
-glm::dvec3 centroid(const Mesh &m, const glm::uvec3 &t) {
-  return (glm::dvec3(m.positions[t[0]]) + glm::dvec3(m.positions[t[1]]) +
-          glm::dvec3(m.positions[t[2]])) /
-         3.0;
+glm::dvec3 centroid(const Mesh& m, const glm::uvec3& t) {
+  return (glm::dvec3(m.positions[t[0]]) + glm::dvec3(m.positions[t[1]]) + glm::dvec3(m.positions[t[2]])) / 3.0;
 }
 
-void expect_well_formed(const Mesh &m, std::size_t vertices, std::size_t triangles) {
+void expect_well_formed(const Mesh& m, std::size_t vertices, std::size_t triangles) {
   EXPECT_EQ(m.positions.size(), vertices);
   EXPECT_EQ(m.normals.size(), vertices);
   EXPECT_EQ(m.triangles.size(), triangles);
   EXPECT_EQ(m.tri_material.size(), triangles);
-  for (const glm::uvec3 &t : m.triangles)
+  for (const glm::uvec3& t : m.triangles)
     for (int k = 0; k < 3; ++k)
       ASSERT_LT(t[k], m.positions.size());
-  for (const glm::vec3 &n : m.normals)
+  for (const glm::vec3& n : m.normals)
     EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
 }
 
 // Front faces (counter-clockwise) point away from `inside(centroid)`, and the
 // vertex normals agree with the face normal.
-template <class Inside> void expect_outward(const Mesh &m, Inside inside) {
-  for (const glm::uvec3 &t : m.triangles) {
+template <class Inside> void expect_outward(const Mesh& m, Inside inside) {
+  for (const glm::uvec3& t : m.triangles) {
     const glm::dvec3 n = face_normal(m, t);
     ASSERT_GT(glm::length(n), 0.0);
     const glm::dvec3 c = centroid(m, t);
@@ -52,16 +50,16 @@ template <class Inside> void expect_outward(const Mesh &m, Inside inside) {
 void expect_watertight(Mesh m) {
   weld_and_recompute_normals(m, NormalWeighting::angle);
   std::map<std::pair<unsigned, unsigned>, int> edges;
-  for (const glm::uvec3 &t : m.triangles)
+  for (const glm::uvec3& t : m.triangles)
     for (int k = 0; k < 3; ++k)
       ++edges[{t[k], t[(k + 1) % 3]}];
-  for (const auto &[e, count] : edges) {
+  for (const auto& [e, count] : edges) {
     EXPECT_EQ(count, 1) << "edge " << e.first << "-" << e.second;
     EXPECT_EQ(edges.count({e.second, e.first}), 1u) << "open edge " << e.first << "-" << e.second;
   }
 }
 
-glm::dvec3 origin(const glm::dvec3 &) {
+glm::dvec3 origin(const glm::dvec3&) {
   return glm::dvec3(0.0);
 }
 
@@ -69,28 +67,28 @@ TEST(ScenePrimitives, Plane) {
   const Mesh m = make_plane(4, 2);
   expect_well_formed(m, 4, 2);
   EXPECT_EQ(m.source, "primitive:plane");
-  for (const glm::vec3 &p : m.positions) {
+  for (const glm::vec3& p : m.positions) {
     EXPECT_EQ(p.y, 0.0f);
     EXPECT_EQ(std::abs(p.x), 2.0f);
     EXPECT_EQ(std::abs(p.z), 1.0f);
   }
-  for (const glm::uvec3 &t : m.triangles)
+  for (const glm::uvec3& t : m.triangles)
     EXPECT_GT(face_normal(m, t).y, 0.0); // front face up
-  for (const glm::vec3 &n : m.normals)
+  for (const glm::vec3& n : m.normals)
     EXPECT_EQ(n, glm::vec3(0, 1, 0));
 }
 
 TEST(ScenePrimitives, Cube) {
   const Mesh m = make_cube({2, 4, 6});
   expect_well_formed(m, 24, 12);
-  for (const glm::vec3 &p : m.positions) {
+  for (const glm::vec3& p : m.positions) {
     EXPECT_EQ(std::abs(p.x), 1.0f);
     EXPECT_EQ(std::abs(p.y), 2.0f);
     EXPECT_EQ(std::abs(p.z), 3.0f);
   }
   expect_outward(m, origin);
   // Face normals: every normal is an axis direction.
-  for (const glm::vec3 &n : m.normals)
+  for (const glm::vec3& n : m.normals)
     EXPECT_EQ(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0f);
   expect_watertight(m);
 }
@@ -122,7 +120,7 @@ TEST(ScenePrimitives, Torus) {
   const Mesh m = make_torus(radius, tube, 16, 8);
   expect_well_formed(m, 16 * 8, 2 * 16 * 8);
   // The nearest point of the tube's centre circle.
-  auto core = [&](const glm::dvec3 &p) {
+  auto core = [&](const glm::dvec3& p) {
     const glm::dvec3 flat(p.x, 0, p.z);
     return radius * flat / glm::length(flat);
   };
@@ -139,11 +137,11 @@ TEST(ScenePrimitives, Cylinder) {
   const int segments = 10;
   const Mesh m = make_cylinder(1.5, 4.0, segments);
   expect_well_formed(m, 2 * segments + 2 * (segments + 1), 4 * segments);
-  for (const glm::vec3 &p : m.positions)
+  for (const glm::vec3& p : m.positions)
     EXPECT_LE(std::abs(p.y), 2.0f + 1e-6f);
   // Caps: flat normals; sides: radial normals.
   int up = 0, down = 0;
-  for (const glm::vec3 &n : m.normals) {
+  for (const glm::vec3& n : m.normals) {
     if (n == glm::vec3(0, 1, 0))
       ++up;
     else if (n == glm::vec3(0, -1, 0))

@@ -20,7 +20,7 @@ using test::minimal_scene;
 using test::write_file;
 using ::testing::HasSubstr;
 
-void expect_vec(const glm::dvec3 &a, const glm::dvec3 &b, double tol = 1e-12) {
+void expect_vec(const glm::dvec3& a, const glm::dvec3& b, double tol = 1e-12) {
   EXPECT_NEAR(a.x, b.x, tol);
   EXPECT_NEAR(a.y, b.y, tol);
   EXPECT_NEAR(a.z, b.z, tol);
@@ -70,8 +70,8 @@ TEST(SceneJson, MaterialValuesAndDefaults) {
   })");
   const Scene s = load_json(doc);
   ASSERT_EQ(s.materials.size(), 5u); // sorted by name, then the default
-  const auto find = [&](const std::string &n) {
-    for (const Material &m : s.materials)
+  const auto find = [&](const std::string& n) {
+    for (const Material& m : s.materials)
       if (m.name == n)
         return m;
     ADD_FAILURE() << "no material " << n;
@@ -107,10 +107,10 @@ TEST(SceneJson, LightsWithDefaults) {
   ])");
   const Scene s = load_json(doc);
   ASSERT_EQ(s.lights.size(), 6u);
-  const Light &ambient = s.lights[0];
+  const Light& ambient = s.lights[0];
   EXPECT_EQ(ambient.type, LightType::ambient);
   EXPECT_EQ(ambient.rgb_intensity(), glm::vec3(0.15f));
-  const Light &point = s.lights[1];
+  const Light& point = s.lights[1];
   EXPECT_EQ(point.color, glm::vec3(1.0f));
   EXPECT_EQ(point.intensity, 20.0f);
   EXPECT_EQ(point.position, glm::dvec3(2, 4, 2));
@@ -120,17 +120,17 @@ TEST(SceneJson, LightsWithDefaults) {
   EXPECT_EQ(point.shadow.pcf, 1);
   EXPECT_FALSE(point.shadow.bias.has_value());
   EXPECT_FALSE(point.area.has_value());
-  const Light &dir = s.lights[2];
+  const Light& dir = s.lights[2];
   EXPECT_EQ(dir.intensity, 1.0f);
   EXPECT_EQ(dir.direction, glm::dvec3(0, -1, 0)); // normalised
   EXPECT_EQ(dir.shadow.method, ShadowMethod::none);
-  const Light &spot = s.lights[3];
+  const Light& spot = s.lights[3];
   EXPECT_EQ(spot.cutoff_deg, 25.0);
   EXPECT_EQ(spot.exponent, 0.0);
   expect_vec(spot.direction, {0.6, 0, 0.8});
   EXPECT_EQ(spot.shadow.method, ShadowMethod::planar);
   EXPECT_EQ(spot.shadow.plane, glm::dvec4(0, 1, 0, 2)); // normalised
-  const Light &tuned = s.lights[4];
+  const Light& tuned = s.lights[4];
   EXPECT_EQ(tuned.attenuation, glm::dvec3(1, 0.5, 0));
   EXPECT_EQ(tuned.shadow.resolution, 512);
   EXPECT_EQ(tuned.shadow.bias, 0.01);
@@ -138,7 +138,7 @@ TEST(SceneJson, LightsWithDefaults) {
   ASSERT_TRUE(tuned.area.has_value());
   EXPECT_EQ(tuned.area->size, glm::dvec2(1, 2));
   EXPECT_EQ(tuned.area->samples, 16);
-  const Light &soft = s.lights[5];
+  const Light& soft = s.lights[5];
   EXPECT_EQ(soft.exponent, 16.0);
   EXPECT_EQ(soft.cutoff_deg, 90.0);
   ASSERT_TRUE(soft.area.has_value()); // "area" accepted inside "shadow" too
@@ -176,7 +176,7 @@ TEST(SceneJson, RenderValues) {
   EXPECT_EQ(s.render.samples, 16);
   EXPECT_FALSE(s.render.perspective_correct);
   EXPECT_EQ(s.image.background, glm::vec3(0.02f, 0.5f, 1.0f));
-  for (const char *m : {"linked-list", "weighted", "none"}) {
+  for (const char* m : {"linked-list", "weighted", "none"}) {
     doc["render"]["transparency"]["method"] = m;
     EXPECT_NO_THROW(load_json(doc)) << m;
   }
@@ -193,7 +193,7 @@ TEST(SceneJson, ObjectDefaultsOpaqueAndTransparent) {
   ])");
   const Scene s = load_json(doc);
   ASSERT_EQ(s.objects.size(), 4u);
-  const Object &plain = s.objects[0];
+  const Object& plain = s.objects[0];
   EXPECT_EQ(plain.shading, Shading::phong);
   EXPECT_EQ(plain.cull, Cull::back);
   EXPECT_TRUE(plain.casts_shadows);
@@ -202,7 +202,7 @@ TEST(SceneJson, ObjectDefaultsOpaqueAndTransparent) {
   const std::uint32_t default_index = static_cast<std::uint32_t>(s.materials.size() - 1);
   for (const std::uint32_t m : plain.mesh->tri_material)
     EXPECT_EQ(m, default_index);
-  const Object &glass = s.objects[1];
+  const Object& glass = s.objects[1];
   EXPECT_TRUE(glass.transparent);
   EXPECT_EQ(glass.cull, Cull::none);
   EXPECT_FALSE(glass.casts_shadows);
@@ -220,15 +220,15 @@ TEST(SceneJson, ObjectDefaultsOpaqueAndTransparent) {
 
 TEST(SceneJson, PrimitiveDefaultsFillTheUnitCube) {
   json doc = minimal_scene();
-  for (const char *p : {"plane", "cube", "sphere", "torus", "cylinder"})
+  for (const char* p : {"plane", "cube", "sphere", "torus", "cylinder"})
     doc["objects"].push_back({{"primitive", p}});
   const Scene s = load_json(doc);
   const std::size_t expected_triangles[] = {2, 12, 2 * 32 * 15, 2 * 48 * 16, 4 * 32};
   for (std::size_t i = 0; i < 5; ++i) {
-    const Mesh &m = *s.objects[i].mesh;
+    const Mesh& m = *s.objects[i].mesh;
     EXPECT_EQ(m.triangles.size(), expected_triangles[i]) << m.source;
     glm::vec3 hi(0.0f);
-    for (const glm::vec3 &p : m.positions)
+    for (const glm::vec3& p : m.positions)
       hi = glm::max(hi, glm::abs(p));
     EXPECT_NEAR(std::max({hi.x, hi.y, hi.z}), 1.0f, 1e-6f) << m.source;
   }
@@ -279,8 +279,7 @@ TEST(SceneJson, ExtensionKeysAreAcceptedEverywhere) {
   doc["materials"] = {{"m", {{"x_source", "paint"}}}};
   doc["lights"] = json::parse(R"([{ "type": "point", "position": [0, 1, 0], "x_name": "key",
                                    "shadow": { "method": "map", "x_cascade": 2 } }])");
-  doc["objects"] =
-      json::parse(R"([{ "primitive": "sphere", "x_id": 7, "transform": { "x_note": 1 } }])");
+  doc["objects"] = json::parse(R"([{ "primitive": "sphere", "x_id": 7, "transform": { "x_note": 1 } }])");
   doc["render"] = {{"x_tonemap", "aces"}, {"transparency", {{"x_k", 1}}}};
   EXPECT_NO_THROW(load_json(doc));
 }
@@ -290,8 +289,8 @@ TEST(SceneJson, ExtensionKeysAreAcceptedEverywhere) {
 struct MeshScene {
   fs::path dir = test::test_scratch();
   MeshScene() {
-    write_file(dir / "models/quad.obj", std::string("mtllib quad.mtl\n") + test::small_obj() +
-                                            "usemtl blue\nf 1 3 4\nusemtl glassy\nf 1 2 4\n");
+    write_file(dir / "models/quad.obj",
+               std::string("mtllib quad.mtl\n") + test::small_obj() + "usemtl blue\nf 1 3 4\nusemtl glassy\nf 1 2 4\n");
     write_file(dir / "models/quad.mtl", "newmtl blue\nKd 0 0 1\nnewmtl glassy\nd 0.5\n");
     write_file(dir / "models/plain.obj", test::small_obj());
   }
@@ -301,8 +300,7 @@ TEST(SceneJson, MtlMaterialsFollowSceneMaterials) {
   MeshScene f;
   json doc = minimal_scene();
   doc["materials"] = {{"red", {{"kd", {1, 0, 0}}}}};
-  doc["objects"] =
-      json::parse(R"([{ "mesh": "models/quad.obj" }, { "mesh": "models/plain.obj" }])");
+  doc["objects"] = json::parse(R"([{ "mesh": "models/quad.obj" }, { "mesh": "models/plain.obj" }])");
   const Scene s = load_json(doc, f.dir);
   ASSERT_EQ(s.materials.size(), 4u);
   EXPECT_EQ(s.materials[0].name, "red");
@@ -321,8 +319,7 @@ TEST(SceneJson, SceneMaterialOverridesMtl) {
   MeshScene f;
   json doc = minimal_scene();
   doc["materials"] = {{"red", {{"kd", {1, 0, 0}}}}};
-  doc["objects"] = json::parse(
-      R"([{ "mesh": "models/quad.obj", "material": "red" }, { "mesh": "models/quad.obj" }])");
+  doc["objects"] = json::parse(R"([{ "mesh": "models/quad.obj", "material": "red" }, { "mesh": "models/quad.obj" }])");
   const Scene s = load_json(doc, f.dir);
   const Object &red = s.objects[0], &mtl = s.objects[1];
   EXPECT_EQ(red.material_override, 0);
@@ -370,8 +367,7 @@ TEST(SceneJson, RelativeMeshPathsResolveAgainstTheSceneFile) {
 
 TEST(SceneJson, UnknownUsemtlIsAWarning) {
   MeshScene f;
-  write_file(f.dir / "models/box.obj",
-             std::string(test::small_obj()) + "usemtl Default\nf 1 2 3\n");
+  write_file(f.dir / "models/box.obj", std::string(test::small_obj()) + "usemtl Default\nf 1 2 3\n");
   json doc = minimal_scene();
   doc["objects"] = json::parse(R"([{ "mesh": "models/box.obj" }, { "mesh": "models/box.obj" }])");
   const Scene s = load_json(doc, f.dir);
@@ -385,11 +381,9 @@ TEST(SceneJson, UnknownUsemtlIsAWarning) {
 
 TEST(SceneJson, FileNormalsAreUsedByDefault) {
   MeshScene f;
-  write_file(f.dir / "models/vn.obj",
-             "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 1 0 0\nf 1//1 2//1 3//2\n");
+  write_file(f.dir / "models/vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 1 0 0\nf 1//1 2//1 3//2\n");
   json doc = minimal_scene();
-  doc["objects"] =
-      json::parse(R"([{ "mesh": "models/vn.obj" }, { "mesh": "models/vn.obj", "normals": "mesh" },
+  doc["objects"] = json::parse(R"([{ "mesh": "models/vn.obj" }, { "mesh": "models/vn.obj", "normals": "mesh" },
                                    { "mesh": "models/vn.obj", "normals": "area" }])");
   const Scene s = load_json(doc, f.dir);
   EXPECT_EQ(s.objects[0].mesh->normals[2], glm::vec3(1, 0, 0));
@@ -398,9 +392,9 @@ TEST(SceneJson, FileNormalsAreUsedByDefault) {
 }
 
 // The project's own scenes (scenes/*.json) and the shared benchmark scenes.
-void expect_scenes_load(const fs::path &dir) {
+void expect_scenes_load(const fs::path& dir) {
   int loaded = 0;
-  for (const auto &entry : fs::directory_iterator(dir)) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".json")
       continue;
     const Scene s = load_scene_file(entry.path());
@@ -493,24 +487,17 @@ TEST(SceneJson, SwitchingShadowMethodKeepsOtherMethodsKeysValid) {
 TEST(SceneJson, OverrideErrorsNameTheOverride) {
   json doc = minimal_scene();
   doc["lights"] = json::parse(R"([{ "type": "point", "position": [0, 1, 0] }])");
-  const auto err = [&](const std::string &o) {
-    return error_of([&] { apply_override(doc, o, "t.json"); });
-  };
-  EXPECT_EQ(err("render.samples"),
-            "t.json: override 'render.samples': expected path=value (e.g. render.samples=4)");
-  EXPECT_THAT(err("render..samples=1"),
-              HasSubstr("t.json: override 'render..samples=1': empty key"));
+  const auto err = [&](const std::string& o) { return error_of([&] { apply_override(doc, o, "t.json"); }); };
+  EXPECT_EQ(err("render.samples"), "t.json: override 'render.samples': expected path=value (e.g. render.samples=4)");
+  EXPECT_THAT(err("render..samples=1"), HasSubstr("t.json: override 'render..samples=1': empty key"));
   EXPECT_THAT(err("render.=1"), HasSubstr("'.' must be followed by a key"));
   EXPECT_THAT(err("=1"), HasSubstr("empty path"));
-  EXPECT_THAT(err("lights[x].type=spot"),
-              HasSubstr("array index 'x' is not a non-negative integer"));
+  EXPECT_THAT(err("lights[x].type=spot"), HasSubstr("array index 'x' is not a non-negative integer"));
   EXPECT_THAT(err("lights[0.type=spot"), HasSubstr("unclosed '['"));
-  EXPECT_EQ(
-      err("lights[3].type=spot"),
-      "t.json: override 'lights[3].type=spot': lights[3] does not exist (lights has 1 elements)");
+  EXPECT_EQ(err("lights[3].type=spot"),
+            "t.json: override 'lights[3].type=spot': lights[3] does not exist (lights has 1 elements)");
   EXPECT_THAT(err("image.width[0]=1"), HasSubstr("image.width is number 64, not an array"));
-  EXPECT_THAT(err("format.version=2"),
-              HasSubstr("format is string 'clraster-scene/1', not an object"));
+  EXPECT_THAT(err("format.version=2"), HasSubstr("format is string 'clraster-scene/1', not an object"));
   EXPECT_THAT(err("lights[0]x=1"), HasSubstr("expected '.' or '['"));
   EXPECT_THAT(err("camera.fov_y=1e999"), HasSubstr("override 'camera.fov_y=1e999': value '1e999'"));
 }
@@ -523,8 +510,7 @@ TEST(SceneJson, OverridesAreValidatedLikeTheFile) {
             label + ": render.samples: 3 is not one of 1, 4, 16");
   EXPECT_EQ(error_of([&] { load_scene_file(dir / "s.json", {"camera.fov_y=NaN"}); }),
             label + ": camera.fov_y: expected a number, got string 'NaN'");
-  EXPECT_EQ(load_scene_file(dir / "s.json", {"render.samples=16", "image.width=32"}).image.width,
-            32);
+  EXPECT_EQ(load_scene_file(dir / "s.json", {"render.samples=16", "image.width=32"}).image.width, 32);
 }
 
 } // namespace
