@@ -6,7 +6,7 @@ include(GoogleTest)
 file(GLOB_RECURSE support_sources CONFIGURE_DEPENDS support/*.cpp)
 add_library(clraster_test_support STATIC ${support_sources})
 target_include_directories(clraster_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(clraster_test_support PUBLIC clraster_core GTest::gtest GTest::gmock PRIVATE clraster_warnings)
+target_link_libraries(clraster_test_support PUBLIC clraster_renderer clraster_reference clraster_compare clraster_internal GTest::gtest GTest::gmock PRIVATE clraster_warnings)
 target_compile_definitions(clraster_test_support PUBLIC
   CLRASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CLRASTER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -60,4 +60,7 @@ if(NOT CLRASTER_SANITIZE)
   set_tests_properties(ci.tile_size_16x8 PROPERTIES TIMEOUT 1800 COST 900)
 endif()
 # One style: every tracked C++/OpenCL source passes clang-format --dry-run -Werror.
+# The public interface (include/clraster/) includes nothing internal and compiles alone.
+add_test(NAME ci.public_headers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/public_headers.sh" "${PROJECT_SOURCE_DIR}"
+                                        "${CMAKE_CXX_COMPILER}")
 add_test(NAME ci.clang_format COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/format_check.sh" "${PROJECT_SOURCE_DIR}")

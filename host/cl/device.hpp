@@ -3,23 +3,13 @@
 // another by "platform:device" indices or a substring of its name.
 #pragma once
 
+#include "clraster/stats.hpp"
+
 #include <CL/opencl.hpp>
 #include <string>
 #include <vector>
 
 namespace clr {
-
-struct DeviceInfo {
-  int platform_index = 0, device_index = 0;
-  std::string platform_name, device_name, device_version, driver_version;
-  bool is_cpu = false;
-  bool has_int64_atomics = false; // cl_khr_int64_extended_atomics (64-bit depth|id keys)
-  bool has_fp64 = false;
-  std::size_t max_alloc_bytes = 0, global_mem_bytes = 0;
-  std::string describe() const; // "0:0 Portable Computing Language / pthread-..."
-};
-
-std::vector<DeviceInfo> list_devices();
 
 class ClDevice {
 public:

@@ -78,7 +78,6 @@ std::string message(int code, const std::string& call, const std::string& log) {
 } // namespace
 
 ClError::ClError(int code, std::string call, std::string build_log)
-    : std::runtime_error(message(code, call, build_log)), code_(code), call_(std::move(call)),
-      build_log_(std::move(build_log)) {}
+    : DeviceError(message(code, call, build_log), code), call_(std::move(call)), build_log_(std::move(build_log)) {}
 
 } // namespace clr

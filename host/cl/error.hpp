@@ -1,24 +1,23 @@
-// clr::ClError: every OpenCL failure as one exception carrying the error code,
-// its CL_* name, the call (with the launch or buffer name) and, for program
-// builds, the build log. Thrown only from the cl/ layer and the passes.
+// clr::ClError: every OpenCL failure as one exception (a public clr::DeviceError)
+// carrying the error code, its CL_* name, the call (with the launch or buffer
+// name) and, for program builds, the build log. Thrown only from the cl/ layer and the passes.
 #pragma once
 
-#include <stdexcept>
+#include "clraster/errors.hpp"
+
 #include <string>
 
 namespace clr {
 
 const char* cl_error_name(int code);
 
-class ClError : public std::runtime_error {
+class ClError : public DeviceError {
 public:
   ClError(int code, std::string call, std::string build_log = {});
-  int code() const { return code_; }
   const std::string& call() const { return call_; }
   const std::string& build_log() const { return build_log_; }
 
 private:
-  int code_;
   std::string call_;
   std::string build_log_;
 };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cl/error.hpp"
+#include "clraster/clraster.hpp" // StageTime, WorkGroupSizes
 
 #include <CL/opencl.hpp>
 #include <string>
@@ -11,21 +12,6 @@
 #include <vector>
 
 namespace clr {
-
-struct StageTime {
-  std::string stage;
-  double ms = 0;
-  int launches = 0;
-  // For a scoped stage (a shadow map, a transparency pass): its launches by
-  // their own stage name (vertex, setup, bin, raster...), in first-launch order.
-  std::vector<StageTime> parts;
-};
-
-// Work-group sizes of the launches whose kernels do not read their group or
-// local ids (all but the transparency kernels, whose work-group is one tile's
-// rows). The images must not depend on them: the determinism tests render
-// with each. `standard` is what the bench chose.
-enum class WorkGroupSizes { standard, single_item, quadrupled };
 
 class Launcher {
 public:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cl/device.hpp"
+#include "clraster/stats.hpp"
 
 #include <CL/opencl.hpp>
 #include <filesystem>
@@ -13,14 +14,6 @@
 #include <vector>
 
 namespace clr {
-
-struct CompileStats {
-  double compile_ms = 0; // clBuildProgram from source or binary, plus binary I/O
-  int built_from_source = 0;
-  int loaded_from_disk = 0;
-  int reused_in_memory = 0;
-  std::vector<std::string> programs; // "raster.cl [-DCLR_DEPTH_ONLY] disk-hit 12.3 ms"
-};
 
 class ProgramCache {
 public:

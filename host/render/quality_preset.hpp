@@ -18,19 +18,5 @@
 // means) keeps it. Shadow bias is left to the scene / renderer default.
 #pragma once
 
-#include "scene/scene.hpp"
-
-#include <string>
-#include <string_view>
-#include <vector>
-
-namespace clr {
-
-// The preset names, in order of increasing accuracy: draft, balanced, exact.
-const std::vector<std::string>& quality_preset_names();
-
-// Rewrites `scene`'s settings for `preset`; throws std::invalid_argument
-// ("unknown quality preset 'x' (one of draft, balanced, exact)") otherwise.
-void apply_quality_preset(Scene& scene, std::string_view preset);
-
-} // namespace clr
+// quality_preset_names() and apply_quality_preset() are public (clraster.hpp).
+#include "clraster/clraster.hpp"

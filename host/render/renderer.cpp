@@ -601,6 +601,8 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 void Renderer::prepare(const Scene& scene) {
   impl_->prepare(scene);

@@ -924,4 +924,12 @@ Scene load_scene_file(const fs::path& path, const std::vector<std::string>& over
   return load_scene_json(doc, path.parent_path(), label);
 }
 
+Scene load_scene_text(const std::string& json_text, const fs::path& base_dir, const std::string& label,
+                      const std::vector<std::string>& overrides) {
+  json doc = parse_scene_text(json_text, label);
+  for (const std::string& o : overrides)
+    apply_override(doc, o, label);
+  return load_scene_json(doc, base_dir, label);
+}
+
 } // namespace clr

@@ -1,9 +1,9 @@
-// Entry points of scene loading: a scene file (or JSON already in memory) in,
-// a validated clr::Scene out, every mesh loaded and every normal computed.
+// Scene loading from a parsed JSON document (the library's internal entry
+// points; the public ones, from a file or from text, are in clraster.hpp).
 // Errors are clr::SceneError with file, JSON path and reason.
 #pragma once
 
-#include "scene/scene.hpp"
+#include "clraster/clraster.hpp" // load_scene_file, load_scene_text
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -11,11 +11,6 @@
 #include <vector>
 
 namespace clr {
-
-// Reads and validates a scene file. `overrides` are "json.path=value" strings
-// (e.g. "render.samples=4", "lights[1].shadow.method=volume") applied to the
-// JSON before validation, so they are checked like the file itself.
-Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
 // Validates JSON already in memory; relative mesh paths resolve against
 // `base_dir`; `file_label` names the source in error messages.

@@ -1,67 +1,78 @@
 // clraster: the whole public interface of the renderer library.
 //
 //   clr::Scene scene = clr::load_scene_file("scenes/default.json");
-//   clr::Renderer renderer;                 // first OpenCL CPU device (PoCL)
+//   clr::Renderer renderer;                       // first OpenCL CPU device (PoCL)
 //   clr::RenderResult image = renderer.render(scene);
-//   image.rgb: width*height*3 linear floats, row 0 at the top
+//   // image.rgb: width*height*3 linear floats, row 0 at the top
+//   clr::Camera moved = scene.camera;
+//   moved.eye.x += 1;
+//   image = renderer.render_frame(&moved);        // same scene, no re-upload
+//   std::cout << renderer.stats().describe();
 //
-// Scenes can also be built in memory (host/scene/scene.hpp). A Renderer keeps
-// its compiled programs and device buffers between calls; render_frame()
-// renders the prepared scene again (optionally from another camera).
+// A Renderer keeps its compiled programs and device buffers between calls.
+// Scenes come from a file, from JSON text, or are built in memory
+// (clraster/scene.hpp). Errors are clr::SceneError (the input) and
+// clr::DeviceError (OpenCL), both clr::Error (clraster/errors.hpp).
+// This header and the ones it includes use only the standard library and GLM.
 #pragma once
 
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "scene/scene.hpp"
-#include "scene/scene_load.hpp"
+#include "clraster/errors.hpp"
+#include "clraster/scene.hpp"
+#include "clraster/stats.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace clr {
 
+// ---- scenes ----------------------------------------------------------------
+
+// Reads and validates a scene file (docs/scene-format.md). `overrides` are
+// "json.path=value" strings (e.g. "render.samples=4",
+// "lights[1].shadow.method=volume") applied to the JSON before validation, so
+// they are checked like the file itself.
+Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+// The same from JSON text in memory; relative mesh paths resolve against
+// `base_dir`; `label` names the source in error messages.
+Scene load_scene_text(const std::string& json_text, const std::filesystem::path& base_dir, const std::string& label,
+                      const std::vector<std::string>& overrides = {});
+
+// Accuracy presets (docs/accuracy.md), in order of increasing accuracy:
+// draft, balanced, exact. apply_quality_preset rewrites the scene's knobs;
+// std::invalid_argument for an unknown name.
+const std::vector<std::string>& quality_preset_names();
+void apply_quality_preset(Scene& scene, std::string_view preset);
+
+// ---- rendering -------------------------------------------------------------
+
 enum class OutputFormat { float_rgb, rgb8 };
 
+// Work-group sizes of the launches whose kernels do not read their group or
+// local ids. The images must not depend on them: the determinism tests render
+// with each. `standard` is what the bench chose.
+enum class WorkGroupSizes { standard, single_item, quadrupled };
+
 struct RenderOptions {
-  std::string device; // "" = CLRASTER_DEVICE or the first CPU device
+  std::string device; // "" = CLRASTER_DEVICE or the first CPU device; else "platform:device" or a name substring
   std::string aov;    // "" = final colour (see docs/aov.md)
   OutputFormat format = OutputFormat::float_rgb;
   bool srgb = false;                                     // rgb8 only: sRGB-encode
-  bool disk_cache = true;                                // program binaries under ProgramCache::default_disk_dir()
+  bool disk_cache = true;                                // compiled programs cached on disk
   std::size_t oit_memory_cap = std::size_t(2) << 30;     // transparency node pool limit, bytes
   std::filesystem::path cache_dir;                       // overrides the default cache directory
-  WorkGroupSizes work_groups = WorkGroupSizes::standard; // see cl/launcher.hpp (for determinism tests)
+  WorkGroupSizes work_groups = WorkGroupSizes::standard; // for determinism tests
 };
 
 struct RenderResult {
   int width = 0, height = 0;
-  std::vector<float> rgb;         // OutputFormat::float_rgb
+  std::vector<float> rgb;         // OutputFormat::float_rgb: width*height*3, row 0 at the top
   std::vector<std::uint8_t> rgb8; // OutputFormat::rgb8
-};
-
-struct FrameCounters {
-  std::uint64_t triangles_in = 0, culled = 0, outside = 0, clipped = 0;
-  std::uint64_t raster_triangles = 0, bin_entries = 0, fragments = 0;
-  std::uint64_t oit_stored = 0, oit_dropped = 0; // transparent fragments kept / lost to the memory cap
-  std::uint64_t oit_max_list = 0;                // longest transparent list at one sample
-  std::uint64_t image_samples = 0;               // width x height x samples per pixel
-  std::uint64_t oit_pool_bytes = 0;
-};
-
-struct RenderStats {
-  std::string device;
-  std::string plan;              // FeaturePlan::describe()
-  CompileStats compile;          // program builds, apart from render time
-  double prepare_ms = 0;         // scene upload and pass creation (host wall time)
-  std::vector<StageTime> stages; // device time per stage of the last frame
-  double frame_device_ms = 0;    // sum of the stages
-  double frame_wall_ms = 0;      // enqueue to read-back of the last frame
-  int retries = 0;               // frames re-rendered after a buffer grew
-  FrameCounters counters;
-  std::string describe() const; // the --stats text
 };
 
 class Renderer {
@@ -70,13 +81,16 @@ public:
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
 
   RenderResult render(const Scene& scene); // prepare + render_frame
-  void prepare(const Scene& scene);        // upload, plan, compile
-  // The prepared scene again. FrameOptions::image false renders the frame into
-  // device memory only (no output conversion, no read-back: a frame loop's
-  // inner frames); rebuild_shadow_maps forces the shadow-map passes even when
-  // nothing they depend on changed (to time them).
+  void prepare(const Scene& scene);        // check, plan, compile, upload
+  // The prepared scene again, from its own camera or `camera`. FrameOptions::
+  // image false renders the frame into device memory only (no output
+  // conversion, no read-back: a frame loop's inner frames);
+  // rebuild_shadow_maps forces the shadow-map passes even when nothing they
+  // depend on changed (to time them).
   struct FrameOptions {
     bool image = true;
     bool rebuild_shadow_maps = false;
