@@ -31,8 +31,14 @@ endif()
 set(embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp")
 clraster_embed_kernels("${embedded_cpp}" "${excluded_kernels}")
 
-add_library(clraster_renderer STATIC ${renderer_sources} "${embedded_cpp}")
-target_include_directories(clraster_renderer PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>")
+# Shared, versioned: libclraster.so.MAJOR.MINOR.PATCH with SONAME libclraster.so.MAJOR,
+# exported as clraster::clraster (cmake/Install.cmake).
+add_library(clraster_renderer SHARED ${renderer_sources} "${embedded_cpp}")
+add_library(clraster::clraster ALIAS clraster_renderer)
+set_target_properties(clraster_renderer PROPERTIES OUTPUT_NAME clraster EXPORT_NAME clraster
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(clraster_renderer PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+                                                    "$<INSTALL_INTERFACE:include>")
 target_link_libraries(clraster_renderer PUBLIC glm::glm PRIVATE clraster_internal clraster_warnings)
 
 file(GLOB_RECURSE reference_sources CONFIGURE_DEPENDS reference/*.cpp)
@@ -44,5 +50,7 @@ add_library(clraster_compare STATIC ${compare_sources})
 target_link_libraries(clraster_compare PUBLIC clraster_renderer PRIVATE clraster_internal clraster_warnings)
 
 add_executable(clraster cli/main.cpp)
+# Installed beside the library: bin/clraster finds lib/libclraster.so.* relative to itself.
+set_target_properties(clraster PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(clraster PRIVATE clraster_renderer clraster_reference clraster_compare clraster_internal
                       clraster_warnings)

@@ -59,6 +59,12 @@ if(NOT CLRASTER_SANITIZE)
                    "${PROJECT_SOURCE_DIR}/../shared" "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-tile-size")
   set_tests_properties(ci.tile_size_16x8 PROPERTIES TIMEOUT 1800 COST 900)
 endif()
+# The installed C++ package used from a project outside this tree (tests/consumer).
+if(CLRASTER_INSTALL)
+  add_test(NAME package.consumer COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/consumer.sh" "${PROJECT_SOURCE_DIR}"
+                                         "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/package-consumer")
+  set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
+endif()
 # One style: every tracked C++/OpenCL source passes clang-format --dry-run -Werror.
 # The public interface (include/clraster/) includes nothing internal and compiles alone.
 add_test(NAME ci.public_headers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/public_headers.sh" "${PROJECT_SOURCE_DIR}"
