@@ -1,13 +1,22 @@
 // Consumes float pixel arrays (or files) and produces image files (or
-// FloatImages) via OpenImageIO. Writes go to "<name>.tmp-<pid>" next to the
-// target and are renamed into place only once complete.
+// FloatImages) via OpenImageIO. Images are encoded in memory (OpenImageIO's
+// IOProxy) and written with write_file_atomically: OpenImageIO's own file
+// writers do not report every failed write (a PNG on a full disk "succeeded"
+// as a truncated file), so no OpenImageIO writer ever touches a file.
 #include "image/image_write.hpp"
 
+#include "image/atomic_file.hpp"
+#include "image/message_text.hpp"
+
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -29,7 +38,12 @@ double srgb_encode(double c) {
 }
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& reason) {
-  throw std::runtime_error("cannot write " + path.string() + ": " + reason);
+  throw FileWriteError(path, reason);
+}
+
+[[noreturn]] void fail_read(const std::filesystem::path& path, const std::string& reason) {
+  throw std::runtime_error("cannot read " + path_for_message(path.string()) + ": " +
+                           shorten_for_message(reason.empty() ? "unknown error" : reason));
 }
 
 std::vector<unsigned char> to_unorm8(const float* pixels, std::size_t count, int channels, bool srgb) {
@@ -43,25 +57,41 @@ std::vector<unsigned char> to_unorm8(const float* pixels, std::size_t count, int
   return bytes;
 }
 
-// Writes the whole image to `temp`, with the format chosen from `target`'s extension.
-void write_to(const std::filesystem::path& target, const std::filesystem::path& temp, const OIIO::ImageSpec& spec,
-              const void* data) {
-  auto out = OIIO::ImageOutput::create(target.string());
+} // namespace
+
+static std::unique_ptr<OIIO::ImageOutput> memory_writer(const std::filesystem::path& path) {
+  auto out = OIIO::ImageOutput::create(path.string());
   if (!out)
-    fail(target, "no image format for extension '" + target.extension().string() + "'");
-  if (!out->open(temp.string(), spec))
-    fail(target, out->geterror());
-  const bool ok = out->write_image(spec.format, data);
-  const std::string error = ok ? std::string() : out->geterror();
-  if (!out->close() || !ok)
-    fail(target, error.empty() ? out->geterror() : error);
+    fail(path, "no image format for extension '" + shorten_for_message(path.extension().string()) + "'");
+  if (!out->supports("ioproxy"))
+    fail(path, std::string("the ") + out->format_name() +
+                   " writer cannot encode in memory, so it cannot be written "
+                   "safely (use .png, .exr, .tif, .jpg, .bmp, .hdr, ...)");
+  return out;
 }
 
-} // namespace
+void check_image_format(const std::filesystem::path& path) {
+  memory_writer(path);
+}
+
+std::string encode_image(const std::filesystem::path& path, int width, int height, int channels, PixelType type,
+                         const void* pixels) {
+  auto out = memory_writer(path);
+  const OIIO::TypeDesc format = type == PixelType::uint8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  out->set_ioproxy(&memory);
+  const OIIO::ImageSpec spec(width, height, channels, format);
+  const bool ok = out->open(path.string(), spec) && out->write_image(format, pixels);
+  const bool closed = out->close();
+  if (!ok || !closed)
+    fail(path, "encoding failed: " + out->geterror());
+  return std::string(bytes.begin(), bytes.end());
+}
 
 bool is_float_format(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff" || ext == ".pfm";
+  return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff";
 }
 
 unsigned char quantize_unorm8(float c, bool srgb) {
@@ -78,25 +108,12 @@ void write_image(const std::filesystem::path& path, int width, int height, int c
                    std::to_string(channels) + " channels)");
   const std::size_t count =
       static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels);
-  const bool as_float = is_float_format(path);
-  OIIO::ImageSpec spec(width, height, channels, as_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  std::vector<unsigned char> bytes;
-  if (!as_float)
-    bytes = to_unorm8(pixels, count, channels, srgb);
-
-  const std::filesystem::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
-  try {
-    write_to(path, temp, spec, as_float ? static_cast<const void*>(pixels) : bytes.data());
-    std::filesystem::rename(temp, path);
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    fail(path, e.code().message());
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw;
+  if (is_float_format(path)) {
+    write_file_atomically(path, encode_image(path, width, height, channels, PixelType::float32, pixels));
+    return;
   }
+  const std::vector<unsigned char> bytes = to_unorm8(pixels, count, channels, srgb);
+  write_file_atomically(path, encode_image(path, width, height, channels, PixelType::uint8, bytes.data()));
 }
 
 void write_image(const std::filesystem::path& path, const FloatImage& image, bool srgb) {
@@ -106,16 +123,18 @@ void write_image(const std::filesystem::path& path, const FloatImage& image, boo
 }
 
 FloatImage read_image(const std::filesystem::path& path) {
+  if (const std::string kind = non_regular_kind(path); !kind.empty())
+    fail_read(path, "it is " + kind + ", not an image file"); // a FIFO would block OpenImageIO forever
+  if (::access(path.c_str(), R_OK) != 0)
+    fail_read(path, std::strerror(errno));
   auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    const std::string error = OIIO::geterror();
-    throw std::runtime_error("cannot read " + path.string() + ": " + (error.empty() ? "unknown error" : error));
-  }
+  if (!in)
+    fail_read(path, "not an image OpenImageIO can read (" + OIIO::geterror() + ")");
   const OIIO::ImageSpec& spec = in->spec();
   FloatImage image{spec.width, spec.height, spec.nchannels, {}};
   image.pixels.resize(image.pixel_count() * static_cast<std::size_t>(image.channels));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw std::runtime_error("cannot read " + path.string() + ": " + in->geterror());
+    fail_read(path, in->geterror());
   in->close();
   return image;
 }

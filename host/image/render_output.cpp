@@ -1,10 +1,14 @@
+// Consumes a RenderResult and an output path; produces the image file,
+// encoded in memory and written by write_file_atomically.
 #include "image/render_output.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include "image/atomic_file.hpp"
+#include "image/image_write.hpp"
+#include "image/message_text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace clr {
 namespace {
@@ -15,16 +19,6 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-void write_pixels(const std::filesystem::path& tmp, const std::string& format_name, int w, int h, int channels,
-                  OIIO::TypeDesc type, const void* pixels) {
-  auto out = OIIO::ImageOutput::create(format_name);
-  if (!out)
-    throw std::runtime_error("cannot create a " + format_name + " writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(w, h, channels, type);
-  if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close())
-    throw std::runtime_error(out->geterror());
-}
-
 } // namespace
 
 ImageKind image_kind_for(const std::filesystem::path& path) {
@@ -33,24 +27,19 @@ ImageKind image_kind_for(const std::filesystem::path& path) {
     return ImageKind::png8;
   if (ext == ".exr")
     return ImageKind::exr_float;
-  throw std::runtime_error(path.string() + ": unsupported output format '" + ext + "' (use .png or .exr)");
+  throw std::runtime_error(path_for_message(path.string()) + ": unsupported output format '" +
+                           shorten_for_message(ext) + "' (use .png or .exr)");
 }
 
 void write_render_result(const std::filesystem::path& path, const RenderResult& image) {
-  ImageKind kind = image_kind_for(path);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid()) + path.extension().string();
-  try {
-    if (kind == ImageKind::png8)
-      write_pixels(tmp, "png", image.width, image.height, 3, OIIO::TypeDesc::UINT8, image.rgb8.data());
-    else
-      write_pixels(tmp, "openexr", image.width, image.height, 3, OIIO::TypeDesc::FLOAT, image.rgb.data());
-    std::filesystem::rename(tmp, path);
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write image: " + e.what());
-  }
+  const ImageKind kind = image_kind_for(path);
+  const std::size_t values = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3;
+  if (kind == ImageKind::png8 ? image.rgb8.size() != values : image.rgb.size() != values)
+    throw FileWriteError(path, "the render result holds no image of its size in this format");
+  write_file_atomically(path,
+                        kind == ImageKind::png8
+                            ? encode_image(path, image.width, image.height, 3, PixelType::uint8, image.rgb8.data())
+                            : encode_image(path, image.width, image.height, 3, PixelType::float32, image.rgb.data()));
 }
 
 } // namespace clr

@@ -1,8 +1,8 @@
 // Writes a RenderResult to disk with OpenImageIO. The pixels are already in
 // their final format (the device converted them), so this only copies bytes:
 // PNG gets the 8-bit RGB the output kernel packed, EXR the float RGB. The file
-// is written under a temporary name and renamed at the end: a failed render
-// or write leaves no partial output.
+// is encoded in memory and written by write_file_atomically: a failed render
+// or write leaves any old file as it was and no partial or temporary file.
 #pragma once
 
 #include "clraster/clraster.hpp"
