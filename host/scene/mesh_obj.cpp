@@ -403,6 +403,7 @@ void load_materials(const ObjScanner& scan, const fs::path& file, ObjData& obj) 
         throw SceneError(obj.label, line_at(line), "mtllib file " + quote(label) + " not found");
       if (!loaded.insert(path).second)
         continue;
+      obj.mtl_files.push_back(path);
       for (Material& m : load_mtl(path, label)) {
         const auto [it, added] = defined_in.emplace(m.name, label);
         if (!added)

@@ -30,6 +30,7 @@ struct ObjData {
   std::vector<std::array<ObjCorner, 3>> triangles; // faces split as the fan (0, i, i+1)
   std::vector<std::uint32_t> tri_material;         // per triangle: index into materials, or default_material
   std::vector<Material> materials;                 // from the mtllib files, named "<label>:<name>"
+  std::vector<std::filesystem::path> mtl_files;    // the mtllib files read
   std::vector<std::string> unknown_materials;      // `usemtl` names no MTL defines (faces use the default)
   std::size_t faces = 0;                           // OBJ `f` statements
   std::size_t first_line_without_normal = 0;       // line of the first face with a corner lacking vn; 0: none

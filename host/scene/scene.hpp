@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <memory>
 #include <optional>
@@ -122,7 +123,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Object> objects;
   Render render;
-  std::vector<std::string> warnings; // non-fatal findings of loading, one line each (the CLI prints them)
+  std::vector<std::string> warnings;               // non-fatal findings of loading, one line each (the CLI prints them)
+  std::vector<std::filesystem::path> source_files; // every file loading read (scene, meshes, MTL): never an output
 };
 
 } // namespace clr

@@ -542,6 +542,8 @@ private:
     } catch (const SceneError& e) {
       node.fail(e.what()); // "<scene>: objects[i].mesh: <obj>: line n: reason"
     }
+    scene_.source_files.push_back(path);
+    scene_.source_files.insert(scene_.source_files.end(), g.obj->mtl_files.begin(), g.obj->mtl_files.end());
     g.material_base = static_cast<std::uint32_t>(scene_.materials.size());
     for (const Material& m : g.obj->materials)
       scene_.materials.push_back(m);
@@ -921,7 +923,9 @@ Scene load_scene_file(const fs::path& path, const std::vector<std::string>& over
   json doc = parse_scene_text(read_text(path, label), label);
   for (const std::string& o : overrides)
     apply_override(doc, o, label);
-  return load_scene_json(doc, path.parent_path(), label);
+  Scene scene = load_scene_json(doc, path.parent_path(), label);
+  scene.source_files.insert(scene.source_files.begin(), path);
+  return scene;
 }
 
 } // namespace clr
