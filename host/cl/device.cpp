@@ -3,8 +3,12 @@
 #include "cl/device.hpp"
 
 #include "cl/error.hpp"
+#include "cl/program_cache.hpp"
+#include "image/message_text.hpp"
 
 #include <cstdlib>
+#include <dlfcn.h>
+#include <fstream>
 #include <stdexcept>
 
 namespace clr {
@@ -41,26 +45,86 @@ void prefer_pinned_pocl_workers() {
   setenv("POCL_AFFINITY", "1", /*overwrite=*/0);
 }
 
-std::vector<Candidate> all_devices() {
+// The runtimes the ICD loader is told about: the libraries named by the
+// .icd files of OCL_ICD_VENDORS (a directory or one file) or /etc/OpenCL/vendors.
+std::vector<std::pair<std::filesystem::path, std::string>> installed_icds() {
+  namespace fs = std::filesystem;
+  const char* env = std::getenv("OCL_ICD_VENDORS");
+  const fs::path where = env ? fs::path(env) : fs::path("/etc/OpenCL/vendors");
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (fs::is_directory(where, ec)) {
+    for (fs::directory_iterator it(where, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".icd")
+        files.push_back(it->path());
+  } else if (fs::is_regular_file(where, ec)) {
+    files.push_back(where);
+  }
+  std::vector<std::pair<fs::path, std::string>> out;
+  for (const fs::path& f : files) {
+    std::ifstream in(f);
+    std::string library;
+    if (std::getline(in, library) && !library.empty())
+      out.emplace_back(f, library);
+  }
+  return out;
+}
+
+// Why no OpenCL platform came up, as a user can act on it: none installed,
+// or installed runtimes that could not start (with the loader's reason).
+std::string no_platform_reason(int code) {
+  const auto icds = installed_icds();
+  if (icds.empty())
+    return "no OpenCL platform installed (the ICD loader found no runtime in /etc/OpenCL/vendors; "
+           "install pocl-opencl-icd: bash scripts/install-deps.sh)";
+  std::string reasons;
+  for (const auto& [file, library] : icds) {
+    void* handle = ::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    const char* error = handle ? nullptr : ::dlerror();
+    reasons += (reasons.empty() ? "" : "; ") + file.filename().string() + ": " +
+               (handle ? library + " loads but reports no platform" : std::string(error ? error : "cannot load"));
+    if (handle)
+      ::dlclose(handle);
+  }
+  return "the OpenCL runtime could not start (" + std::string(cl_error_name(code)) + ", " + std::to_string(code) +
+         "): " + shorten_for_message(reasons, kMaxMessageChars / 2);
+}
+
+struct Enumeration {
+  std::vector<Candidate> devices;
+  std::string problem; // why there are none
+};
+
+Enumeration enumerate_devices() {
   prefer_pinned_pocl_workers();
+  configure_runtime_cache(ProgramCache::default_disk_dir()); // before the platform loads
   std::vector<cl::Platform> platforms;
   try {
     cl::Platform::get(&platforms);
-  } catch (const cl::Error&) {
-    return {}; // no ICD or no platform: reported by the caller
+  } catch (const cl::Error& e) {
+    return {{}, no_platform_reason(e.err())};
   }
-  std::vector<Candidate> out;
+  if (platforms.empty())
+    return {{}, no_platform_reason(-1001)};
+  Enumeration result;
   for (std::size_t pi = 0; pi < platforms.size(); ++pi) {
     std::vector<cl::Device> devices;
     try {
       platforms[pi].getDevices(CL_DEVICE_TYPE_ALL, &devices);
-    } catch (const cl::Error&) {
-      continue; // a platform without devices
+    } catch (const cl::Error& e) {
+      std::string name = "platform " + std::to_string(pi);
+      try {
+        name = platforms[pi].getInfo<CL_PLATFORM_NAME>();
+      } catch (const cl::Error&) {
+      }
+      result.problem +=
+          (result.problem.empty() ? "" : "; ") + name + " has no usable device (" + cl_error_name(e.err()) + ")";
+      continue;
     }
     for (std::size_t di = 0; di < devices.size(); ++di)
-      out.push_back({describe_device(platforms[pi], devices[di], int(pi), int(di)), devices[di]});
+      result.devices.push_back({describe_device(platforms[pi], devices[di], int(pi), int(di)), devices[di]});
   }
-  return out;
+  return result;
 }
 
 bool matches(const DeviceInfo& info, const std::string& spec) {
@@ -70,15 +134,16 @@ bool matches(const DeviceInfo& info, const std::string& spec) {
 }
 
 Candidate pick(const std::string& spec) {
-  std::vector<Candidate> all = all_devices();
+  Enumeration found = enumerate_devices();
+  const std::vector<Candidate>& all = found.devices;
   if (all.empty())
-    throw std::runtime_error("no OpenCL device found (is pocl-opencl-icd installed?)");
+    throw std::runtime_error("no OpenCL device: " + found.problem);
   for (const Candidate& c : all)
     if (spec.empty() ? c.info.is_cpu : matches(c.info, spec))
       return c;
   if (spec.empty())
     return all.front();
-  throw std::runtime_error("no OpenCL device matches '" + spec + "' (see `clraster devices`)");
+  throw std::runtime_error("no OpenCL device matches '" + shorten_for_message(spec) + "' (see `clraster devices`)");
 }
 
 } // namespace
@@ -89,8 +154,11 @@ std::string DeviceInfo::describe() const {
 }
 
 std::vector<DeviceInfo> list_devices() {
+  Enumeration found = enumerate_devices();
+  if (found.devices.empty())
+    throw std::runtime_error("no OpenCL device: " + found.problem);
   std::vector<DeviceInfo> out;
-  for (const Candidate& c : all_devices())
+  for (const Candidate& c : found.devices)
     out.push_back(c.info);
   return out;
 }

@@ -19,6 +19,9 @@ struct DeviceInfo {
   std::string describe() const; // "0:0 Portable Computing Language / pthread-..."
 };
 
+// Every device of every platform; throws std::runtime_error when there is
+// none, saying whether no OpenCL platform is installed or an installed
+// runtime could not start (and why).
 std::vector<DeviceInfo> list_devices();
 
 class ClDevice {

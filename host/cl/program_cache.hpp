@@ -20,13 +20,41 @@ struct CompileStats {
   int loaded_from_disk = 0;
   int reused_in_memory = 0;
   std::vector<std::string> programs; // "raster.cl [-DCLR_DEPTH_ONLY] disk-hit 12.3 ms"
+  std::vector<std::string> warnings; // one line each, e.g. a cache directory that cannot be used
 };
+
+// The OpenCL runtime's own compiler cache. PoCL keeps compiled kernels under
+// POCL_CACHE_DIR and aborts the process on a truncated or garbled file there,
+// so clraster owns that directory: `cache_dir`/pocl, checked before the
+// platform loads (every file against the seal written when it was last found
+// good; new files by their structure: ELF objects, LLVM bitcode), and each
+// program directory holding a broken file removed, so PoCL builds it again.
+// PoCL's stale temporary files (over an hour old) are removed too. Empty
+// `cache_dir`, or one that cannot be created or written: PoCL's kernel cache
+// is turned off (POCL_KERNEL_CACHE=0). A POCL_CACHE_DIR or POCL_KERNEL_CACHE
+// set by the user is left alone. PoCL reads its environment once, when the
+// first OpenCL call loads the platform: only the first call in a process has
+// an effect (ClDevice makes it with default_disk_dir()).
+struct RuntimeCacheCheck {
+  std::filesystem::path dir; // where PoCL caches; empty when its cache is off or the user's
+  int files_checked = 0, programs_removed = 0, temp_files_removed = 0;
+};
+RuntimeCacheCheck configure_runtime_cache(const std::filesystem::path& cache_dir);
+// The result of the call that took effect (files_checked etc. of this process).
+const RuntimeCacheCheck& runtime_cache_check();
 
 class ProgramCache {
 public:
   // `disk_dir` empty: no disk cache. default_disk_dir() follows CLRASTER_CACHE_DIR,
-  // XDG_CACHE_HOME, HOME ("off" in CLRASTER_CACHE_DIR disables it).
+  // XDG_CACHE_HOME, HOME ("off" in CLRASTER_CACHE_DIR disables it). A
+  // directory that cannot be created or written gives one warning (in
+  // stats().warnings, once per directory and process) and no disk cache.
   ProgramCache(ClDevice& device, std::filesystem::path disk_dir);
+  // Seals what the runtime added to its (owned) cache while this one was in
+  // use, so the next process checks those files by content, not only by form.
+  ~ProgramCache();
+  ProgramCache(const ProgramCache&) = delete;
+  ProgramCache& operator=(const ProgramCache&) = delete;
   static std::filesystem::path default_disk_dir();
 
   cl::Program& program(const std::string& file, const std::vector<std::string>& defines);
@@ -41,6 +69,7 @@ private:
   bool try_load_binary(const std::filesystem::path& path, const std::string& key, const std::string& options,
                        cl::Program& out);
   void save_binary(const cl::Program& program, const std::string& key, const std::filesystem::path& path);
+  cl::Program build_from_source(const std::string& label, const std::string& source, const std::string& options);
 
   ClDevice& device_;
   std::filesystem::path disk_dir_;
