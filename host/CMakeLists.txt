@@ -28,3 +28,4 @@ target_link_libraries(clraster_core PUBLIC OpenCL::OpenCL glm::glm clraster_oiio
 
 add_executable(clraster cli/main.cpp)
 target_link_libraries(clraster PRIVATE clraster_core clraster_warnings)
+target_compile_definitions(clraster PRIVATE CLRASTER_VERSION="${PROJECT_VERSION}")

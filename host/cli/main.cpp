@@ -1,9 +1,14 @@
 // clraster command line: a thin front end over the library.
 //   clraster render SCENE -o OUT.png|OUT.exr [--width W --height H] [--stats] ...
 //   clraster devices
-// Every error is one line on stderr and a non-zero exit; no partial output file.
+// Every error is one line on stderr (bounded, see image/message_text.hpp) and
+// an exit code the same in every subcommand (docs/reliability.md): 0 done,
+// 1 input or runtime error, 2 usage, 3 `compare` found a difference. No
+// partial output file, and no output over a file the command reads.
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
+#include "image/atomic_file.hpp"
+#include "image/message_text.hpp"
 #include "image/render_output.hpp"
 #include "reference/reference_command.hpp"
 #include "render/feature_plan.hpp"
@@ -17,12 +22,20 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <new>
+
+#ifndef CLRASTER_VERSION
+#define CLRASTER_VERSION "unknown"
+#endif
 
 namespace {
 
+constexpr int kExitError = 1, kExitUsage = 2;
+constexpr int kMaxImageSide = 1 << 16; // the scene format's own bound on image.width/height
+
 struct RenderArgs {
   std::string scene, out, device, aov, quality;
-  int width = 0, height = 0;
+  int width = 0, height = 0;    // 0: the scene's
   double oit_memory_mib = 2048; // the transparency node pool's cap
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
@@ -30,7 +43,7 @@ struct RenderArgs {
 
 int run_render(const RenderArgs& a) {
   std::vector<std::string> overrides = a.overrides;
-  if (a.width > 0)
+  if (a.width > 0) // 0: not given (the option itself refuses 0 and below)
     overrides.push_back("image.width=" + std::to_string(a.width));
   if (a.height > 0)
     overrides.push_back("image.height=" + std::to_string(a.height));
@@ -40,6 +53,8 @@ int run_render(const RenderArgs& a) {
   for (const std::string& w : scene.warnings)
     std::cerr << "clraster: warning: " << w << "\n";
   clr::ImageKind kind = clr::image_kind_for(a.out); // checks the extension before any work
+  clr::refuse_to_overwrite_inputs(a.out, scene.source_files);
+  clr::configure_runtime_cache(a.no_cache ? std::filesystem::path() : clr::ProgramCache::default_disk_dir());
   clr::RenderOptions options;
   options.device = a.device;
   options.aov = a.aov;
@@ -49,6 +64,8 @@ int run_render(const RenderArgs& a) {
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
   clr::Renderer renderer(options);
   clr::RenderResult image = renderer.render(scene);
+  for (const std::string& w : renderer.stats().compile.warnings)
+    std::cerr << "clraster: warning: " << clr::shorten_for_message(w, clr::kMaxMessageChars) << "\n";
   clr::write_render_result(a.out, image);
   if (a.stats)
     std::cout << "feature plan:\n"
@@ -162,17 +179,44 @@ int run_devices() {
   return 0;
 }
 
+// One line on stderr for a command-line mistake, then exit code 2.
+std::string usage_failure(const CLI::App* app, const CLI::Error& e) {
+  std::string name = app->get_name();
+  for (const CLI::App* parent = app->get_parent(); parent; parent = parent->get_parent())
+    name = parent->get_name() + " " + name;
+  return "clraster: " + clr::shorten_for_message(e.what(), clr::kMaxMessageChars) + " (see `" + name + " --help`)\n";
+}
+
+// A perfect square >= 1, or 0 for the scene's own sample count.
+std::string check_sample_count(const std::string& text) {
+  long long n = 0;
+  try {
+    std::size_t used = 0;
+    n = std::stoll(text, &used);
+    if (used != text.size())
+      return "samples must be a whole number";
+  } catch (const std::exception&) {
+    return "samples must be a whole number";
+  }
+  if (n < 0 || n > 1 << 20)
+    return "samples must be between 0 (the scene's) and 1048576";
+  const long long root = std::llround(std::sqrt(double(n)));
+  return root * root == n ? std::string() : "samples must be a square (1, 4, 9, 16, ...)";
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"clraster: a rasterizing renderer in OpenCL kernels"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("clraster ") + CLRASTER_VERSION);
+  app.failure_message(usage_failure);
   RenderArgs render;
   CLI::App* cmd_render = app.add_subcommand("render", "render a scene file to an image");
   cmd_render->add_option("scene", render.scene, "scene file (clraster-scene/1 JSON)")->required();
   cmd_render->add_option("-o,--output", render.out, "output image (.png 8-bit or .exr float)")->required();
-  cmd_render->add_option("--width", render.width, "override image.width");
-  cmd_render->add_option("--height", render.height, "override image.height");
+  cmd_render->add_option("--width", render.width, "override image.width")->check(CLI::Range(1, kMaxImageSide));
+  cmd_render->add_option("--height", render.height, "override image.height")->check(CLI::Range(1, kMaxImageSide));
   cmd_render->add_option("--set", render.overrides, "override a scene value: json.path=value");
   cmd_render->add_option("--device", render.device, "OpenCL device: platform:device or a name substring");
   cmd_render->add_option("--aov", render.aov, "write one quantity instead of the colour");
@@ -202,8 +246,17 @@ int main(int argc, char** argv) {
   cmd_compare->add_option("a", cmp_a, "first image")->required();
   cmd_compare->add_option("b", cmp_b, "second image")->required();
   cmd_compare->add_option("--diff", cmp_diff, "write a false-colour error image");
-  cmd_compare->add_option("--threshold", cmp.threshold, "per-pixel max-channel error counted as over");
-  cmd_compare->add_option("--diff-max", cmp.diff_max, "error at the top of the colour map");
+  cmd_compare->add_option("--threshold", cmp.threshold, "per-pixel max-channel error counted as over")
+      ->check(CLI::NonNegativeNumber);
+  cmd_compare->add_option("--diff-max", cmp.diff_max, "error at the top of the colour map")->check(CLI::PositiveNumber);
+  double cmp_max_over = -1;
+  CLI::Option* max_over =
+      cmd_compare
+          ->add_option("--max-over", cmp_max_over,
+                       "fail (exit 3) when more than this share (0..1) of the pixels is over the threshold")
+          ->check(CLI::Range(0.0, 1.0));
+  bool cmp_no_flip = false;
+  cmd_compare->add_flag("--no-flip", cmp_no_flip, "leave out FLIP (which needs the PyPI package flip-evaluator)");
   std::string ref_scene, ref_out, ref_aov;
   clr::ReferenceCommandOptions ref;
   CLI::App* cmd_ref = app.add_subcommand("reference", "render the exact ray-cast reference image");
@@ -211,7 +264,8 @@ int main(int argc, char** argv) {
   cmd_ref->add_option("-o,--output", ref_out, "output image (.png or .exr)")->required();
   cmd_ref->add_option("--set", ref.overrides, "override a scene value: json.path=value");
   cmd_ref->add_option("--aov", ref_aov, "write one quantity instead of the colour");
-  cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)");
+  cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)")
+      ->check(CLI::Validator(check_sample_count, "SQUARE"));
   cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");
   BenchArgs bench;
   CLI::App* cmd_bench = app.add_subcommand("bench", "render N frames, reusing programs and buffers");
@@ -228,7 +282,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : kExitUsage; // --help and --version are not errors
   }
   try {
     if (*cmd_render)
@@ -242,21 +296,28 @@ int main(int argc, char** argv) {
     if (*cmd_compare) {
       if (!cmp_diff.empty())
         cmp.diff = cmp_diff;
+      if (*max_over)
+        cmp.max_over = cmp_max_over;
+      cmp.flip = !cmp_no_flip;
       return clr::run_compare_command(cmp_a, cmp_b, cmp);
     }
     if (*cmd_ref) {
       if (!ref_aov.empty()) {
         std::optional<clr::ref::Aov> aov = clr::ref::parse_aov(ref_aov);
-        if (!aov)
-          throw std::runtime_error("--aov: unknown AOV '" + ref_aov + "' (see docs/aov.md)");
+        if (!aov) {
+          std::cerr << "clraster: --aov: unknown AOV '" << clr::shorten_for_message(ref_aov) << "' (see docs/aov.md)\n";
+          return kExitUsage;
+        }
         ref.render.aov = *aov;
       }
       return clr::run_reference_command(ref_scene, ref_out, ref);
     }
+  } catch (const std::bad_alloc&) {
+    std::cerr << "clraster: out of memory\n";
+    return kExitError;
   } catch (const std::exception& e) {
-    std::string msg = e.what();
-    std::cerr << "clraster: " << msg << (msg.empty() || msg.back() != '\n' ? "\n" : "");
-    return 1;
+    std::cerr << "clraster: " << clr::shorten_for_message(e.what(), clr::kMaxMessageChars) << "\n";
+    return kExitError;
   }
   return 0;
 }

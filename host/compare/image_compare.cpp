@@ -77,6 +77,10 @@ CompareResult compare_images(const FloatImage& a, const FloatImage& b, const Com
     double pixel_max = 0.0;
     for (int k = 0; k < a.channels; ++k) {
       const std::size_t i = p * static_cast<std::size_t>(a.channels) + static_cast<std::size_t>(k);
+      r.nan_a += std::isnan(a.pixels[i]);
+      r.inf_a += std::isinf(a.pixels[i]);
+      r.nan_b += std::isnan(b.pixels[i]);
+      r.inf_b += std::isinf(b.pixels[i]);
       const double d = value_error(a.pixels[i], b.pixels[i]);
       sum_sq += d * d;
       pixel_max = std::max(pixel_max, d);

@@ -15,9 +15,12 @@
 //   L = 1, averaged over every window position fully inside the image; an
 //   image under 11 pixels in width or height uses one window over the whole
 //   image with uniform weights;
-// - FLIP: NVIDIA's FLIP through python3 and the PyPI package
-//   `flip-evaluator`, when importable (LDR-FLIP, or HDR-FLIP when both files
-//   are .exr); otherwise absent.
+// - NaN and Inf: counted per image over every value; a pair with any is a
+//   failed comparison (the command exits 3);
+// - FLIP: NVIDIA's FLIP through Python and the PyPI package
+//   `flip-evaluator` (LDR-FLIP, or HDR-FLIP when both files are .exr); a
+//   missing package is an error naming what to install, never a silently
+//   shorter report.
 #pragma once
 
 #include "image/float_image.hpp"
@@ -44,6 +47,8 @@ struct CompareResult {
   double share_over = 0.0; // pixels_over / (width * height)
   double ssim = 1.0;
   std::optional<double> flip;
+  std::size_t nan_a = 0, inf_a = 0, nan_b = 0, inf_b = 0; // non-finite values in each image
+  bool has_non_finite() const { return nan_a + inf_a + nan_b + inf_b > 0; }
 };
 
 // a and b must have the same width, height and channel count; otherwise
@@ -69,13 +74,16 @@ struct RgbPair {
 RgbPair read_rgb_pair(const std::filesystem::path& a, const std::filesystem::path& b);
 
 // Reads both files with read_rgb_pair, compares them and,
-// when `with_flip`, adds FLIP if available. Throws std::runtime_error naming
+// when `with_flip`, adds FLIP (an error when it is not available). Throws std::runtime_error naming
 // the files for unreadable or differently sized images.
 CompareResult compare_image_files(const std::filesystem::path& a, const std::filesystem::path& b,
                                   const CompareOptions& options = {}, bool with_flip = false);
 
-// Mean FLIP error of `test` against `reference` (image files), or nullopt
-// when python3 or flip_evaluator is missing or the evaluation fails.
-std::optional<double> flip_mean_error(const std::filesystem::path& reference, const std::filesystem::path& test);
+// Mean FLIP error of `test` against `reference` (image files). Python is
+// CLRASTER_PYTHON, else /opt/clraster/venv/bin/python3 (made by
+// scripts/install-deps.sh), else python3 on PATH. Throws std::runtime_error
+// "FLIP not available: ... (install it: ...)" when Python or flip-evaluator
+// is missing, "FLIP failed: ..." when the evaluation fails.
+double flip_mean_error(const std::filesystem::path& reference, const std::filesystem::path& test);
 
 } // namespace clr

@@ -3,7 +3,9 @@
 // one-line summary or error.
 #include "reference/reference_command.hpp"
 
+#include "image/atomic_file.hpp"
 #include "image/image_write.hpp"
+#include "image/message_text.hpp"
 #include "scene/scene_load.hpp"
 
 #include <chrono>
@@ -17,7 +19,9 @@ namespace clr {
 int run_reference_command(const std::filesystem::path& scene_path, const std::filesystem::path& out_path,
                           const ReferenceCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
+    check_image_format(out_path); // before a render that may take minutes
     const Scene scene = load_scene_file(scene_path, options.overrides);
+    refuse_to_overwrite_inputs(out_path, scene.source_files);
     for (const std::string& w : scene.warnings)
       err << "warning: " << w << "\n";
     const auto start = std::chrono::steady_clock::now();
@@ -29,13 +33,13 @@ int run_reference_command(const std::filesystem::path& scene_path, const std::fi
     for (const Object& o : scene.objects)
       triangles += o.mesh ? o.mesh->triangles.size() : 0;
     std::ostringstream line;
-    line << "reference: wrote " << out_path.string() << " (" << image.width << "x" << image.height << ", " << triangles
-         << " triangles, " << ref::aov_name(options.render.aov) << ", " << samples << " spp, " << std::fixed
-         << std::setprecision(2) << took.count() << " s)\n";
+    line << "reference: wrote " << path_for_message(out_path.string()) << " (" << image.width << "x" << image.height
+         << ", " << triangles << " triangles, " << ref::aov_name(options.render.aov) << ", " << samples << " spp, "
+         << std::fixed << std::setprecision(2) << took.count() << " s)\n";
     out << line.str();
     return 0;
   } catch (const std::exception& e) {
-    err << "clraster reference: " << e.what() << "\n";
+    err << "clraster reference: " << shorten_for_message(e.what(), kMaxMessageChars) << "\n";
     return 1;
   }
 }

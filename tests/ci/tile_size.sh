@@ -33,7 +33,7 @@ for scene in "$src"/scenes/*.json "$src"/scenes/lecture/*.json "$shared"/bench-s
   fi
   "$tile8" render "$scene" -o "$b" --width 160 --height 90 > "$work/$name.log" 2>&1 ||
     { echo "tile_size: $name: the 16 x 8 build failed:"; cat "$work/$name.log"; status=1; continue; }
-  result=$("$clraster" compare "$a" "$b" | grep "max abs")
+  result=$("$clraster" compare "$a" "$b" --no-flip | grep "max abs")
   compared=$((compared + 1))
   if [ "$result" != "max abs: 0" ]; then
     echo "tile_size: $name: 16 x 16 and 16 x 8 tiles differ ($result)"

@@ -9,17 +9,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace clr {
 namespace {
 
-FloatImage ramp(int w, int h) {
+FloatImage ramp(int w, int h, float scale = 1.0f) {
   FloatImage img = make_float_image(w, h, 3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int k = 0; k < 3; ++k)
-        img.at(x, y, k) = static_cast<float>((x + 2 * y + k) % 17) / 16.0f;
+        img.at(x, y, k) = scale * static_cast<float>((x + 2 * y + k) % 17) / 16.0f;
   return img;
 }
 
@@ -164,13 +167,61 @@ TEST(ImageCompare, FilesAndCommand) {
   EXPECT_NE(err3.str().find("missing.png"), std::string::npos);
 }
 
-TEST(ImageCompare, FlipIsOptional) {
+// FLIP is a documented metric: scripts/install-deps.sh installs it, and this
+// fails (does not skip) where it is missing.
+TEST(ImageCompare, FlipIsInstalledAndZeroForIdenticalImages) {
   const auto dir = test::scratch_dir("image_compare_flip");
   write_image(dir / "a.png", ramp(32, 32));
-  const std::optional<double> f = flip_mean_error(dir / "a.png", dir / "a.png");
-  if (!f)
-    GTEST_SKIP() << "python3 with flip_evaluator not available";
-  EXPECT_NEAR(*f, 0.0, 1e-6);
+  write_image(dir / "b.png", ramp(32, 32, 0.25f));
+  EXPECT_NEAR(flip_mean_error(dir / "a.png", dir / "a.png"), 0.0, 1e-6);
+  EXPECT_GT(flip_mean_error(dir / "a.png", dir / "b.png"), 0.0);
+}
+
+TEST(ImageCompare, MissingFlipIsAClearErrorNotAShorterReport) {
+  const auto dir = test::scratch_dir("image_compare_no_flip");
+  write_image(dir / "a.png", ramp(8, 8));
+  std::ofstream(dir / "python-without-flip") << "#!/bin/sh\nexit 3\n"; // as the import failing
+  std::filesystem::permissions(dir / "python-without-flip", std::filesystem::perms::owner_all);
+  setenv("CLRASTER_PYTHON", (dir / "python-without-flip").c_str(), 1);
+  std::ostringstream out, err;
+  const int code = run_compare_command((dir / "a.png").string(), (dir / "a.png").string(), {}, out, err);
+  unsetenv("CLRASTER_PYTHON");
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(err.str().find("FLIP not available"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("flip-evaluator"), std::string::npos) << err.str();
+}
+
+TEST(ImageCompare, NanAndInfAreCountedAndFailTheComparison) {
+  const auto dir = test::scratch_dir("image_compare_nan");
+  FloatImage a = ramp(8, 8), b = ramp(8, 8);
+  b.at(1, 1, 0) = std::nanf("");
+  b.at(2, 2, 1) = std::numeric_limits<float>::infinity();
+  write_image(dir / "a.exr", a);
+  write_image(dir / "b.exr", b);
+  CompareCliOptions opts;
+  opts.flip = false;
+  std::ostringstream out, err;
+  EXPECT_EQ(run_compare_command((dir / "a.exr").string(), (dir / "b.exr").string(), opts, out, err), 3);
+  EXPECT_NE(out.str().find("NaN: 0 in A, 1 in B"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("Inf: 0 in A, 1 in B"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("result: FAIL"), std::string::npos) << out.str();
+}
+
+TEST(ImageCompare, MaxOverIsAPassFailBound) {
+  const auto dir = test::scratch_dir("image_compare_max_over");
+  FloatImage a = ramp(10, 10), b = a;
+  for (int x = 0; x < 10; ++x)
+    b.at(x, 0, 0) += 0.5f; // 10 % of the pixels over the threshold
+  write_image(dir / "a.exr", a);
+  write_image(dir / "b.exr", b);
+  CompareCliOptions opts;
+  opts.flip = false;
+  for (const auto& [bound, expected] : std::vector<std::pair<double, int>>{{0.2, 0}, {0.1, 0}, {0.05, 3}, {0.0, 3}}) {
+    opts.max_over = bound;
+    std::ostringstream out, err;
+    EXPECT_EQ(run_compare_command((dir / "a.exr").string(), (dir / "b.exr").string(), opts, out, err), expected)
+        << bound << out.str() << err.str();
+  }
 }
 
 } // namespace
