@@ -30,6 +30,19 @@ foreach(folder host kernels e2e reference stability)
   clraster_test_folder(${folder})
 endforeach()
 
+# The fault-injection suite (tests/faults/, docs/reliability.md), labelled so
+# it runs alone: ctest -L faults. Its LD_PRELOAD shim fails chosen system
+# calls of the clraster binary it runs.
+add_library(clraster_fault_preload MODULE faults/write_fault_preload.c)
+target_link_libraries(clraster_fault_preload PRIVATE ${CMAKE_DL_LIBS})
+file(GLOB fault_sources CONFIGURE_DEPENDS faults/*.cpp)
+add_executable(test_faults ${fault_sources})
+target_link_libraries(test_faults PRIVATE clraster_test_support GTest::gtest_main clraster_warnings)
+target_compile_definitions(test_faults PRIVATE CLRASTER_FAULT_PRELOAD="$<TARGET_FILE:clraster_fault_preload>")
+add_dependencies(test_faults clraster clraster_fault_preload)
+gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300 LABELS faults
+                     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
 # Checks that need builds of their own (tests/ci/*.sh), each in a tree under
 # this build directory that later runs reuse: the scene-loader libFuzzer
 # target for 60 s (skipped without clang++/libFuzzer), and test_host plus

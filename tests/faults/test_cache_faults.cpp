@@ -1,0 +1,158 @@
+// Fault injection on the two compiler caches a render uses: ours (program
+// binaries, cl/program_cache.cpp) and PoCL's own (its kernel cache under
+// CLRASTER_CACHE_DIR/pocl, which clraster owns). Every kind of file in each
+// is truncated and garbled; the render must succeed with the same image and
+// the cache must be repaired, with no file deleted by hand. A cache directory
+// that cannot be used costs one warning and a render without caching.
+//
+// One cold render fills a cache (the suite's one slow step, ~20 s); every
+// case then works on a copy of it.
+#include "faults/fault_support.hpp"
+#include "image/image_write.hpp"
+
+#include <gtest/gtest.h>
+#include <random>
+
+namespace clr::faults {
+namespace {
+
+struct GoodCache {
+  fs::path dir, scene, image;
+};
+
+fs::path suite_dir() {
+  return fs::path(CLRASTER_TEST_OUT) / "faults" / "cache-suite";
+}
+
+RunOptions cache_env(const fs::path& cache) {
+  RunOptions o;
+  o.env = {{"CLRASTER_CACHE_DIR", cache.string()}};
+  o.timeout_s = 300;
+  return o;
+}
+
+// The cold render, once per test process.
+const GoodCache& good_cache() {
+  static const GoodCache cache = [] {
+    GoodCache c;
+    fs::remove_all(suite_dir());
+    fs::create_directories(suite_dir());
+    c.dir = suite_dir() / "good";
+    c.scene = write_small_scene(suite_dir());
+    c.image = suite_dir() / "good.exr";
+    const Outcome r = clraster({"render", c.scene.string(), "-o", c.image.string()}, cache_env(c.dir));
+    if (r.exit_code != 0)
+      ADD_FAILURE() << r.all();
+    return c;
+  }();
+  return cache;
+}
+
+std::vector<fs::path> files_named(const fs::path& dir, const std::string& suffix) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.size() >= suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void truncate_file(const fs::path& f) {
+  write_bytes(f, read_bytes(f).substr(0, std::size_t(fs::file_size(f) / 3)));
+}
+
+void garble_file(const fs::path& f) {
+  std::string bytes = read_bytes(f);
+  std::mt19937 random(7);
+  for (std::size_t i = bytes.size() / 4; i < bytes.size() / 4 + 256 && i < bytes.size(); ++i)
+    bytes[i] = char(random());
+  write_bytes(f, bytes);
+}
+
+void garble_header(const fs::path& f) {
+  std::string bytes = read_bytes(f);
+  for (std::size_t i = 0; i < 16 && i < bytes.size(); ++i)
+    bytes[i] = char(0xA5 ^ i);
+  write_bytes(f, bytes);
+}
+
+// A copy of the good cache with `damage` done to the first (or every) file
+// whose name ends in `suffix`; the render must give the good image.
+void expect_repaired(const std::string& suffix, void (*damage)(const fs::path&), bool every = false) {
+  const GoodCache& good = good_cache();
+  const fs::path work = scratch(), cache = work / "cache";
+  fs::copy(good.dir, cache, fs::copy_options::recursive);
+  std::vector<fs::path> victims = files_named(cache, suffix);
+  ASSERT_FALSE(victims.empty()) << "no " << suffix << " file in the cache";
+  if (!every)
+    victims.resize(1);
+  for (const fs::path& f : victims)
+    damage(f);
+  const fs::path out = work / "out.exr";
+  const Outcome r = clraster({"render", good.scene.string(), "-o", out.string()}, cache_env(cache));
+  ASSERT_EQ(r.exit_code, 0) << r.all();
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(read_image(out).pixels, read_image(good.image).pixels) << "not the same image";
+  // Repaired: a second render uses the cache and gives the image again.
+  const Outcome again = clraster({"render", good.scene.string(), "-o", out.string(), "--stats"}, cache_env(cache));
+  ASSERT_EQ(again.exit_code, 0) << again.all();
+  EXPECT_NE(again.out.find("(0 built"), std::string::npos) << again.out;
+  EXPECT_EQ(read_image(out).pixels, read_image(good.image).pixels);
+}
+
+TEST(CorruptCache, OurProgramBinaryTruncated) {
+  expect_repaired(".bin", truncate_file, true);
+}
+TEST(CorruptCache, OurProgramBinaryGarbled) {
+  expect_repaired(".bin", garble_file, true);
+}
+TEST(CorruptCache, OurProgramBinaryEmpty) {
+  expect_repaired(".bin", [](const fs::path& f) { write_bytes(f, ""); });
+}
+TEST(CorruptCache, PoclKernelObjectTruncated) {
+  expect_repaired(".so", truncate_file);
+}
+TEST(CorruptCache, PoclKernelObjectGarbled) {
+  expect_repaired(".so", garble_file);
+}
+TEST(CorruptCache, PoclKernelObjectHeaderGarbled) {
+  expect_repaired(".so", garble_header);
+}
+TEST(CorruptCache, PoclBitcodeTruncated) {
+  expect_repaired("program.bc", truncate_file);
+}
+TEST(CorruptCache, PoclBitcodeGarbled) {
+  expect_repaired("program.bc", garble_file);
+}
+TEST(CorruptCache, PoclSealGarbled) {
+  expect_repaired("pocl.seal", garble_file);
+}
+
+TEST(CorruptCache, PoclFileChangedWithoutASealIsCheckedByItsStructure) {
+  // No seal: every file is new to the check, and only its structure can tell.
+  expect_repaired("pocl.seal", [](const fs::path& seal) {
+    fs::remove(seal);
+    truncate_file(files_named(seal.parent_path() / "pocl", ".so").front());
+  });
+}
+
+TEST(UnusableCacheDir, OneWarningAndARenderWithoutCaching) {
+  const GoodCache& good = good_cache();
+  const fs::path work = scratch();
+  write_bytes(work / "a-file", "not a directory");
+  for (const fs::path& cache : {work / "a-file" / "cache"}) {
+    SCOPED_TRACE(cache.string());
+    const fs::path out = work / "out.exr";
+    const Outcome r = clraster({"render", good.scene.string(), "-o", out.string()}, cache_env(cache));
+    ASSERT_EQ(r.exit_code, 0) << r.all();
+    EXPECT_EQ(line_count(r.err), 1) << "one warning: " << r.err;
+    EXPECT_NE(r.err.find("warning: cache directory " + cache.string() + " cannot be used"), std::string::npos) << r.err;
+    EXPECT_EQ(read_image(out).pixels, read_image(good.image).pixels);
+  }
+}
+
+} // namespace
+} // namespace clr::faults
