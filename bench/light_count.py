@@ -20,6 +20,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import perf_common  # noqa: E402  (atomic_open)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared"))
 BASE = os.path.join(SHARED, "bench-scenes", "bunny-phong.json")
@@ -66,7 +69,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for n in counts:
             path = os.path.join(tmp, f"bunny-{n}-lights.json")
-            with open(path, "w") as f:
+            with perf_common.atomic_open(path) as f:
                 json.dump(scene_with_lights(n), f)
             rows.append((n, *bench(a.clraster, path, a.frames)))
     print(f"# bunny-phong at 1920x1080, N point lights + ambient, {a.frames} frames each (median)")

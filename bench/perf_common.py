@@ -4,6 +4,7 @@ bench/scaling.py): building the binaries they drive, running and parsing
 in-place updates of the generated blocks of docs/performance.md.
 
 Standard library only (CI and a fresh machine need nothing else)."""
+import contextlib
 import datetime
 import os
 import re
@@ -224,6 +225,46 @@ def machine_line(info):
             f"{info.get('mem_gib')} GiB; `{info.get('device', '?')}`")
 
 
+@contextlib.contextmanager
+def atomic_open(path, mode="w", **kwargs):
+    """A file object for writing `path` whole, as clraster writes every file
+    (host/image/atomic_file.cpp): a temporary file beside it, flushed and
+    fsync'ed, then renamed over it. On any failure (a full disk, an exception
+    in the caller) the temporary is removed, `path` stays byte for byte as it
+    was, and the script exits with one line naming `path` and the OS reason."""
+    directory = os.path.dirname(os.path.abspath(path))
+    try:
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".tmp-", dir=directory)
+    except OSError as e:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: cannot write {path}: {e.strerror}")
+    try:
+        with os.fdopen(fd, mode, **kwargs) as f:
+            yield f
+            f.flush()
+            os.fsync(f.fileno())
+        if os.path.exists(path):
+            os.chmod(tmp, os.stat(path).st_mode & 0o7777)
+        else:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException as e:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        if isinstance(e, OSError):
+            sys.exit(f"{os.path.basename(sys.argv[0])}: cannot write {path}: {e.strerror}")
+        raise
+
+
+def save_figure(fig, path, **kwargs):
+    """fig.savefig through atomic_open (the format from the extension)."""
+    with atomic_open(path, "wb") as f:
+        fig.savefig(f, format=os.path.splitext(path)[1][1:] or "png", **kwargs)
+
+
 def fill_doc(doc, blocks, tag="perf"):
     """Replaces each `<!-- BEGIN perf:NAME -->` ... `<!-- END perf:NAME -->` block of doc
     with blocks[NAME] (a list of lines); blocks not in the doc are left out."""
@@ -240,7 +281,7 @@ def fill_doc(doc, blocks, tag="perf"):
 
     new = re.sub(r"<!-- BEGIN " + tag + r":([\w:-]+) -->.*?<!-- END " + tag + r":\1 -->", repl, text, flags=re.S)
     if new != text:
-        with open(doc, "w") as f:
+        with atomic_open(doc) as f:
             f.write(new)
         log(f"perf: updated {', '.join(sorted(k for k in blocks if f'BEGIN {tag}:{k} ' in text))} in {doc}")
     return True

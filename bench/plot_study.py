@@ -19,6 +19,9 @@ from collections import OrderedDict
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import perf_common  # noqa: E402  (atomic_open: figures are written whole or not at all)
+
 try:
     import matplotlib
     matplotlib.use("Agg")
@@ -132,7 +135,7 @@ def main():
         fig.suptitle(f"{scene}: error against the reference vs time per frame", fontsize=11)
         fig.tight_layout()
         path = os.path.join(out, f"{scene}{suffix}.png")
-        fig.savefig(path, dpi=110)
+        perf_common.save_figure(fig, path, dpi=110)
         plt.close(fig)
         print("wrote", path)
     prows = [r for r in rows if r["sweep"] == "presets"]
@@ -154,7 +157,7 @@ def main():
         ax.legend(fontsize=8)
         fig.tight_layout()
         path = os.path.join(out, f"presets{suffix}.png")
-        fig.savefig(path, dpi=110)
+        perf_common.save_figure(fig, path, dpi=110)
         plt.close(fig)
         print("wrote", path)
     for scene, sweep, front in fronts:

@@ -335,16 +335,16 @@ def fmt(v, nd):
 
 
 def write_outputs(out, scenes, rows, ref_rows, meta, doc):
-    with open(os.path.join(out, "study.csv"), "w", newline="") as f:
+    with perf_common.atomic_open(os.path.join(out, "study.csv"), newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         for r in rows:
             w.writerow({c: (f"{r[c]:.6g}" if isinstance(r.get(c), float) else r.get(c, "")) for c in COLUMNS})
-    with open(os.path.join(out, "references.csv"), "w", newline="") as f:
+    with perf_common.atomic_open(os.path.join(out, "references.csv"), newline="") as f:
         w = csv.DictWriter(f, fieldnames=["scene", "reference", "samples", "triangles", "seconds", "overrides"])
         w.writeheader()
         w.writerows(ref_rows)
-    with open(os.path.join(out, "meta.json"), "w") as f:
+    with perf_common.atomic_open(os.path.join(out, "meta.json")) as f:
         json.dump(meta, f, indent=2)
         f.write("\n")
     write_markdown(out, scenes, rows, ref_rows, meta, doc)
@@ -420,7 +420,7 @@ def write_markdown(out, scenes, rows, ref_rows, meta, doc):
                     f"{('`' + r['overrides'] + '`') if r['overrides'] else 'the scene file'} |")
     blocks["references"] = refs
     lines += ["## References", ""] + refs + [""]
-    with open(os.path.join(out, "study.md"), "w") as f:
+    with perf_common.atomic_open(os.path.join(out, "study.md")) as f:
         f.write("\n".join(lines))
     if doc and os.path.exists(doc):
         fill_doc(doc, blocks)

@@ -59,7 +59,7 @@ def base_scene(width=1920, height=1080):
 def write_scene(name, scene):
     os.makedirs(SCENES, exist_ok=True)
     path = os.path.join(SCENES, name + ".json")
-    with open(path, "w") as f:
+    with pc.atomic_open(path) as f:
         json.dump(scene, f, indent=1)
     return path
 
@@ -104,7 +104,7 @@ def decimate(path, cell, out):
             continue
         tris.add(key)
         faces.append((a, b, c))
-    with open(out, "w") as f:
+    with pc.atomic_open(out) as f:
         f.write(f"# stanford-bunny decimated by vertex clustering, cell {cell}\n")
         for s in sums:
             f.write(f"v {s[0] / s[3]:.6f} {s[1] / s[3]:.6f} {s[2] / s[3]:.6f}\n")
@@ -293,7 +293,7 @@ def plot(sweep, rows, path):
     axm.legend(fontsize=8)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.savefig(path, dpi=90)
+    pc.save_figure(fig, path, dpi=90)
     plt.close(fig)
     return True
 
@@ -381,7 +381,7 @@ def main():
         print("\n".join(v))
         print()
     if a.json:
-        with open(a.json, "w") as f:
+        with pc.atomic_open(a.json) as f:
             json.dump({"machine": info, "frames": a.frames, "warmup": a.warmup, "rounds": a.rounds,
                        "seconds": seconds, "sweeps": results}, f, indent=1)
     pc.fill_doc(a.doc, blocks)

@@ -78,6 +78,23 @@ shopt -u nullglob
 [ ${#scenes[@]} -gt 0 ] || { echo "gallery: no scenes in $scene_dir" >&2; exit 1; }
 mapfile -t scenes < <(printf '%s\n' "${scenes[@]}" | LC_ALL=C sort)
 
+# Writes oiiotool's image whole or not at all, as clraster writes its own:
+# oiiotool writes a temporary file beside OUT (its writers do not report
+# every failed write: a PNG on a full disk "succeeds" truncated), which must
+# decode completely (iinfo --stats reads every pixel) and is fsync'ed before
+# it is renamed over OUT; on any failure OUT stays as it was.
+oiio_write() {
+  local out="$1" tmp
+  shift
+  tmp="$(dirname "$out")/.$(basename "$out" .png).tmp-$$-$RANDOM.png"
+  if oiiotool "$@" -o "$tmp" && iinfo --stats "$tmp" >/dev/null 2>&1 && sync "$tmp" && mv -f "$tmp" "$out"; then
+    return 0
+  fi
+  rm -f "$tmp"
+  echo "gallery: cannot write $out (oiiotool failed, or the file did not read back whole)" >&2
+  return 1
+}
+
 rm -rf "$outdir/renders" "$outdir/tiles" "$outdir/logs" "$outdir/contact-sheet.png"
 mkdir -p "$outdir/renders" "$outdir/tiles" "$outdir/logs"
 
@@ -109,10 +126,10 @@ print(str(s.get("x_title", "")).replace("{", "(").replace("}", ")"))
   tile="$outdir/tiles/$name.png"
   # The render fitted into the tile (letterboxed if its aspect differs), pasted
   # onto a dark canvas with room for the label below it.
-  oiiotool "$out" --fit:pad=1 "${tile_w}x${tile_h}" \
+  oiio_write "$tile" "$out" --fit:pad=1 "${tile_w}x${tile_h}" \
       --pattern constant:color=0.09,0.09,0.1 "${tile_w}x$((tile_h + label_h))" 3 --paste +0+0 \
       --text:x=6:y=$((tile_h + label_h - label_h / 3)):size=$font_size:color=0.92,0.92,0.92:font="$font" "$title" \
-      -d uint8 -o "$tile" || { echo "oiiotool could not make the tile"; return 1; }
+      -d uint8 || { echo "oiiotool could not make the tile"; return 1; }
 }
 
 # Up to --jobs scenes at a time (program compilation dominates a cold start).
@@ -145,6 +162,6 @@ for ((i = n; i < rows * columns; ++i)); do
   # shellcheck disable=SC2054 # color=0,0,0 is one oiiotool argument
   blanks+=(--pattern constant:color=0,0,0 "${tile_w}x$((tile_h + label_h))" 3)
 done
-oiiotool "${tiles[@]}" "${blanks[@]}" --mosaic:pad=$pad "${columns}x${rows}" -d uint8 -o "$outdir/contact-sheet.png"
+oiio_write "$outdir/contact-sheet.png" "${tiles[@]}" "${blanks[@]}" --mosaic:pad=$pad "${columns}x${rows}" -d uint8
 echo "gallery: $n scenes, contact sheet $outdir/contact-sheet.png" \
      "($((columns * tile_w + (columns - 1) * pad)) x $((rows * (tile_h + label_h) + (rows - 1) * pad)))"
