@@ -54,3 +54,4 @@ add_executable(clraster cli/main.cpp)
 set_target_properties(clraster PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(clraster PRIVATE clraster_renderer clraster_reference clraster_compare clraster_internal
                       clraster_warnings)
+target_compile_definitions(clraster PRIVATE CLRASTER_VERSION="${PROJECT_VERSION}")

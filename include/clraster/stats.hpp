@@ -27,6 +27,7 @@ struct CompileStats {
   int loaded_from_disk = 0;
   int reused_in_memory = 0;
   std::vector<std::string> programs; // "raster.cl [-DCLR_DEPTH_ONLY] disk-hit 12.3 ms"
+  std::vector<std::string> warnings; // one line each, e.g. a cache directory that cannot be used
 };
 
 struct FrameCounters {
@@ -62,7 +63,9 @@ struct DeviceInfo {
   std::string describe() const; // "0:0 Portable Computing Language / pthread-..."
 };
 
-// Every device of every OpenCL platform; a DeviceError when there is no platform.
+// Every device of every OpenCL platform; a DeviceError when there is none,
+// saying whether no OpenCL platform is installed or an installed runtime could
+// not start (and why).
 std::vector<DeviceInfo> list_devices();
 
 } // namespace clr
