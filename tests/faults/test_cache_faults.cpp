@@ -10,8 +10,15 @@
 #include "faults/fault_support.hpp"
 #include "image/image_write.hpp"
 
+#include "support/test_paths.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <random>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace clr::faults {
 namespace {
@@ -20,10 +27,6 @@ struct GoodCache {
   fs::path dir, scene, image;
 };
 
-fs::path suite_dir() {
-  return fs::path(CLRASTER_TEST_OUT) / "faults" / "cache-suite";
-}
-
 RunOptions cache_env(const fs::path& cache) {
   RunOptions o;
   o.env = {{"CLRASTER_CACHE_DIR", cache.string()}};
@@ -31,18 +34,47 @@ RunOptions cache_env(const fs::path& cache) {
   return o;
 }
 
-// The cold render, once per test process.
+// The good cache of the clraster binary under test, filled by the first test
+// process that needs it and reused by the rest: ctest runs every case in a
+// process of its own, two at a time, so the suite directory is keyed by the
+// binary (a rebuilt clraster fills a new one) and filled under a file lock.
+fs::path suite_dir() {
+  const fs::path binary = test::clraster_binary();
+  const auto stamp = fs::last_write_time(binary).time_since_epoch().count();
+  return fs::path(CLRASTER_TEST_OUT) / "faults" /
+         ("cache-suite-" + std::to_string(fs::file_size(binary)) + "-" + std::to_string(stamp));
+}
+
+class FileLock {
+public:
+  explicit FileLock(const fs::path& file) : fd_(::open(file.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0)
+      throw std::runtime_error("cannot lock " + file.string() + ": " + std::strerror(errno));
+  }
+  ~FileLock() { ::close(fd_); } // closing releases the lock
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+private:
+  int fd_;
+};
+
 const GoodCache& good_cache() {
   static const GoodCache cache = [] {
-    GoodCache c;
-    fs::remove_all(suite_dir());
-    fs::create_directories(suite_dir());
-    c.dir = suite_dir() / "good";
-    c.scene = write_small_scene(suite_dir());
-    c.image = suite_dir() / "good.exr";
+    const fs::path dir = suite_dir();
+    fs::create_directories(dir.parent_path());
+    FileLock lock(dir.parent_path() / "cache-suite.lock");
+    GoodCache c{dir / "good", dir / "scene.json", dir / "good.exr"};
+    if (fs::exists(dir / "complete"))
+      return c;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_small_scene(dir);
     const Outcome r = clraster({"render", c.scene.string(), "-o", c.image.string()}, cache_env(c.dir));
     if (r.exit_code != 0)
       ADD_FAILURE() << r.all();
+    else
+      write_bytes(dir / "complete", "");
     return c;
   }();
   return cache;

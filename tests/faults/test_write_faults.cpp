@@ -79,11 +79,14 @@ TEST_P(WriteFault, ShortWritesStillWriteTheWholeFile) {
   const Work w = make_work(GetParam(), 64);
   const Outcome normal = write_diff(w);
   ASSERT_EQ(normal.exit_code, 0) << normal.all();
-  const std::string expected = read_bytes(w.out);
-  fs::remove(w.out);
+  const fs::path first = w.dir / ("first" + GetParam());
+  fs::rename(w.out, first);
   const Outcome slow = write_diff(w, with_fault(w, "short-writes"));
   ASSERT_EQ(slow.exit_code, 0) << slow.all();
-  EXPECT_TRUE(read_bytes(w.out) == expected);
+  // Pixels and length: an EXR's header holds its write time (capDate), so two
+  // writes a second apart differ in a few bytes.
+  EXPECT_EQ(fs::file_size(w.out), fs::file_size(first));
+  EXPECT_EQ(read_image(w.out).pixels, read_image(first).pixels);
 }
 
 TEST_P(WriteFault, KilledMidWriteLeavesTheOldFileAndNoTemporary) {
