@@ -1,5 +1,6 @@
 # The installed C++ package: `cmake --install build --prefix P` puts
 #   P/lib/libclraster.so.0.x (SONAME libclraster.so.0)  the renderer, kernels embedded
+#   P/lib/libclraster_compare.so.0.x                    image metrics (the CLI's compare)
 #   P/include/clraster/*.hpp                            the public interface
 #   P/bin/clraster                                      the command line
 #   P/lib/cmake/clraster/                               find_package(clraster CONFIG) -> clraster::clraster
@@ -11,7 +12,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(clraster_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/clraster")
-install(TARGETS clraster_renderer EXPORT clrasterTargets
+install(TARGETS clraster_renderer clraster_compare EXPORT clrasterTargets
         LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT development)
 install(TARGETS clraster RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/clraster" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"

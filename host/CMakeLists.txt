@@ -46,7 +46,11 @@ add_library(clraster_reference STATIC ${reference_sources})
 target_link_libraries(clraster_reference PUBLIC clraster_renderer PRIVATE clraster_internal clraster_warnings embree)
 
 file(GLOB_RECURSE compare_sources CONFIGURE_DEPENDS compare/*.cpp)
-add_library(clraster_compare STATIC ${compare_sources})
+# Shared like the renderer: the CLI and the Python module (clraster.compare) link it.
+add_library(clraster_compare SHARED ${compare_sources})
+add_library(clraster::compare ALIAS clraster_compare)
+set_target_properties(clraster_compare PROPERTIES EXPORT_NAME compare VERSION ${PROJECT_VERSION}
+                                                  SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(clraster_compare PUBLIC clraster_renderer PRIVATE clraster_internal clraster_warnings)
 
 add_executable(clraster cli/main.cpp)

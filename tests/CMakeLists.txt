@@ -78,6 +78,16 @@ if(CLRASTER_INSTALL)
                                          "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/package-consumer")
   set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
 endif()
+# The Python module (python/, tests/python/): reinstalled into the set-up's
+# virtual environment from this build, then its pytest suite and examples.
+set(CLRASTER_VENV "${PROJECT_SOURCE_DIR}/.venv" CACHE PATH "virtual environment of the Python module (scripts/setup.sh)")
+add_test(NAME python.install COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/python_module.sh" "${PROJECT_SOURCE_DIR}"
+                                      "${CLRASTER_VENV}")
+set_tests_properties(python.install PROPERTIES FIXTURES_SETUP python TIMEOUT 900)
+add_test(NAME python.pytest COMMAND "${CLRASTER_VENV}/bin/python" -m pytest -q -p no:cacheprovider
+                                    "${CMAKE_CURRENT_SOURCE_DIR}/python" WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(python.pytest PROPERTIES FIXTURES_REQUIRED python TIMEOUT 900
+                                              ENVIRONMENT "CLRASTER_BINARY=$<TARGET_FILE:clraster>")
 # One style: every tracked C++/OpenCL source passes clang-format --dry-run -Werror.
 # The public interface (include/clraster/) includes nothing internal and compiles alone.
 add_test(NAME ci.public_headers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/public_headers.sh" "${PROJECT_SOURCE_DIR}"

@@ -18,12 +18,16 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <new>
+#include <unistd.h>
 
 #ifndef CLRASTER_VERSION
 #define CLRASTER_VERSION "unknown"
@@ -36,11 +40,31 @@ constexpr int kMaxImageSide = 1 << 16; // the scene format's own bound on image.
 
 struct RenderArgs {
   std::string scene, out, device, aov, quality;
+  std::string format;           // png | exr: the format of `-o -` (stdout)
+  std::string stats_json;       // --stats-json FILE
   int width = 0, height = 0;    // 0: the scene's
   double oit_memory_mib = 2048; // the transparency node pool's cap
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
 };
+
+// `-o -`: the image bytes on stdout, the one output not written through a
+// temporary file (a pipe has no old content to keep); a failed write (a
+// closed pipe, a full disk behind a redirection) is an error like any other.
+void write_to_stdout(const std::string& bytes) {
+  std::signal(SIGPIPE, SIG_IGN); // a reader that went away: EPIPE and a message, not a silent death
+  std::fflush(stdout);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      throw std::runtime_error(std::string("cannot write the image to stdout: ") +
+                               (n < 0 ? std::strerror(errno) : "nothing written"));
+    done += std::size_t(n);
+  }
+}
 
 int run_render(const RenderArgs& a) {
   std::vector<std::string> overrides = a.overrides;
@@ -53,8 +77,17 @@ int run_render(const RenderArgs& a) {
     clr::apply_quality_preset(scene, a.quality); // after --set: the preset's knobs win
   for (const std::string& w : scene.warnings)
     std::cerr << "clraster: warning: " << w << "\n";
-  clr::ImageKind kind = clr::image_kind_for(a.out); // checks the extension before any work
-  clr::refuse_to_overwrite_inputs(a.out, scene.source_files);
+  // The name that chooses the format and appears in errors: stdout gets one of its own.
+  const bool to_stdout = a.out == "-";
+  const std::filesystem::path image_name = to_stdout ? "<stdout>." + a.format : a.out;
+  if (!to_stdout && !a.format.empty() && image_name.extension() != "." + a.format)
+    throw std::runtime_error("--format " + a.format + " disagrees with the output file " +
+                             clr::path_for_message(a.out) + " (--format is for -o -)");
+  clr::ImageKind kind = clr::image_kind_for(image_name); // checks the format before any work
+  if (!to_stdout)
+    clr::refuse_to_overwrite_inputs(a.out, scene.source_files);
+  if (!a.stats_json.empty())
+    clr::refuse_to_overwrite_inputs(a.stats_json, scene.source_files);
   clr::configure_runtime_cache(a.no_cache ? std::filesystem::path() : clr::ProgramCache::default_disk_dir());
   clr::RenderOptions options;
   options.device = a.device;
@@ -67,10 +100,16 @@ int run_render(const RenderArgs& a) {
   clr::RenderResult image = renderer.render(scene);
   for (const std::string& w : renderer.stats().compile.warnings)
     std::cerr << "clraster: warning: " << clr::shorten_for_message(w, clr::kMaxMessageChars) << "\n";
-  clr::write_render_result(a.out, image);
-  if (a.stats)
-    std::cout << "feature plan:\n"
-              << clr::make_feature_plan(scene, clr::PlanOptions{a.aov}).describe() << renderer.stats().describe();
+  if (to_stdout)
+    write_to_stdout(clr::encode_render_result(image, image_name));
+  else
+    clr::write_render_result(a.out, image);
+  if (!a.stats_json.empty())
+    clr::write_file_atomically(a.stats_json, renderer.stats().to_json() + "\n");
+  if (a.stats) // on stderr when stdout carries the image
+    (to_stdout ? std::cerr : std::cout) << "feature plan:\n"
+                                        << clr::make_feature_plan(scene, clr::PlanOptions{a.aov}).describe()
+                                        << renderer.stats().describe();
   return 0;
 }
 
@@ -215,7 +254,12 @@ int main(int argc, char** argv) {
   RenderArgs render;
   CLI::App* cmd_render = app.add_subcommand("render", "render a scene file to an image");
   cmd_render->add_option("scene", render.scene, "scene file (clraster-scene/1 JSON)")->required();
-  cmd_render->add_option("-o,--output", render.out, "output image (.png 8-bit or .exr float)")->required();
+  cmd_render->add_option("-o,--output", render.out, "output image (.png 8-bit or .exr float; - for stdout)")
+      ->required();
+  CLI::Option* format = cmd_render->add_option("--format", render.format, "png or exr: the format of -o - (stdout)")
+                            ->check(CLI::IsMember({"png", "exr"}));
+  cmd_render->add_option("--stats-json", render.stats_json,
+                         "write the statistics as JSON (schema clraster-stats/1, docs/stats.md) to this file");
   cmd_render->add_option("--width", render.width, "override image.width")->check(CLI::Range(1, kMaxImageSide));
   cmd_render->add_option("--height", render.height, "override image.height")->check(CLI::Range(1, kMaxImageSide));
   cmd_render->add_option("--set", render.overrides, "override a scene value: json.path=value");
@@ -286,8 +330,13 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage; // --help and --version are not errors
   }
   try {
-    if (*cmd_render)
+    if (*cmd_render) {
+      if (render.out == "-" && !*format) {
+        std::cerr << "clraster: -o - (stdout) needs --format png or --format exr (see `clraster render --help`)\n";
+        return kExitUsage;
+      }
       return run_render(render);
+    }
     if (*cmd_devices)
       return run_devices();
     if (*cmd_bench)

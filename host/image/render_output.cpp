@@ -31,15 +31,18 @@ ImageKind image_kind_for(const std::filesystem::path& path) {
                            shorten_for_message(ext) + "' (use .png or .exr)");
 }
 
-void write_render_result(const std::filesystem::path& path, const RenderResult& image) {
-  const ImageKind kind = image_kind_for(path);
+std::string encode_render_result(const RenderResult& image, const std::filesystem::path& name) {
+  const ImageKind kind = image_kind_for(name);
   const std::size_t values = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3;
   if (kind == ImageKind::png8 ? image.rgb8.size() != values : image.rgb.size() != values)
-    throw FileWriteError(path, "the render result holds no image of its size in this format");
-  write_file_atomically(path,
-                        kind == ImageKind::png8
-                            ? encode_image(path, image.width, image.height, 3, PixelType::uint8, image.rgb8.data())
-                            : encode_image(path, image.width, image.height, 3, PixelType::float32, image.rgb.data()));
+    throw FileWriteError(name, "the render result holds no image of its size in this format");
+  return kind == ImageKind::png8
+             ? encode_image(name, image.width, image.height, 3, PixelType::uint8, image.rgb8.data())
+             : encode_image(name, image.width, image.height, 3, PixelType::float32, image.rgb.data());
+}
+
+void write_render_result(const std::filesystem::path& path, const RenderResult& image) {
+  write_file_atomically(path, encode_render_result(image, path));
 }
 
 } // namespace clr

@@ -8,6 +8,7 @@
 #include "clraster/clraster.hpp"
 
 #include <filesystem>
+#include <string>
 
 namespace clr {
 
@@ -17,5 +18,10 @@ enum class ImageKind { png8, exr_float };
 ImageKind image_kind_for(const std::filesystem::path& path);
 
 void write_render_result(const std::filesystem::path& path, const RenderResult& image);
+
+// The encoded bytes of `image` in the format of `name`'s extension (what
+// write_render_result writes; `clraster render -o - --format png` sends them
+// to stdout under the name "<stdout>.png"); `name` is also the one in errors.
+std::string encode_render_result(const RenderResult& image, const std::filesystem::path& name);
 
 } // namespace clr

@@ -15,6 +15,8 @@ void validate_object(const Scene& scene, std::size_t index, const Object& object
   };
   if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
     fail("normals and positions differ in count");
+  if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+    fail("uvs and positions differ in count");
   if (!mesh.tri_material.empty() && mesh.tri_material.size() != mesh.triangles.size())
     fail("tri_material and triangles differ in count");
   if (object.material_override >= 0 && std::size_t(object.material_override) >= materials)

@@ -86,6 +86,9 @@ struct Mesh {
   std::vector<glm::vec3> normals;          // per vertex, unit length or zero (zero: use face normal)
   std::vector<glm::uvec3> triangles;       // vertex indices, counter-clockwise = front
   std::vector<std::uint32_t> tri_material; // per triangle: index into Scene::materials
+  // Per vertex texture coordinates, or empty. Carried with the mesh (the
+  // Python module and the loaders fill them); no kernel samples a texture yet.
+  std::vector<glm::vec2> uvs;
 };
 
 struct Object {

@@ -50,7 +50,13 @@ struct RenderStats {
   int retries = 0;               // frames re-rendered after a buffer grew
   FrameCounters counters;
   std::string describe() const; // the --stats text
+  // The same as JSON, schema "clraster-stats/1" (docs/stats.md): what
+  // --stats-json writes and Python's Renderer.stats returns.
+  std::string to_json() const;
 };
+
+// The schema name to_json() writes; a change of a key's name or meaning gets a new number.
+inline constexpr const char* kStatsSchema = "clraster-stats/1";
 
 // An OpenCL device as list_devices() finds it.
 struct DeviceInfo {
