@@ -2,11 +2,15 @@
 # ctest entry ci.tile_size_16x8: the image does not depend on the tile size.
 # Configures a build of its own with 16 x 8 tiles (-DCLRASTER_TILE_H_LOG2=3:
 # host buffers, binning, raster work-groups and the transparency passes all
-# change shape), builds only the clraster CLI, renders every project scene
-# (scenes/, scenes/lecture/) and every benchmark scene whose models are
-# present at 160 x 90 to float EXR with both builds, and requires
-# `clraster compare` to report max abs 0 for each pair.
-#   tile_size.sh SOURCE_DIR SHARED_DIR CLRASTER WORK_DIR
+# change shape), builds only the clraster CLI, renders scenes at 160 x 90 to
+# float EXR with both builds, and requires `clraster compare` to report max
+# abs 0 for each pair.
+#   tile_size.sh SOURCE_DIR SHARED_DIR CLRASTER WORK_DIR [all]
+# With `all`: every project scene (scenes/, scenes/lecture/) and every
+# benchmark scene whose models are present. Without it (the ctest entry, to
+# keep the suite's time: every scene costs a cold compile of the 16 x 8
+# build's programs) the scenes of tests/covering-scenes.txt, which between
+# them run every kernel whose work depends on the tile shape.
 set -euo pipefail
 src=$1 shared=$2 clraster=$3 work=$4
 gen=()
@@ -20,7 +24,15 @@ fi
 cmake --build "$work/build" --target clraster -j 2
 tile8="$work/build/clraster"
 status=0 compared=0
-for scene in "$src"/scenes/*.json "$src"/scenes/lecture/*.json "$shared"/bench-scenes/*.json; do
+if [ "${5:-}" = all ]; then
+  scenes=("$src"/scenes/*.json "$src"/scenes/lecture/*.json "$shared"/bench-scenes/*.json)
+else
+  scenes=()
+  while IFS= read -r line; do
+    [[ -z "$line" || "$line" == \#* ]] || scenes+=("$src/$line")
+  done < "$src/tests/covering-scenes.txt"
+fi
+for scene in "${scenes[@]}"; do
   [ -f "$scene" ] || continue
   name=$(basename "$scene" .json)
   a="$work/$name.16x16.exr" b="$work/$name.16x8.exr"

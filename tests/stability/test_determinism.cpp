@@ -8,7 +8,9 @@
 //    differ only in the capDate header).
 //  - across work-group sizes: every launch whose kernel does not read its
 //    group or local id with one work-item per group and with 4x the standard
-//    group (cl/launcher.hpp, WorkGroupSizes),
+//    group (WorkGroupSizes), for the scenes of tests/covering-scenes.txt
+//    (between them every kernel variant; each size costs a compile of every
+//    kernel for it, so not for every scene),
 // Scenes are rendered at 160 x 90 (overrides image.width/height) to keep the
 // 1080p benchmark scenes fast. A scene that does not load (missing models) or
 // uses a feature this build rejects ("not implemented") is skipped with the
@@ -23,6 +25,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace clr::test {
@@ -61,6 +64,16 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
 
 const std::vector<std::string> kSize = {"image.width=160", "image.height=90"};
 
+// tests/covering-scenes.txt: paths relative to the project root, # comments.
+bool in_covering_scenes(const fs::path& file) {
+  std::ifstream list(source_dir() / "tests" / "covering-scenes.txt");
+  std::string line;
+  while (std::getline(list, line))
+    if (!line.empty() && line[0] != '#' && fs::weakly_canonical(source_dir() / line) == fs::weakly_canonical(file))
+      return true;
+  return false;
+}
+
 class Determinism : public ::testing::TestWithParam<fs::path> {};
 
 TEST_P(Determinism, SceneRendersBitIdentically) {
@@ -89,7 +102,10 @@ TEST_P(Determinism, SceneRendersBitIdentically) {
     Renderer fresh(o);
     ASSERT_TRUE(same_bits(fresh.render(scene).rgb, first.rgb)) << "a fresh Renderer differs";
   }
-  for (WorkGroupSizes sizes : {WorkGroupSizes::single_item, WorkGroupSizes::quadrupled}) {
+  const std::vector<WorkGroupSizes> other_sizes =
+      in_covering_scenes(file) ? std::vector{WorkGroupSizes::single_item, WorkGroupSizes::quadrupled}
+                               : std::vector<WorkGroupSizes>{};
+  for (WorkGroupSizes sizes : other_sizes) {
     RenderOptions resized = o;
     resized.work_groups = sizes;
     Renderer other(resized);
