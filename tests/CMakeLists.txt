@@ -22,11 +22,13 @@ function(clraster_test_folder folder)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE clraster_test_support GTest::gtest_main clraster_warnings)
   add_dependencies(${target} clraster)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${folder}
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(folder host kernels e2e reference stability)
+# Each folder's tests carry its name as a ctest label (ctest -L faults runs the
+# fault suite alone: odd input files, numeric extremes).
+foreach(folder host kernels e2e reference stability faults)
   clraster_test_folder(${folder})
 endforeach()
 

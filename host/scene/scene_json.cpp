@@ -1,9 +1,11 @@
 // Scene files (shared/docs/scene-format.md, "clraster-scene/1") in, a validated
 // clr::Scene out: every key and value checked, contract defaults applied, OBJ
-// meshes loaded once and shared. Also the "path=value" overrides of the CLI.
+// meshes loaded once and shared (mesh_load.hpp), files read by the shared
+// reader (input_file.hpp). Also the "path=value" overrides of the CLI.
 // Every problem is a one-line clr::SceneError "<file>: <json.path>: <reason>".
+#include "scene/input_file.hpp"
 #include "scene/json_reader.hpp"
-#include "scene/mesh_obj.hpp"
+#include "scene/mesh_load.hpp"
 #include "scene/primitives.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_load.hpp"
@@ -12,11 +14,9 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace clr {
 namespace {
@@ -402,14 +402,15 @@ struct PendingObject {
 // Geometry shared between objects: a loaded OBJ (its MTL materials start at
 // material_base in Scene::materials) or a generated primitive.
 struct Geometry {
-  std::optional<ObjData> obj;
+  std::optional<MeshData> obj;
   std::uint32_t material_base = 0;
-  std::optional<Mesh> primitive; // tri_material = ObjData::default_material
+  std::optional<Mesh> primitive; // tri_material = MeshData::default_material
 };
 
 class SceneBuilder {
 public:
-  SceneBuilder(const fs::path& base_dir, const std::string& file) : base_dir_(base_dir), file_(file) {
+  SceneBuilder(const fs::path& base_dir, const std::string& file, const ReadLimits& limits)
+      : base_dir_(base_dir), file_(file), limits_(limits) {
     scene_.path = file;
   }
 
@@ -517,20 +518,14 @@ private:
       node.fail("empty mesh path");
     const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir_ / rel;
     const std::string label = path.lexically_normal().generic_string();
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext != ".obj")
-      node.fail(quote(label) + ": only Wavefront OBJ (.obj) meshes are supported");
     std::error_code ec;
-    if (!fs::exists(path, ec))
-      node.fail("mesh file " + quote(label) + " not found");
     const fs::path canonical = fs::weakly_canonical(path, ec);
     const std::string key = "obj:" + (ec ? label : canonical.generic_string());
     if (!geometry_.count(key))
       add_obj(node, path, label, key);
-    const ObjData& obj = *geometry_.at(key).obj;
+    const MeshData& obj = *geometry_.at(key).obj;
     if (normals == NormalSource::mesh && !obj.all_corners_have_normals())
-      o.require("normals").fail(obj.label + ": line " + std::to_string(obj.first_line_without_normal) +
+      o.require("normals").fail(obj.label + ": " + obj.first_corner_without_normal +
                                 ": a face corner has no normal (vn), but \"mesh\" needs one on every corner");
     return key;
   }
@@ -538,7 +533,7 @@ private:
   void add_obj(const jr::Node& node, const fs::path& path, const std::string& label, const std::string& key) {
     Geometry g;
     try {
-      g.obj = load_obj(path, label);
+      g.obj = clr::load_mesh(path, label, limits_);
     } catch (const SceneError& e) {
       node.fail(e.what()); // "<scene>: objects[i].mesh: <obj>: line n: reason"
     }
@@ -561,7 +556,7 @@ private:
       g.primitive = generate(o, kind, primitive_triangles_);
       if (normals != NormalSource::file_or_area && normals != NormalSource::mesh)
         weld_and_recompute_normals(*g.primitive, weighting_of(normals));
-      std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(), ObjData::default_material);
+      std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(), MeshData::default_material);
       geometry_.emplace(key, std::move(g));
     }
     return key;
@@ -640,7 +635,7 @@ private:
     const Geometry& g = geometry_.at(p.geometry);
     Mesh mesh = g.obj ? build_mesh(*g.obj, p.normals) : *g.primitive;
     for (std::uint32_t& m : mesh.tri_material)
-      m = m == ObjData::default_material ? default_material_ : g.material_base + m;
+      m = m == MeshData::default_material ? default_material_ : g.material_base + m;
     auto shared = std::make_shared<const Mesh>(std::move(mesh));
     meshes_.emplace(key, shared);
     return shared;
@@ -670,6 +665,7 @@ private:
 
   fs::path base_dir_;
   std::string file_;
+  ReadLimits limits_;
   Scene scene_;
   std::map<std::string, std::uint32_t> material_index_;
   std::map<std::string, Geometry> geometry_;
@@ -777,20 +773,6 @@ json parse_scene_text(const std::string& text, const std::string& label) {
   return doc;
 }
 
-std::string read_text(const fs::path& path, const std::string& label) {
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw SceneError(label, "", "scene file not found");
-  if (fs::is_directory(path, ec))
-    throw SceneError(label, "", "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SceneError(label, "", "cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::move(text).str();
-}
-
 struct PathSegment {
   bool is_index = false;
   std::size_t index = 0;
@@ -890,13 +872,14 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
   }
 }
 
-Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::string& file_label) {
+Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::string& file_label,
+                      const ReadLimits& limits) {
   const jr::Node root(doc, "", file_label);
   if (!doc.is_object())
     root.fail("a scene must be a JSON object, got " + jr::describe(doc));
   check_format(root);
   const jr::Object o(root, {"format", "image", "camera", "materials", "lights", "objects", "render"});
-  SceneBuilder b(base_dir, file_label);
+  SceneBuilder b(base_dir, file_label, limits);
   Scene& scene = b.scene();
   const jr::Node image = o.require("image");
   scene.image = parse_image(image);
@@ -916,12 +899,12 @@ Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::stri
   return std::move(scene);
 }
 
-Scene load_scene_file(const fs::path& path, const std::vector<std::string>& overrides) {
+Scene load_scene_file(const fs::path& path, const std::vector<std::string>& overrides, const ReadLimits& limits) {
   const std::string label = path.generic_string();
-  json doc = parse_scene_text(read_text(path, label), label);
+  json doc = parse_scene_text(read_input_file(path, label, InputKind::scene, limits), label);
   for (const std::string& o : overrides)
     apply_override(doc, o, label);
-  return load_scene_json(doc, path.parent_path(), label);
+  return load_scene_json(doc, path.parent_path(), label, limits);
 }
 
 } // namespace clr

@@ -242,9 +242,10 @@ const Case cases[] = {
      "objects[0].transform.matrix", "is singular"},
     {"matrix_projective", set("objects[0].transform.matrix=[1,0,0,0, 0,1,0,0, 0,0,1,-1, 0,0,0,1]"),
      "objects[0].transform.matrix", "must be affine"},
-    {"mesh_missing", set("objects[0]={\"mesh\": \"nothing.obj\"}"), "objects[0].mesh", "nothing.obj' not found"},
+    {"mesh_missing", set("objects[0]={\"mesh\": \"nothing.obj\"}"), "objects[0].mesh",
+     "nothing.obj: mesh file not found"},
     {"mesh_not_obj", set("objects[0]={\"mesh\": \"model.ply\"}"), "objects[0].mesh",
-     "only Wavefront OBJ (.obj) meshes are supported"},
+     "model.ply: unsupported mesh format '.ply' (meshes are read from '.obj' (Wavefront OBJ))"},
     {"mesh_empty", set("objects[0]={\"mesh\": \"\"}"), "objects[0].mesh", "empty mesh path"},
     {"mesh_number", set("objects[0]={\"mesh\": 5}"), "objects[0].mesh", "expected a string"},
     {"radius_on_mesh", set("objects[0]={\"mesh\": \"x.obj\", \"radius\": 1}"), "objects[0].radius",
@@ -335,8 +336,8 @@ TEST(SceneBadInputFiles, MissingMtlNamesObjLine) {
   Files f;
   write_file(f.dir / "models/lost.obj", std::string(test::small_obj()) + "mtllib lost.mtl\n");
   EXPECT_EQ(f.load("lost.json", scene_with_mesh("models/lost.obj")),
-            f.label("lost.json") + ": objects[0].mesh: " + f.label("models/lost.obj") + ": line 6: mtllib file '" +
-                f.label("models/lost.mtl") + "' not found");
+            f.label("lost.json") + ": objects[0].mesh: " + f.label("models/lost.obj") + ": line 6: mtllib '" +
+                f.label("models/lost.mtl") + "': material file not found");
 }
 
 TEST(SceneBadInputFiles, MeshNormalsWithoutVn) {

@@ -21,8 +21,8 @@ using ::testing::StartsWith;
 
 const fs::path assimp = "/usr/share/assimp/models";
 
-ObjData load_text(const std::string& name, const std::string& text, const std::string& mtl_name = "",
-                  const std::string& mtl = "") {
+MeshData load_text(const std::string& name, const std::string& text, const std::string& mtl_name = "",
+                   const std::string& mtl = "") {
   const fs::path dir = test::test_scratch(name);
   if (!mtl_name.empty())
     write_file(dir / mtl_name, mtl);
@@ -34,7 +34,7 @@ std::string load_error(const std::string& name, const std::string& text, const s
   return error_of([&] { load_text(name, text, mtl_name, mtl); });
 }
 
-std::vector<glm::uvec3> position_triangles(const ObjData& obj) {
+std::vector<glm::uvec3> position_triangles(const MeshData& obj) {
   std::vector<glm::uvec3> out;
   for (const auto& t : obj.triangles)
     out.emplace_back(t[0].v, t[1].v, t[2].v);
@@ -44,18 +44,18 @@ std::vector<glm::uvec3> position_triangles(const ObjData& obj) {
 const std::string five_vertices = "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\n";
 
 TEST(SceneMeshObj, QuadIsSplitAsFan) {
-  const ObjData obj = load_text("quad", test::small_obj());
+  const MeshData obj = load_text("quad", test::small_obj());
   EXPECT_EQ(obj.faces, 1u);
   EXPECT_EQ(position_triangles(obj), (std::vector<glm::uvec3>{{0, 1, 2}, {0, 2, 3}}));
 }
 
 TEST(SceneMeshObj, PentagonIsSplitAsFan) {
-  const ObjData obj = load_text("pentagon", five_vertices + "f 1 2 3 4 5\n");
+  const MeshData obj = load_text("pentagon", five_vertices + "f 1 2 3 4 5\n");
   EXPECT_EQ(position_triangles(obj), (std::vector<glm::uvec3>{{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}));
 }
 
 TEST(SceneMeshObj, FanStartsAtTheFirstCornerAsWritten) {
-  const ObjData obj = load_text("rotated", five_vertices + "f 3 4 5 1 2\n");
+  const MeshData obj = load_text("rotated", five_vertices + "f 3 4 5 1 2\n");
   EXPECT_EQ(position_triangles(obj), (std::vector<glm::uvec3>{{2, 3, 4}, {2, 4, 0}, {2, 0, 1}}));
 }
 
@@ -67,31 +67,31 @@ TEST(SceneMeshObj, FacesWithMoreThan255Corners) {
     text << "v " << std::cos(i * 0.02) << " " << std::sin(i * 0.02) << " 0\n";
     face << " " << i + 1;
   }
-  const ObjData obj = load_text("big_face", text.str() + face.str() + "\nf 1 2 3\n");
+  const MeshData obj = load_text("big_face", text.str() + face.str() + "\nf 1 2 3\n");
   ASSERT_EQ(obj.triangles.size(), 298u + 1u);
   EXPECT_EQ(position_triangles(obj)[297], glm::uvec3(0, 298, 299));
   EXPECT_EQ(position_triangles(obj)[298], glm::uvec3(0, 1, 2));
 }
 
 TEST(SceneMeshObj, NegativeIndicesAreRelative) {
-  const ObjData obj = load_text("negative", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"
-                                            "v 5 5 5\nf -4 -1 -2\n");
+  const MeshData obj = load_text("negative", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"
+                                             "v 5 5 5\nf -4 -1 -2\n");
   EXPECT_EQ(position_triangles(obj), (std::vector<glm::uvec3>{{0, 1, 2}, {0, 3, 2}}));
 }
 
 TEST(SceneMeshObj, AllIndexForms) {
-  const ObjData obj = load_text("forms", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
-                                         "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
-                                         "f 1 2 3\nf 1/1 2/2 3/3\nf 1//1 2//2 3//3\nf 1/1/1 2/2/2 3/3/3\n"
-                                         "f -3/-3/-3 -2//-2 -1/-1/-1\n");
+  const MeshData obj = load_text("forms", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                          "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\n"
+                                          "f 1 2 3\nf 1/1 2/2 3/3\nf 1//1 2//2 3//3\nf 1/1/1 2/2/2 3/3/3\n"
+                                          "f -3/-3/-3 -2//-2 -1/-1/-1\n");
   ASSERT_EQ(obj.triangles.size(), 5u);
   for (const auto& t : obj.triangles)
     EXPECT_EQ(glm::uvec3(t[0].v, t[1].v, t[2].v), glm::uvec3(0, 1, 2));
-  EXPECT_EQ(obj.triangles[0][0].vn, ObjData::no_normal);
-  EXPECT_EQ(obj.triangles[1][2].vn, ObjData::no_normal);
+  EXPECT_EQ(obj.triangles[0][0].vn, MeshData::no_normal);
+  EXPECT_EQ(obj.triangles[1][2].vn, MeshData::no_normal);
   EXPECT_EQ(obj.triangles[2][2].vn, 2u);
   EXPECT_EQ(obj.triangles[4][1].vn, 1u);
-  EXPECT_EQ(obj.first_line_without_normal, 10u);
+  EXPECT_EQ(obj.first_corner_without_normal, "line 10");
 }
 
 TEST(SceneMeshObj, CrOnlyAndCrLfLineEndings) {
@@ -108,7 +108,7 @@ const std::string cube_with_normals =
     "f 4//4 8//4 7//4 3//4\nf 1//5 5//5 8//5 4//5\nf 2//6 3//6 7//6 6//6\n";
 
 TEST(SceneMeshObj, FileNormalsGiveOneVertexPerPositionNormalPair) {
-  const ObjData obj = load_text("cube_vn", cube_with_normals);
+  const MeshData obj = load_text("cube_vn", cube_with_normals);
   ASSERT_TRUE(obj.all_corners_have_normals());
   for (const NormalSource mode : {NormalSource::mesh, NormalSource::file_or_area}) {
     const Mesh m = build_mesh(obj, mode);
@@ -123,7 +123,7 @@ TEST(SceneMeshObj, FileNormalsGiveOneVertexPerPositionNormalPair) {
 }
 
 TEST(SceneMeshObj, ComputedNormalsGiveOneVertexPerPosition) {
-  const ObjData obj = load_text("cube_vn2", cube_with_normals + "v 9 9 9\n");
+  const MeshData obj = load_text("cube_vn2", cube_with_normals + "v 9 9 9\n");
   const Mesh m = build_mesh(obj, NormalSource::angle);
   ASSERT_EQ(m.positions.size(), 9u); // every OBJ position, even the unused one
   EXPECT_EQ(position_triangles(obj)[0], m.triangles[0]);
@@ -132,9 +132,9 @@ TEST(SceneMeshObj, ComputedNormalsGiveOneVertexPerPosition) {
 }
 
 TEST(SceneMeshObj, DefaultNormalsFallBackToAreaWhenSomeCornerLacksOne) {
-  const ObjData obj = load_text("partial_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
-                                              "f 1//1 2//1 3//1\nf 2 4 3\n");
-  EXPECT_EQ(obj.first_line_without_normal, 7u);
+  const MeshData obj = load_text("partial_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\n"
+                                               "f 1//1 2//1 3//1\nf 2 4 3\n");
+  EXPECT_EQ(obj.first_corner_without_normal, "line 7");
   const Mesh m = build_mesh(obj, NormalSource::file_or_area);
   EXPECT_EQ(m.positions.size(), 4u);
   EXPECT_EQ(m.normals[3], glm::vec3(0, 0, 1));
@@ -143,13 +143,13 @@ TEST(SceneMeshObj, DefaultNormalsFallBackToAreaWhenSomeCornerLacksOne) {
 }
 
 TEST(SceneMeshObj, ZeroLengthFileNormalStaysZero) {
-  const ObjData obj = load_text("zero_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n");
+  const MeshData obj = load_text("zero_vn", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n");
   const Mesh m = build_mesh(obj, NormalSource::mesh);
   EXPECT_EQ(m.normals[0], glm::vec3(0.0f));
 }
 
 TEST(SceneMeshObj, ZeroAreaFacesAreKept) {
-  const ObjData obj = load_text("degenerate", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+  const MeshData obj = load_text("degenerate", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
   const Mesh m = build_mesh(obj, NormalSource::area);
   EXPECT_EQ(m.triangles.size(), 2u);
   EXPECT_EQ(m.normals[2], glm::vec3(0.0f)); // only on the zero-area face
@@ -164,11 +164,11 @@ const std::string mtl_text = "# materials\n"
                              "newmtl with spaces in name\nKd 0 1 0\n";
 
 TEST(SceneMeshObj, MtlMapping) {
-  const ObjData obj = load_text("mtl",
-                                std::string("mtllib m.mtl\n") + test::small_obj() +
-                                    "usemtl full\nf 1 2 3\nusemtl tr\nf 1 2 3\nusemtl both\nf 1 2 3\n"
-                                    "usemtl empty\nf 1 2 3\nusemtl with spaces in name\nf 1 2 3\n",
-                                "m.mtl", mtl_text);
+  const MeshData obj = load_text("mtl",
+                                 std::string("mtllib m.mtl\n") + test::small_obj() +
+                                     "usemtl full\nf 1 2 3\nusemtl tr\nf 1 2 3\nusemtl both\nf 1 2 3\n"
+                                     "usemtl empty\nf 1 2 3\nusemtl with spaces in name\nf 1 2 3\n",
+                                 "m.mtl", mtl_text);
   ASSERT_EQ(obj.materials.size(), 5u);
   const Material& full = obj.materials[0];
   EXPECT_EQ(full.name, "mtl.obj:full");
@@ -192,13 +192,13 @@ TEST(SceneMeshObj, MtlMapping) {
   EXPECT_EQ(obj.materials[4].name, "mtl.obj:with spaces in name");
   // Per triangle: the quad (before any usemtl) uses the default, then one each.
   EXPECT_EQ(obj.tri_material,
-            (std::vector<std::uint32_t>{ObjData::default_material, ObjData::default_material, 0, 1, 2, 3, 4}));
+            (std::vector<std::uint32_t>{MeshData::default_material, MeshData::default_material, 0, 1, 2, 3, 4}));
   EXPECT_TRUE(obj.unknown_materials.empty());
 }
 
 TEST(SceneMeshObj, UnknownUsemtlUsesDefaultMaterial) {
-  const ObjData obj = load_text("unknown_mtl", std::string(test::small_obj()) + "usemtl nothing\nf 1 2 3\n");
-  EXPECT_EQ(obj.tri_material.back(), ObjData::default_material);
+  const MeshData obj = load_text("unknown_mtl", std::string(test::small_obj()) + "usemtl nothing\nf 1 2 3\n");
+  EXPECT_EQ(obj.tri_material.back(), MeshData::default_material);
   EXPECT_EQ(obj.unknown_materials, std::vector<std::string>{"nothing"});
 }
 
@@ -223,7 +223,7 @@ TEST(SceneMeshObj, MtlErrorsNameFileLineAndMaterial) {
 
 TEST(SceneMeshObj, MissingMtlFileIsAnError) {
   EXPECT_EQ(load_error("no_mtl", std::string(test::small_obj()) + "mtllib gone.mtl\n"),
-            "no_mtl.obj: line 6: mtllib file 'gone.mtl' not found");
+            "no_mtl.obj: line 6: mtllib 'gone.mtl': material file not found");
 }
 
 TEST(SceneMeshObj, MalformedObjNamesFileAndLine) {
@@ -253,8 +253,8 @@ TEST(SceneMeshObj, MalformedObjNamesFileAndLine) {
 
 TEST(SceneMeshObj, MissingFile) {
   const fs::path dir = test::test_scratch();
-  EXPECT_EQ(error_of([&] { load_obj(dir / "nothing.obj", "nothing.obj"); }), "nothing.obj: cannot open file");
-  EXPECT_EQ(error_of([&] { load_obj(dir, "dir.obj"); }), "dir.obj: is a directory, not a file");
+  EXPECT_EQ(error_of([&] { load_obj(dir / "nothing.obj", "nothing.obj"); }), "nothing.obj: mesh file not found");
+  EXPECT_EQ(error_of([&] { load_obj(dir, "dir.obj"); }), "dir.obj: is a directory, not a mesh file");
 }
 
 TEST(SceneMeshObj, ForwardReferencesAreRejected) {
@@ -263,9 +263,9 @@ TEST(SceneMeshObj, ForwardReferencesAreRejected) {
 }
 
 // Random OBJ-like text built from real OBJ tokens: the loader must either
-// produce in-range triangles or throw SceneError, and its scanner and
-// tinyobjloader must never disagree about a file the scanner accepted.
-TEST(SceneMeshObj, RandomTextNeverCrashesOrDisagrees) {
+// throw SceneError or produce in-range triangles, one per face corner beyond
+// the second, and one position per `v` line (counted here from the text).
+TEST(SceneMeshObj, RandomTextNeverCrashesOrMiscounts) {
   const char* corners[] = {"1", "2", "3", "-1", "-2", "1//1", "2//1", "-1//-1", "3//-1"};
   const char* words[] = {"v",      "vn", "vt", "f", "1",   "0.5", "1e3", "x", "1/1", "1//1", "3/1/1", "#",
                          "usemtl", "g",  "s",  "o", "nan", "/",   "-4",  "0", "1/",  "//1",  "+1",    "1e99"};
@@ -290,13 +290,27 @@ TEST(SceneMeshObj, RandomTextNeverCrashesOrDisagrees) {
     }
     const fs::path file = write_file(dir / "r.obj", text);
     try {
-      const Mesh m = build_mesh(load_obj(file, "r.obj"), NormalSource::file_or_area);
+      const MeshData obj = load_obj(file, "r.obj");
+      const Mesh m = build_mesh(obj, NormalSource::file_or_area);
       for (const glm::uvec3& t : m.triangles)
         ASSERT_LT(std::max({t[0], t[1], t[2]}), m.positions.size()) << text;
+      std::size_t positions = 0, triangles = 0;
+      std::istringstream lines(text);
+      for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string key, word;
+        words >> key;
+        std::size_t n = 0;
+        while (words >> word)
+          ++n;
+        positions += key == "v";
+        triangles += key == "f" ? n - 2 : 0;
+      }
+      ASSERT_EQ(obj.positions.size(), positions) << text;
+      ASSERT_EQ(obj.triangles.size(), triangles) << text;
       ++loaded;
     } catch (const SceneError& e) {
       ASSERT_THAT(e.what(), StartsWith("r.obj: ")) << text;
-      ASSERT_THAT(e.what(), Not(HasSubstr("disagree"))) << text;
     }
   }
   EXPECT_GT(loaded, 50);
@@ -320,16 +334,16 @@ TEST(SceneMeshObj, AssimpInvalidModelsAreRejected) {
 
 TEST(SceneMeshObj, AssimpBoxAndSpider) {
   require_assimp();
-  const ObjData box = load_obj(assimp / "OBJ/box.obj", "box.obj");
+  const MeshData box = load_obj(assimp / "OBJ/box.obj", "box.obj");
   EXPECT_EQ(box.faces, 6u);
   EXPECT_EQ(box.triangles.size(), 12u);
   EXPECT_EQ(box.unknown_materials, std::vector<std::string>{"Default"}); // usemtl without mtllib
-  const ObjData spider = load_obj(assimp / "OBJ/spider.obj", "spider.obj");
+  const MeshData spider = load_obj(assimp / "OBJ/spider.obj", "spider.obj");
   EXPECT_EQ(spider.materials.size(), 5u);
   EXPECT_EQ(spider.materials[0].name, "spider.obj:Skin");
   EXPECT_FLOAT_EQ(spider.materials[0].kd.x, 0.827451f);
   EXPECT_TRUE(spider.unknown_materials.empty());
-  const ObjData spaces = load_obj(assimp / "OBJ/space_in_material_name.obj", "space.obj");
+  const MeshData spaces = load_obj(assimp / "OBJ/space_in_material_name.obj", "space.obj");
   ASSERT_EQ(spaces.materials.size(), 1u);
   EXPECT_EQ(spaces.materials[0].name, "space.obj:Hard Shiny Plastic White");
   EXPECT_EQ(spaces.tri_material.back(), 0u);
@@ -337,7 +351,7 @@ TEST(SceneMeshObj, AssimpBoxAndSpider) {
 
 TEST(SceneMeshObj, AssimpLongFace) {
   require_assimp();
-  const ObjData obj = load_obj(assimp / "OBJ/box_longline.obj", "box_longline.obj");
+  const MeshData obj = load_obj(assimp / "OBJ/box_longline.obj", "box_longline.obj");
   // A 936-corner face (fan: 934 triangles) and five quads.
   EXPECT_EQ(obj.triangles.size(), 934u + 10u);
 }
@@ -350,7 +364,7 @@ TEST(SceneMeshObj, AssimpObjModelsLoadOrFailCleanly) {
       continue;
     const std::string name = entry.path().filename().string();
     try {
-      const ObjData obj = load_obj(entry.path(), name);
+      const MeshData obj = load_obj(entry.path(), name);
       const Mesh m = build_mesh(obj, NormalSource::file_or_area);
       EXPECT_FALSE(m.triangles.empty()) << name;
       for (const glm::uvec3& t : m.triangles)
@@ -370,7 +384,8 @@ TEST(SceneMeshObj, AssimpBrokenNumbersAndEncodings) {
   require_assimp();
   EXPECT_THAT(error_of([] { load_obj(assimp / "OBJ/number_formats.obj", "nf.obj"); }),
               HasSubstr("nf.obj: line 11: 'v' value '3.1+e2' is not a number"));
-  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/box_UTF16BE.obj", "utf16.obj"); }), "utf16.obj: contains no faces");
+  EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/box_UTF16BE.obj", "utf16.obj"); }),
+            "utf16.obj: is UTF-16 text (it starts with that byte-order mark); save it as UTF-8");
   EXPECT_EQ(error_of([] { load_obj(assimp / "OBJ/testpoints.obj", "pts.obj"); }), "pts.obj: contains no faces");
 }
 
@@ -389,7 +404,7 @@ TEST(SceneMeshObj, SharedModelsLoadWithExpectedTriangleCounts) {
     if (entry.path().extension() != ".obj")
       continue;
     const std::string name = entry.path().filename().string();
-    const ObjData obj = load_obj(entry.path(), name);
+    const MeshData obj = load_obj(entry.path(), name);
     const Mesh m = build_mesh(obj, NormalSource::file_or_area);
     if (const auto it = expected.find(name); it != expected.end()) {
       EXPECT_EQ(m.triangles.size(), it->second) << name;
@@ -403,7 +418,7 @@ TEST(SceneMeshObj, SharedModelsLoadWithExpectedTriangleCounts) {
 TEST(SceneMeshObj, SuzanneUsesItsFileNormals) {
   if (!test::have_model("suzanne.obj"))
     GTEST_SKIP() << "no suzanne.obj";
-  const ObjData obj = load_obj(test::models_dir() / "suzanne.obj", "suzanne.obj");
+  const MeshData obj = load_obj(test::models_dir() / "suzanne.obj", "suzanne.obj");
   EXPECT_TRUE(obj.all_corners_have_normals());
   EXPECT_EQ(obj.faces, 500u);
   const Mesh m = build_mesh(obj, NormalSource::file_or_area);

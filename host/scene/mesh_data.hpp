@@ -1,0 +1,47 @@
+// A mesh file's content, whatever its format (scene-format.md, "meshes"):
+// positions and normals as the file gives them, faces split into triangles
+// whose corners index both, per-triangle materials and the file's materials.
+// build_mesh() then makes the renderer's clr::Mesh for a scene `normals` mode.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace clr {
+
+struct MeshCorner {
+  std::uint32_t v = 0;  // position index (0-based)
+  std::uint32_t vn = 0; // normal index (0-based), or MeshData::no_normal
+};
+
+struct MeshData {
+  static constexpr std::uint32_t no_normal = UINT32_MAX;
+  static constexpr std::uint32_t default_material = UINT32_MAX;
+
+  std::string label;                                // the file as messages name it
+  std::vector<glm::vec3> positions;                 // in file order
+  std::vector<glm::vec3> normals;                   // as written (not renormalised)
+  std::vector<std::array<MeshCorner, 3>> triangles; // faces split as the fan (0, i, i+1)
+  std::vector<std::uint32_t> tri_material;          // per triangle: index into materials, or default_material
+  std::vector<Material> materials;                  // the file's, named "<label>:<name>"
+  std::vector<std::string> unknown_materials;       // names faces use that no material file defines
+  std::size_t faces = 0;                            // faces before splitting
+  std::string first_corner_without_normal;          // where ("line 7"); empty: every corner has one
+  bool all_corners_have_normals() const { return first_corner_without_normal.empty(); }
+};
+
+// The renderer's mesh for loaded mesh data under a scene `normals` mode:
+//  - file normals (mode `mesh`, or file_or_area when every corner has one):
+//    one vertex per distinct (v, vn) pair, normals renormalised (zero stays zero);
+//  - computed normals (average/area/angle, or file_or_area without full normals):
+//    one vertex per position, in file order, normals from compute_vertex_normals.
+// tri_material is copied from `data` (local indices; the scene remaps them).
+// Throws SceneError for mode `mesh` when a face corner lacks a normal.
+Mesh build_mesh(const MeshData& data, NormalSource normals);
+
+} // namespace clr

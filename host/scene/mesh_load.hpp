@@ -1,0 +1,24 @@
+// The one mesh-loading interface of scene loading: a mesh file in, MeshData
+// out, the format chosen by the file's extension (case-insensitive). OBJ is
+// the only format today; another (glTF, PLY) joins by adding its loader to
+// the table in mesh_load.cpp, and the scene loader, the key checks and the
+// messages need no change.
+#pragma once
+
+#include "scene/mesh_data.hpp"
+#include "scene/read_limits.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace clr {
+
+// Reads mesh file `file` (`label` names it in messages) with its material
+// files. Throws SceneError "<label>: <reason>" for an extension no loader
+// reads (naming those that are read), and whatever the format's loader throws.
+MeshData load_mesh(const std::filesystem::path& file, const std::string& label, const ReadLimits& limits = {});
+
+// "'.obj' (Wavefront OBJ)": the formats load_mesh reads, for messages and docs.
+std::string supported_mesh_formats();
+
+} // namespace clr

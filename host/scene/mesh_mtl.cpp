@@ -1,0 +1,157 @@
+// MTL files: a line scanner that checks every statement it uses and keeps
+// its values (the one MTL parser; the OBJ loader calls it for each mtllib).
+#include "scene/mesh_mtl.hpp"
+
+#include "scene/input_file.hpp"
+#include "scene/line_text.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/scene_text.hpp"
+
+#include <cmath>
+#include <optional>
+#include <set>
+
+namespace clr {
+namespace {
+
+namespace lt = line_text;
+
+struct MtlState {
+  Material m;
+  std::size_t line = 0; // of its newmtl
+  bool has_ka = false, has_d = false, has_tr = false;
+  float tr = 0;
+};
+
+class MtlParser {
+public:
+  explicit MtlParser(std::string label) : label_(std::move(label)) {}
+
+  std::vector<Material> parse(std::string_view text) {
+    lt::for_each_line(text, [&](std::size_t n, std::string_view line) {
+      line_ = n;
+      statement(line);
+    });
+    finish_material();
+    return std::move(done_);
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& reason) const { throw SceneError(label_, lt::line_at(line_), reason); }
+  [[noreturn]] void fail_value(std::string_view key, const std::string& reason) const {
+    fail("material " + quote(cur_->m.name) + ": " + std::string(key) + " " + reason);
+  }
+
+  void statement(std::string_view line) {
+    lt::split(line, tok_);
+    if (tok_.empty() || tok_[0].front() == '#')
+      return;
+    const std::string_view key = tok_[0];
+    if (key == "newmtl")
+      return begin_material(lt::rest_after_keyword(line, key));
+    const bool known =
+        key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Ns" || key == "d" || key == "Tr";
+    if (!known)
+      return; // illum, Ni, Tf, map_*, ...: not part of the contract, ignored
+    if (!cur_)
+      fail(quote(key) + " before any 'newmtl'");
+    if (key == "Ns")
+      cur_->m.ns = number(key, 1, 0.0, HUGE_VAL);
+    else if (key == "d")
+      set_dissolve();
+    else if (key == "Tr")
+      set_tr();
+    else
+      colour(key);
+  }
+
+  void begin_material(std::string_view name) {
+    finish_material();
+    const std::string n(name);
+    if (!names_.insert(n).second)
+      fail("material " + quote(n) + " is defined twice");
+    cur_.emplace();
+    cur_->m.name = n;
+    cur_->line = line_;
+  }
+
+  void finish_material() {
+    if (!cur_)
+      return;
+    Material& m = cur_->m;
+    if (!cur_->has_ka)
+      m.ka = m.kd; // the contract: ka defaults to kd
+    if (!cur_->has_d && cur_->has_tr)
+      m.alpha = 1.0f - cur_->tr;
+    done_.push_back(m);
+    cur_.reset();
+  }
+
+  // The value at token `index`, checked to lie in [lo, hi].
+  float number(std::string_view key, std::size_t index, double lo, double hi) const {
+    if (tok_.size() <= index)
+      fail_value(key, "needs a number");
+    const auto v = lt::parse_real(tok_[index]);
+    if (!v)
+      fail_value(key, quote(tok_[index]) + " is not a number");
+    if (!std::isfinite(*v) || *v < lo || *v > hi)
+      fail_value(key, format_number(*v) + " is out of range " +
+                          (hi == HUGE_VAL ? ">= " + format_number(lo)
+                                          : "[" + format_number(lo) + ", " + format_number(hi) + "]"));
+    if (tok_.size() > index + 1)
+      fail_value(key, "has extra values after " + std::string(tok_[index]));
+    return static_cast<float>(*v);
+  }
+
+  void colour(std::string_view key) {
+    if (tok_.size() >= 2 && (tok_[1] == "spectral" || tok_[1] == "xyz"))
+      fail_value(key, "'" + std::string(tok_[1]) + "' colours are not supported (use r g b)");
+    if (tok_.size() != 2 && tok_.size() != 4)
+      fail_value(key, "needs 1 or 3 numbers, got " + std::to_string(tok_.size() - 1));
+    glm::vec3 c;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = tok_.size() == 2 ? 1 : 1 + k;
+      const auto v = lt::parse_real(tok_[i]);
+      if (!v)
+        fail_value(key, quote(tok_[i]) + " is not a number");
+      if (!std::isfinite(*v) || *v < 0 || *v > 1)
+        fail_value(key, format_number(*v) + " is out of range [0, 1]");
+      c[k] = static_cast<float>(*v);
+    }
+    Material& m = cur_->m;
+    (key == "Ka" ? m.ka : key == "Kd" ? m.kd : key == "Ks" ? m.ks : m.ke) = c;
+    if (key == "Ka")
+      cur_->has_ka = true;
+  }
+
+  void set_dissolve() {
+    // "d -halo f" is a view-dependent variant; the factor is what we keep.
+    const std::size_t index = tok_.size() > 1 && tok_[1] == "-halo" ? 2 : 1;
+    cur_->m.alpha = number("d", index, 0.0, 1.0);
+    cur_->has_d = true; // d wins over Tr whatever their order (as tinyobjloader does)
+  }
+
+  void set_tr() {
+    cur_->tr = number("Tr", 1, 0.0, 1.0);
+    cur_->has_tr = true;
+  }
+
+  std::string label_;
+  std::size_t line_ = 0;
+  lt::Words tok_;
+  std::optional<MtlState> cur_;
+  std::set<std::string> names_;
+  std::vector<Material> done_;
+};
+
+} // namespace
+
+std::vector<Material> parse_mtl(std::string_view text, const std::string& label) {
+  return MtlParser(label).parse(text);
+}
+
+std::vector<Material> load_mtl(const std::filesystem::path& file, const std::string& label, const ReadLimits& limits) {
+  return parse_mtl(read_input_file(file, label, InputKind::material, limits), label);
+}
+
+} // namespace clr
