@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace clr::json_reader {
 
@@ -35,7 +36,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string unknown_key_reason(std::string_view key, const std::vector<std::string_view>& allowed) {
+std::string unknown_key_reason(std::string_view key, std::span<const KeySpec> keys) {
+  std::vector<std::string_view> allowed;
+  for (const KeySpec& k : keys)
+    allowed.push_back(k.name);
   if (const auto best = closest(key, allowed))
     return "unknown key (did you mean " + quote(*best) + "?)";
   std::string list;
@@ -43,6 +47,47 @@ std::string unknown_key_reason(std::string_view key, const std::vector<std::stri
     list += (list.empty() ? "" : ", ") + std::string(a);
   return "unknown key (expected " + (list.empty() ? std::string("none") : list) +
          "; keys starting with x_ are free for extensions)";
+}
+
+// The JSON text of `value`, cut to `limit` characters ("..." at the end). Written
+// without recursion and stopping at the limit, so a deeply nested or huge value
+// built in memory costs no more than its first characters.
+std::string short_text(const nlohmann::json& value, std::size_t limit) {
+  using json = nlohmann::json;
+  const auto scalar = [](const json& v) { return v.dump(-1, ' ', false, json::error_handler_t::replace); };
+  struct Level {
+    const json* container;
+    json::const_iterator next;
+  };
+  std::vector<Level> stack;
+  std::string out;
+  const json* pending = &value;
+  while (out.size() <= limit) {
+    if (pending && pending->is_structured()) {
+      out += pending->is_array() ? '[' : '{';
+      stack.push_back({pending, pending->cbegin()});
+    } else if (pending) {
+      out += scalar(*pending);
+    }
+    pending = nullptr;
+    if (stack.empty())
+      break;
+    Level& top = stack.back();
+    if (top.next == top.container->cend()) {
+      out += top.container->is_array() ? ']' : '}';
+      stack.pop_back();
+      continue;
+    }
+    if (top.next != top.container->cbegin())
+      out += ',';
+    if (top.container->is_object())
+      out += scalar(json(top.next.key())) + ':';
+    pending = &*top.next;
+    ++top.next;
+  }
+  if (out.size() > limit)
+    out = out.substr(0, limit - 3) + "...";
+  return out;
 }
 
 } // namespace
@@ -102,10 +147,7 @@ std::string describe(const nlohmann::json& v) {
     return "null";
   if (v.is_boolean())
     return v.get<bool>() ? "true" : "false";
-  std::string text = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (text.size() > 40)
-    text = text.substr(0, 37) + "...";
-  return std::string(v.type_name()) + " " + text;
+  return std::string(v.type_name()) + " " + short_text(v, 40);
 }
 
 bool is_extension_key(std::string_view key) {
@@ -130,7 +172,13 @@ void Node::fail(const std::string& reason) const {
   throw SceneError(*file_, path_, reason);
 }
 
-double Node::number() const {
+const KeySpec& Node::numeric_spec(ValueKind kind) const {
+  if (!spec_ || spec_->kind != kind)
+    throw std::logic_error(path_ + ": read as another kind than its key table says");
+  return *spec_;
+}
+
+double Node::finite() const {
   if (!value_->is_number())
     fail("expected a number, got " + describe(*value_));
   const double v = value_->get<double>();
@@ -139,15 +187,26 @@ double Node::number() const {
   return v;
 }
 
+double Node::number() const {
+  if (!spec_)
+    return finite();
+  return number(spec_->kind == ValueKind::number_or_numbers ? spec_->range : numeric_spec(ValueKind::number).range);
+}
+
 double Node::number(const Range& range) const {
-  const double v = number();
+  const double v = finite();
   if (!range.contains(v))
     fail(format_number(v) + " is out of range " + range.text());
   return v;
 }
 
+long long Node::integer() const {
+  const Range& r = numeric_spec(ValueKind::integer).range;
+  return integer(static_cast<long long>(r.lo), static_cast<long long>(r.hi));
+}
+
 long long Node::integer(long long lo, long long hi) const {
-  const double v = number();
+  const double v = finite();
   if (v != std::floor(v))
     fail("expected an integer, got " + format_number(v));
   if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
@@ -168,6 +227,10 @@ const std::string& Node::string() const {
 }
 
 const std::string& Node::choice(std::initializer_list<std::string_view> options) const {
+  return choice(std::span<const std::string_view>(options.begin(), options.size()));
+}
+
+const std::string& Node::choice(std::span<const std::string_view> options) const {
   const std::string& s = string();
   if (std::find(options.begin(), options.end(), s) != options.end())
     return s;
@@ -175,6 +238,13 @@ const std::string& Node::choice(std::initializer_list<std::string_view> options)
   for (const std::string_view o : options)
     list += (list.empty() ? "" : ", ") + quote(o);
   fail(quote(s) + " is not one of " + list);
+}
+
+std::vector<double> Node::numbers() const {
+  if (spec_ && spec_->kind == ValueKind::number_or_numbers)
+    return numbers(spec_->count, spec_->range);
+  const KeySpec& s = numeric_spec(ValueKind::numbers);
+  return numbers(s.count, s.range);
 }
 
 std::vector<double> Node::numbers(std::size_t count, const Range& range) const {
@@ -187,8 +257,14 @@ std::vector<double> Node::numbers(std::size_t count, const Range& range) const {
 }
 
 glm::dvec3 Node::vec3() const {
-  const std::vector<double> v = numbers(3);
+  const std::vector<double> v = spec_ ? numbers() : numbers(3);
+  if (v.size() != 3)
+    throw std::logic_error(path_ + ": read as a vector of 3 but its key table says " + std::to_string(v.size()));
   return {v[0], v[1], v[2]};
+}
+
+glm::dvec3 Node::colour() const {
+  return colour(numeric_spec(ValueKind::colour).range);
 }
 
 glm::dvec3 Node::colour(const Range& range) const {
@@ -209,14 +285,21 @@ std::vector<Node> Node::elements() const {
   return out;
 }
 
-Object::Object(const Node& node, const std::vector<std::string_view>& allowed) : node_(node) {
+Object::Object(const Node& node, std::span<const KeySpec> keys) : node_(node), keys_(keys) {
   if (!node.json().is_object())
     node.fail("expected an object, got " + describe(node.json()));
   for (const auto& [key, value] : node.json().items()) {
-    if (is_extension_key(key) || std::find(allowed.begin(), allowed.end(), key) != allowed.end())
-      continue;
-    throw SceneError(node.file(), child_path(node.path(), key), unknown_key_reason(key, allowed));
+    const bool known = std::any_of(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.name == key; });
+    if (!known && !is_extension_key(key))
+      throw SceneError(node.file(), child_path(node.path(), key), unknown_key_reason(key, keys));
   }
+}
+
+const KeySpec& Object::spec(std::string_view key) const {
+  for (const KeySpec& k : keys_)
+    if (k.name == key)
+      return k;
+  throw std::logic_error(node_.path() + ": '" + std::string(key) + "' is not in the key table");
 }
 
 bool Object::has(std::string_view key) const {
@@ -227,10 +310,11 @@ std::optional<Node> Object::get(std::string_view key) const {
   const auto it = node_.json().find(key);
   if (it == node_.json().end())
     return std::nullopt;
-  return Node(*it, child_path(node_.path(), key), node_.file());
+  return Node(*it, child_path(node_.path(), key), node_.file(), &spec(key));
 }
 
 Node Object::require(std::string_view key) const {
+  spec(key); // a key the table does not have is a programming error, present or not
   std::optional<Node> n = get(key);
   if (!n)
     throw SceneError(node_.file(), child_path(node_.path(), key), "missing required key");

@@ -1,8 +1,10 @@
 // Odd and unreadable paths in place of scene, mesh and material files, and
-// the byte-order mark rule (issue 17, "reading is bounded"): each is refused
-// at once with a one-line message naming the file and the real reason, never
-// a hang on a FIFO, never a read of gigabytes.
+// the JSON nesting bound (issue 17, "reading is bounded"): each is refused at
+// once with a one-line message naming the file and the real reason, never a
+// hang on a FIFO, never a read of gigabytes, never a stack overflow.
 #include "scene/input_file.hpp"
+#include "scene/json_reader.hpp"
+#include "scene/json_text.hpp"
 #include "scene/mesh_obj.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_load.hpp"
@@ -21,6 +23,7 @@ namespace clr {
 namespace {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
@@ -192,6 +195,48 @@ TEST(InputFiles, ByteOrderMarkIsHandledAlikeByEveryLoader) {
     EXPECT_EQ(error_of([&] { load_obj(dir / "uses_u.obj", "uses_u.obj"); }),
               "uses_u.obj: line 1: mtllib 'u.mtl': " + reason);
   }
+}
+
+// A JSON array nested `depth` deep around 1, built without recursion.
+json nested(int depth) {
+  json v = 1;
+  for (int i = 0; i < depth; ++i)
+    v = json::array({std::move(v)});
+  return v;
+}
+
+TEST(InputFiles, DeepNestingIsBoundedEverywhere) {
+  const fs::path dir = scratch();
+  const std::string deep_text = std::string(100000, '[') + std::string(100000, ']');
+  write(dir / "deep.json", deep_text);
+  const std::string limit = "nested more than 64 levels deep (the limit for scene files)";
+  std::string deepest_path;
+  for (int i = 0; i < 64; ++i)
+    deepest_path += "[0]";
+  EXPECT_EQ(error_of([&] { load_scene_file(dir / "deep.json"); }),
+            (dir / "deep.json").generic_string() + ": " + deepest_path + ": " + limit);
+  // Built in memory: refused before any section parser quotes it in a message
+  // (quoting it with nlohmann's recursive dump overflowed the stack).
+  json doc = json::parse(scene_with_mesh("m.obj"));
+  doc["image"] = nested(100000);
+  EXPECT_THAT(error_of([&] { load_scene_json(doc, dir, "mem.json"); }), StartsWith("mem.json: image[0][0][0]"));
+  EXPECT_THAT(error_of([&] { load_scene_json(doc, dir, "mem.json"); }), EndsWith(limit));
+  // Quoting a deep value is bounded in length and in work.
+  EXPECT_EQ(json_reader::describe(nested(100000)), "array [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[...");
+  // Overrides: a deep value and a deep path.
+  json small = json::parse(scene_with_mesh("m.obj"));
+  EXPECT_THAT(error_of([&] { apply_override(small, "x_a=" + deep_text, "o.json"); }),
+              ::testing::AllOf(StartsWith("o.json: override 'x_a=[[[["), EndsWith(limit)));
+  std::string path = "x_a";
+  for (int i = 0; i < 100000; ++i)
+    path += ".b";
+  EXPECT_THAT(error_of([&] { apply_override(small, path + "=1", "o.json"); }),
+              EndsWith("the path has more than 64 parts (the nesting limit for scene files)"));
+  // 64 levels are accepted (in an extension key, which may hold any JSON).
+  doc = json::parse(scene_with_mesh("m.obj"));
+  doc.erase("objects");
+  doc["x_deep"] = nested(63);
+  EXPECT_NO_THROW(load_scene_json(doc, dir, "mem.json"));
 }
 
 // Permission problems, as an unprivileged user (the tests run as root, who
