@@ -7,6 +7,7 @@
 #include "scene/scene_text.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 
@@ -108,18 +109,29 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::text() const {
+  // A float's bounds print as floats (3.4028235e+38, not 3.4028234663852886e+38).
+  const auto bound = [&](double b) { return as_float ? format_number(static_cast<float>(b)) : format_number(b); };
   std::string out;
   if (hi == HUGE_VAL) {
     out = lo_open ? "> " : ">= ";
-    out += format_number(lo);
+    out += bound(lo);
     return out;
   }
   out = lo_open ? "(" : "[";
-  out += format_number(lo);
+  out += bound(lo);
   out += ", ";
-  out += format_number(hi);
+  out += bound(hi);
   out += hi_open ? ")" : "]";
   return out;
+}
+
+std::string Range::violation(double v) const {
+  if (!std::isfinite(v) || !contains(v))
+    return format_number(v) + " is out of range " + text();
+  if (as_float && v != 0 && std::abs(v) < FLT_MIN)
+    return format_number(v) + " underflows in float (the kernels compute in float): a nonzero value must be at least " +
+           format_number(static_cast<float>(FLT_MIN)) + " in magnitude (range " + text() + ")";
+  return "";
 }
 
 Range at_least(double lo) {
@@ -136,6 +148,10 @@ Range open(double lo, double hi) {
 }
 Range left_open(double lo, double hi) {
   return {lo, hi, true, false};
+}
+Range in_float(Range r) {
+  r.as_float = true;
+  return r;
 }
 
 std::string describe(const nlohmann::json& v) {
@@ -195,8 +211,8 @@ double Node::number() const {
 
 double Node::number(const Range& range) const {
   const double v = finite();
-  if (!range.contains(v))
-    fail(format_number(v) + " is out of range " + range.text());
+  if (const std::string why = range.violation(v); !why.empty())
+    fail(why);
   return v;
 }
 

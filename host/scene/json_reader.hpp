@@ -19,17 +19,24 @@ std::string child_path(const std::string& parent, std::string_view key);
 std::string index_path(const std::string& parent, std::size_t index);
 
 // An interval of allowed numbers, printed as in the contract: (0, 90], [0, 1], >= 0.
+// A number the kernels use as a float also may not underflow there: a nonzero
+// magnitude below FLT_MIN is refused (as_float).
 struct Range {
   double lo = -HUGE_VAL, hi = HUGE_VAL;
   bool lo_open = false, hi_open = false;
+  bool as_float = false;
   bool contains(double v) const;
   std::string text() const;
+  // Why `v` is not accepted ("-1 is out of range [0, 1]", or that it underflows
+  // in float), or empty when it is.
+  std::string violation(double v) const;
 };
 Range at_least(double lo);             // [lo, inf)
 Range above(double lo);                // (lo, inf)
 Range closed(double lo, double hi);    // [lo, hi]
 Range open(double lo, double hi);      // (lo, hi)
 Range left_open(double lo, double hi); // (lo, hi]
+Range in_float(Range r);               // r, for a number the kernels use as a float
 
 // A short human description of a JSON value for "expected X, got Y" messages
 // (bounded in length and in work, whatever the value's size and depth).

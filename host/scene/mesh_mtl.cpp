@@ -5,6 +5,7 @@
 #include "scene/input_file.hpp"
 #include "scene/line_text.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_keys.hpp"
 #include "scene/scene_text.hpp"
 
 #include <cmath>
@@ -15,6 +16,18 @@ namespace clr {
 namespace {
 
 namespace lt = line_text;
+
+// The range of an MTL statement: that of the scene material key it sets
+// (scene_keys.hpp), so MTL and scene materials accept the same values.
+const json_reader::Range& range_of(std::string_view mtl_key) {
+  const std::string_view key = mtl_key == "Ka"   ? "ka"
+                               : mtl_key == "Kd" ? "kd"
+                               : mtl_key == "Ks" ? "ks"
+                               : mtl_key == "Ke" ? "ke"
+                               : mtl_key == "Ns" ? "ns"
+                                                 : "alpha"; // d, Tr
+  return scene_keys::find_key(scene_keys::material, key).range;
+}
 
 struct MtlState {
   Material m;
@@ -56,7 +69,7 @@ private:
     if (!cur_)
       fail(quote(key) + " before any 'newmtl'");
     if (key == "Ns")
-      cur_->m.ns = number(key, 1, 0.0, HUGE_VAL);
+      cur_->m.ns = number(key, 1);
     else if (key == "d")
       set_dissolve();
     else if (key == "Tr")
@@ -87,20 +100,24 @@ private:
     cur_.reset();
   }
 
-  // The value at token `index`, checked to lie in [lo, hi].
-  float number(std::string_view key, std::size_t index, double lo, double hi) const {
-    if (tok_.size() <= index)
-      fail_value(key, "needs a number");
+  // The value at token `index`, checked against the key's range.
+  float value(std::string_view key, std::size_t index) const {
     const auto v = lt::parse_real(tok_[index]);
     if (!v)
       fail_value(key, quote(tok_[index]) + " is not a number");
-    if (!std::isfinite(*v) || *v < lo || *v > hi)
-      fail_value(key, format_number(*v) + " is out of range " +
-                          (hi == HUGE_VAL ? ">= " + format_number(lo)
-                                          : "[" + format_number(lo) + ", " + format_number(hi) + "]"));
+    if (const std::string why = range_of(key).violation(*v); !why.empty())
+      fail_value(key, why);
+    return static_cast<float>(*v);
+  }
+
+  // The single number of a statement, at token `index`.
+  float number(std::string_view key, std::size_t index) const {
+    if (tok_.size() <= index)
+      fail_value(key, "needs a number");
+    const float v = value(key, index);
     if (tok_.size() > index + 1)
       fail_value(key, "has extra values after " + std::string(tok_[index]));
-    return static_cast<float>(*v);
+    return v;
   }
 
   void colour(std::string_view key) {
@@ -109,15 +126,8 @@ private:
     if (tok_.size() != 2 && tok_.size() != 4)
       fail_value(key, "needs 1 or 3 numbers, got " + std::to_string(tok_.size() - 1));
     glm::vec3 c;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t i = tok_.size() == 2 ? 1 : 1 + k;
-      const auto v = lt::parse_real(tok_[i]);
-      if (!v)
-        fail_value(key, quote(tok_[i]) + " is not a number");
-      if (!std::isfinite(*v) || *v < 0 || *v > 1)
-        fail_value(key, format_number(*v) + " is out of range [0, 1]");
-      c[k] = static_cast<float>(*v);
-    }
+    for (int k = 0; k < 3; ++k)
+      c[k] = value(key, tok_.size() == 2 ? 1 : 1 + static_cast<std::size_t>(k));
     Material& m = cur_->m;
     (key == "Ka" ? m.ka : key == "Kd" ? m.kd : key == "Ks" ? m.ks : m.ke) = c;
     if (key == "Ka")
@@ -127,12 +137,12 @@ private:
   void set_dissolve() {
     // "d -halo f" is a view-dependent variant; the factor is what we keep.
     const std::size_t index = tok_.size() > 1 && tok_[1] == "-halo" ? 2 : 1;
-    cur_->m.alpha = number("d", index, 0.0, 1.0);
+    cur_->m.alpha = number("d", index);
     cur_->has_d = true; // d wins over Tr whatever their order (as tinyobjloader does)
   }
 
   void set_tr() {
-    cur_->tr = number("Tr", 1, 0.0, 1.0);
+    cur_->tr = number("Tr", 1);
     cur_->has_tr = true;
   }
 

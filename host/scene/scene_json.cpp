@@ -13,6 +13,7 @@
 #include "scene/scene_load.hpp"
 #include "scene/scene_sections.hpp"
 #include "scene/scene_text.hpp"
+#include "scene/scene_values.hpp"
 
 namespace clr {
 namespace {
@@ -61,6 +62,7 @@ Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::stri
     for (const jr::Node& obj : objects->elements())
       b.parse_object(obj);
   b.finish();
+  check_scene_values(scene);
   return std::move(scene);
 }
 

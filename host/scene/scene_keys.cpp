@@ -1,8 +1,10 @@
-// The key tables. Ranges follow the contract; where it leaves a bound open,
-// docs/scene-format-extensions.md gives the one chosen here.
+// The key tables. Ranges follow the contract, narrowed where a value would
+// not be representable where the kernels use it (value_limits.hpp);
+// docs/scene-format-extensions.md gives every bound chosen here.
 #include "scene/scene_keys.hpp"
 
 #include "scene/primitives.hpp"
+#include "scene/value_limits.hpp"
 
 #include <algorithm>
 #include <array>
@@ -17,13 +19,20 @@ using K = jr::ValueKind;
 
 constexpr double max_side = 16384;
 
-const jr::Range any = {};
-const jr::Range unit = jr::closed(0, 1);
-const jr::Range non_negative = jr::at_least(0);
-const jr::Range positive = jr::above(0);
+namespace vl = value_limits;
 
-constexpr KeySpec vector3(std::string_view name) {
-  return {name, K::numbers, {}, 3};
+const jr::Range any = {};
+// Numbers the kernels use as floats: a nonzero value may not underflow.
+const jr::Range unit = jr::in_float(jr::closed(0, 1));
+const jr::Range non_negative = jr::in_float(jr::closed(0, vl::max_float));
+const jr::Range positive = jr::in_float(jr::left_open(0, vl::max_float));
+const jr::Range radiance = jr::in_float(jr::closed(0, vl::max_radiance));
+// World-space coordinates and lengths.
+const jr::Range coordinate = jr::closed(-vl::max_coordinate, vl::max_coordinate);
+const jr::Range length = jr::in_float(jr::left_open(0, vl::max_coordinate));
+
+KeySpec vector3(std::string_view name, const jr::Range& range = {}) {
+  return {name, K::numbers, range, 3};
 }
 
 const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object}, {"camera", K::object},
@@ -32,14 +41,14 @@ const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object}, {"c
 
 const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, max_side)},
                               {"height", K::integer, jr::closed(1, max_side)},
-                              {"background", K::colour, non_negative}};
+                              {"background", K::colour, radiance}};
 
-const KeySpec camera_keys[] = {vector3("eye"),
-                               vector3("target"),
+const KeySpec camera_keys[] = {vector3("eye", coordinate),
+                               vector3("target", coordinate),
                                vector3("up"),
                                {"projection", K::text},
-                               {"fov_y", K::number, jr::open(0, 180)},
-                               {"height", K::number, positive},
+                               {"fov_y", K::number, jr::in_float(jr::open(0, 180))},
+                               {"height", K::number, length},
                                {"near", K::number, positive},
                                {"far", K::number, positive}};
 
@@ -55,27 +64,20 @@ const KeySpec material_keys[] = {{"ka", K::colour, unit}, {"kd", K::colour, unit
 
 // Lights: one entry per key, and the keys of each type by name.
 const KeySpec light_keys[] = {{"type", K::text},
-                              {"color", K::colour, non_negative},
-                              {"intensity", K::number, non_negative},
-                              vector3("position"),
+                              {"color", K::colour, radiance},
+                              {"intensity", K::number, radiance},
+                              vector3("position", coordinate),
                               vector3("direction"),
-                              {"cutoff", K::number, jr::left_open(0, 90)},
+                              {"cutoff", K::number, jr::in_float(jr::left_open(0, 90))},
                               {"exponent", K::number, non_negative},
                               {"attenuation", K::numbers, non_negative, 3},
                               {"shadow", K::object},
                               {"area", K::object}};
 
-const KeySpec& light_key(std::string_view name) {
-  for (const KeySpec& k : light_keys)
-    if (k.name == name)
-      return k;
-  throw std::logic_error("no light key " + std::string(name));
-}
-
 template <std::size_t N> std::array<KeySpec, N> light_subset(const std::array<std::string_view, N>& names) {
   std::array<KeySpec, N> out;
   for (std::size_t i = 0; i < N; ++i)
-    out[i] = light_key(names[i]);
+    out[i] = find_key(light_keys, names[i]);
   return out;
 }
 
@@ -85,17 +87,18 @@ const auto directional_keys = light_subset<5>({"type", "color", "intensity", "di
 
 const KeySpec shadow_keys[] = {{"method", K::text},
                                {"resolution", K::integer, jr::closed(16, 16384)},
-                               {"bias", K::number, non_negative},
+                               {"bias", K::number, jr::in_float(jr::closed(0, vl::max_coordinate))},
                                {"pcf", K::integer, jr::closed(1, 32)},
                                {"plane", K::numbers, any, 4},
                                {"area", K::object}};
 
-const KeySpec area_keys[] = {{"size", K::numbers, positive, 2}, {"samples", K::integer, jr::closed(1, 256)}};
+const KeySpec area_keys[] = {{"size", K::numbers, length, 2}, {"samples", K::integer, jr::closed(1, 256)}};
 
-const KeySpec transform_keys[] = {vector3("translate"),
-                                  {"rotate", K::numbers, any, 4},
-                                  {"scale", K::number_or_numbers, any, 3},
-                                  {"matrix", K::numbers, any, 16}};
+const KeySpec transform_keys[] = {
+    vector3("translate", coordinate),
+    {"rotate", K::numbers, any, 4},
+    {"scale", K::number_or_numbers, jr::closed(-vl::max_transform_scale, vl::max_transform_scale), 3},
+    {"matrix", K::numbers, any, 16}};
 
 // Objects: their own keys, then the parameters of their primitive.
 constexpr std::size_t object_key_count = 8;
@@ -122,18 +125,18 @@ template <std::size_t N> constexpr std::array<KeySpec, object_key_count + N> wit
   return out;
 }
 
-const auto plane_keys = with_parameters<1>({{{"size", K::number_or_numbers, positive, 2}}});
-const auto cube_keys = with_parameters<1>({{{"size", K::number_or_numbers, positive, 3}}});
-const auto sphere_keys = with_parameters<3>({{{"radius", K::number, positive}, segments(3), rings(2)}});
+const auto plane_keys = with_parameters<1>({{{"size", K::number_or_numbers, length, 2}}});
+const auto cube_keys = with_parameters<1>({{{"size", K::number_or_numbers, length, 3}}});
+const auto sphere_keys = with_parameters<3>({{{"radius", K::number, length}, segments(3), rings(2)}});
 const auto torus_keys =
-    with_parameters<4>({{{"radius", K::number, positive}, {"tube", K::number, positive}, segments(3), rings(3)}});
+    with_parameters<4>({{{"radius", K::number, length}, {"tube", K::number, length}, segments(3), rings(3)}});
 const auto cylinder_keys =
-    with_parameters<3>({{{"radius", K::number, positive}, {"height", K::number, positive}, segments(3)}});
+    with_parameters<3>({{{"radius", K::number, length}, {"height", K::number, length}, segments(3)}});
 
-const KeySpec all_parameters[] = {{"size", K::number_or_numbers, positive, 3},
-                                  {"radius", K::number, positive},
-                                  {"tube", K::number, positive},
-                                  {"height", K::number, positive},
+const KeySpec all_parameters[] = {{"size", K::number_or_numbers, length, 3},
+                                  {"radius", K::number, length},
+                                  {"tube", K::number, length},
+                                  {"height", K::number, length},
                                   segments(3),
                                   rings(2)};
 
@@ -180,6 +183,13 @@ std::vector<std::string_view> primitive_parameters(std::string_view kind) {
   for (const KeySpec& k : object(kind).subspan(object_key_count))
     out.push_back(k.name);
   return out;
+}
+
+const KeySpec& find_key(std::span<const KeySpec> keys, std::string_view name) {
+  for (const KeySpec& k : keys)
+    if (k.name == name)
+      return k;
+  throw std::logic_error("no key " + std::string(name) + " in its key table");
 }
 
 const std::vector<Section>& sections() {

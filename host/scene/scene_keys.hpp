@@ -38,4 +38,7 @@ std::vector<std::string_view> primitive_parameters(std::string_view kind);
 // Every section, in the order of the format's description.
 const std::vector<Section>& sections();
 
+// The entry of `name` in `keys` (a logic_error if there is none).
+const KeySpec& find_key(std::span<const KeySpec> keys, std::string_view name);
+
 } // namespace clr::scene_keys

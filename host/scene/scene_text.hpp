@@ -26,8 +26,20 @@ inline std::string quote(std::string_view text) {
   return out + "'";
 }
 
-// Shortest round-trip decimal form: 95, 0.1, 1e+300, nan, inf.
+// Shortest round-trip decimal form: 95, 0.1, 1e+300, nan, inf (of a float:
+// the shortest that reads back as that float, 1.1754944e-38).
 inline std::string format_number(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+// A derived quantity (a product, a sum) to 3 significant digits: 1.2e+30.
+inline std::string format_approx(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+inline std::string format_number(float v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);

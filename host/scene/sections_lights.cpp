@@ -2,6 +2,8 @@
 // shadow and area objects are checked here too.
 #include "scene/scene_keys.hpp"
 #include "scene/scene_sections.hpp"
+#include "scene/scene_text.hpp"
+#include "scene/value_limits.hpp"
 
 namespace clr::scene_sections {
 namespace {
@@ -36,7 +38,11 @@ glm::dvec4 parse_plane(const jr::Node& node) {
   if (!(m > 0))
     node.fail("the plane normal (a, b, c) has zero length");
   const double len = m * glm::length(n / m);
-  return glm::dvec4(n / len, v[3] / len);
+  const double d = v[3] / len; // the plane's distance from the origin
+  if (!(std::abs(d) <= value_limits::max_coordinate))
+    node.fail("the plane lies " + format_number(std::abs(d)) + " from the origin, beyond the limit of " +
+              format_number(value_limits::max_coordinate) + " for coordinates");
+  return glm::dvec4(n / len, d);
 }
 
 Shadow parse_shadow(const jr::Node& node, LightType type, std::optional<AreaLight>& area) {

@@ -2,6 +2,7 @@
 // transform.
 #include "scene/scene_keys.hpp"
 #include "scene/scene_sections.hpp"
+#include "scene/scene_values.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -32,6 +33,25 @@ glm::dvec3 parse_scale(const jr::Node& node) {
   return s;
 }
 
+glm::dmat4 parse_model(const jr::Object& o) {
+  if (const auto m = o.get("matrix")) {
+    if (o.has("translate") || o.has("rotate") || o.has("scale"))
+      m->fail("cannot be combined with translate, rotate or scale");
+    return parse_matrix(*m);
+  }
+  glm::dmat4 model(1.0);
+  if (const auto t = o.get("translate"))
+    model = glm::translate(model, t->vec3());
+  if (const auto r = o.get("rotate")) {
+    const std::vector<double> v = r->numbers();
+    const glm::dvec3 axis = unit_vector(*r, {v[0], v[1], v[2]});
+    model = glm::rotate(model, glm::radians(v[3]), axis);
+  }
+  if (const auto s = o.get("scale"))
+    model = glm::scale(model, parse_scale(*s)); // T * R * S: scale, then rotate, then translate
+  return model;
+}
+
 } // namespace
 
 Material parse_material(const jr::Node& node, const std::string& name) {
@@ -56,21 +76,8 @@ Material parse_material(const jr::Node& node, const std::string& name) {
 
 glm::dmat4 parse_transform(const jr::Node& node) {
   const jr::Object o(node, keys::transform);
-  if (const auto m = o.get("matrix")) {
-    if (o.has("translate") || o.has("rotate") || o.has("scale"))
-      m->fail("cannot be combined with translate, rotate or scale");
-    return parse_matrix(*m);
-  }
-  glm::dmat4 model(1.0);
-  if (const auto t = o.get("translate"))
-    model = glm::translate(model, t->vec3());
-  if (const auto r = o.get("rotate")) {
-    const std::vector<double> v = r->numbers();
-    const glm::dvec3 axis = unit_vector(*r, {v[0], v[1], v[2]});
-    model = glm::rotate(model, glm::radians(v[3]), axis);
-  }
-  if (const auto s = o.get("scale"))
-    model = glm::scale(model, parse_scale(*s)); // T * R * S: scale, then rotate, then translate
+  const glm::dmat4 model = parse_model(o);
+  check_transform_scale(model, node.file(), node.path());
   return model;
 }
 

@@ -207,10 +207,14 @@ TEST(SceneMeshObj, MtlErrorsNameFileLineAndMaterial) {
   EXPECT_EQ(load_error("mtl_kd", obj, "bad.mtl", "newmtl red\nKd 1.5 0 0\n"),
             "bad.mtl: line 2: material 'red': Kd 1.5 is out of range [0, 1]");
   EXPECT_THAT(load_error("mtl_ns", obj, "bad.mtl", "newmtl red\nNs -1\n"),
-              HasSubstr("bad.mtl: line 2: material 'red': Ns -1 is out of range >= 0"));
+              HasSubstr("bad.mtl: line 2: material 'red': Ns -1 is out of range [0, 3.4028235e+38]"));
   EXPECT_THAT(load_error("mtl_d", obj, "bad.mtl", "newmtl red\nd 2\n"), HasSubstr("material 'red': d 2"));
   EXPECT_THAT(load_error("mtl_tr", obj, "bad.mtl", "newmtl red\nTr -0.5\n"), HasSubstr("Tr -0.5"));
   EXPECT_THAT(load_error("mtl_nan", obj, "bad.mtl", "newmtl red\nKs nan\n"), HasSubstr("Ks nan is out of range"));
+  EXPECT_THAT(load_error("mtl_tiny", obj, "bad.mtl", "newmtl red\nKd 0.5 1e-40 0.5\n"),
+              HasSubstr("bad.mtl: line 2: material 'red': Kd 1e-40 underflows in float"));
+  EXPECT_THAT(load_error("mtl_ns_big", obj, "bad.mtl", "newmtl red\nNs 1e39\n"),
+              HasSubstr("Ns 1e+39 is out of range [0, 3.4028235e+38]"));
   EXPECT_THAT(load_error("mtl_word", obj, "bad.mtl", "newmtl red\nKa 0.1 x 0.3\n"),
               HasSubstr("line 2: material 'red': Ka 'x' is not a number"));
   EXPECT_THAT(load_error("mtl_two", obj, "bad.mtl", "newmtl red\nKa 0.1 0.3\n"), HasSubstr("needs 1 or 3 numbers"));
