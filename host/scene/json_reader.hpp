@@ -42,7 +42,8 @@ Range in_float(Range r);               // r, for a number the kernels use as a f
 // (bounded in length and in work, whatever the value's size and depth).
 std::string describe(const nlohmann::json& value);
 
-// What a key holds (scene_keys.hpp lists every key of the format this way).
+// What a key holds (scene_keys.hpp lists every key of the format this way);
+// the numeric kinds come first (KeySpec::is_numeric).
 enum class ValueKind {
   number,            // a number in `range`
   integer,           // an integral number in `range`

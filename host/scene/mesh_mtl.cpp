@@ -138,7 +138,7 @@ private:
     // "d -halo f" is a view-dependent variant; the factor is what we keep.
     const std::size_t index = tok_.size() > 1 && tok_[1] == "-halo" ? 2 : 1;
     cur_->m.alpha = number("d", index);
-    cur_->has_d = true; // d wins over Tr whatever their order (as tinyobjloader does)
+    cur_->has_d = true; // d wins over Tr whatever their order
   }
 
   void set_tr() {

@@ -47,7 +47,8 @@ std::string scene_with_mesh(const std::string& mesh) {
 
 // The message of the SceneError `fn` throws ("<no error>" if none). A call
 // still running after 10 s ends the test binary: it is blocked (on a FIFO
-// without a writer) and its thread could never be joined.
+// without a writer) or reading without end (a device), and its thread could
+// never be joined.
 template <class Fn> std::string error_of(Fn fn) {
   auto result = std::async(std::launch::async, [fn] {
     try {
@@ -60,7 +61,7 @@ template <class Fn> std::string error_of(Fn fn) {
     return std::string("<no error>");
   });
   if (result.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
-    std::fprintf(stderr, "FAILED: the load is still blocked after 10 s (a FIFO read waits for a writer)\n");
+    std::fprintf(stderr, "FAILED: the load is still running after 10 s (blocked on a FIFO, or reading without end)\n");
     std::_Exit(1);
   }
   const std::string message = result.get();

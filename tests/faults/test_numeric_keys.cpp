@@ -153,8 +153,12 @@ void apply(json& doc, const Mutation& m) {
     apply_override(doc, o, "p.json");
   json& v = doc[json::json_pointer(m.target->context.pointer)][std::string(m.target->key->name)];
   const std::size_t count = m.target->key->kind == jr::ValueKind::colour ? 3 : m.target->key->count;
-  if (m.component < 0 || count == 0) {
+  if (count == 0 || (m.component < 0 && m.target->key->kind != jr::ValueKind::numbers)) {
     v = m.value;
+    return;
+  }
+  if (m.component < 0) { // every component of an array-only key
+    v = json::array_t(count, m.value);
     return;
   }
   if (!v.is_array()) // absent, or the number form of a colour or size: as an array
@@ -362,6 +366,39 @@ TEST_F(NumericKeys, EverySpecialValueOfEveryKey) {
       run({{&t, array_only && component < 0 ? 0 : component, v}}, out);
     }
   report("special values, " + std::to_string(all.size()) + " keys in context", out);
+}
+
+// A few at a time, systematically: every numeric key of a section at once at
+// the same extreme (its upper bound, its smallest accepted magnitude, and
+// float's limits), e.g. a light's colour and intensity both at their maximum.
+TEST_F(NumericKeys, WholeSectionsAtTheirExtremes) {
+  const std::vector<Target> all = targets();
+  Outcome out;
+  using Pick = double (*)(const jr::KeySpec&);
+  const Pick picks[] = {
+      [](const jr::KeySpec& k) { return std::min(k.range.hi, DBL_MAX); },
+      [](const jr::KeySpec& k) { return k.range.lo > 0     ? k.range.lo
+                                        : k.range.as_float ? FLT_MIN
+                                                           : 4.9e-324; },
+      [](const jr::KeySpec&) { return double(FLT_MAX); },
+      [](const jr::KeySpec&) { return double(FLT_MIN); },
+      [](const jr::KeySpec&) { return 1e15; },
+      [](const jr::KeySpec&) { return -1e15; },
+  };
+  for (std::size_t first = 0; first < all.size();) {
+    std::size_t end = first;
+    while (end < all.size() && all[end].section == all[first].section &&
+           all[end].context.pointer == all[first].context.pointer && all[end].context.setup == all[first].context.setup)
+      ++end;
+    for (const Pick pick : picks) {
+      std::vector<Mutation> m;
+      for (std::size_t i = first; i < end; ++i)
+        m.push_back({&all[i], -1, pick(*all[i].key)});
+      run(m, out);
+    }
+    first = end;
+  }
+  report("whole sections at their extremes", out);
 }
 
 TEST_F(NumericKeys, RandomValuesAloneAndAFewAtATime) {

@@ -60,7 +60,7 @@ TEST(SceneMeshObj, FanStartsAtTheFirstCornerAsWritten) {
 }
 
 TEST(SceneMeshObj, FacesWithMoreThan255Corners) {
-  // tinyobjloader stores corner counts as unsigned char; the loader must not.
+  // More corners than an unsigned char counts (tinyobjloader, used before, wrapped there).
   std::ostringstream text, face;
   face << "f";
   for (int i = 0; i < 300; ++i) {
