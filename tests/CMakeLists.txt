@@ -22,10 +22,12 @@ function(clraster_test_folder folder)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE clraster_test_support GTest::gtest_main clraster_warnings)
   add_dependencies(${target} clraster)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${folder}
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# Each folder's tests carry its name as a ctest label (ctest -L stability);
+# tests/faults has a target of its own below.
 foreach(folder host kernels e2e reference stability)
   clraster_test_folder(${folder})
 endforeach()

@@ -121,7 +121,9 @@ private:
 // Process-wide by nature: the runtime reads its cache directory once per
 // process, and one warning per directory and process is the promise.
 CacheDirVerdicts& cache_dir_verdicts() {
-  static CacheDirVerdicts verdicts;
+  // Never destroyed: a renderer held in a static (a test's shared renderers,
+  // a Python module's) is destroyed at exit, possibly after this would be.
+  static CacheDirVerdicts& verdicts = *new CacheDirVerdicts;
   return verdicts;
 }
 
@@ -318,7 +320,10 @@ RuntimeCacheCheck check_pocl_cache(const fs::path& root, const fs::path& seal_pa
 }
 
 RuntimeCacheCheck& runtime_cache_state() {
-  static RuntimeCacheCheck state; // once per process, like the runtime's own reading of it
+  // Once per process, like the runtime's own reading of it; never destroyed,
+  // because ~ProgramCache reads it and a renderer may live in a static that
+  // is destroyed after this one would be (a segfault at exit).
+  static RuntimeCacheCheck& state = *new RuntimeCacheCheck;
   return state;
 }
 

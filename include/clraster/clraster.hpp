@@ -32,16 +32,26 @@ namespace clr {
 
 // ---- scenes ----------------------------------------------------------------
 
+// How much scene loading may read: a size cap per kind of input file, so a
+// mistaken path (a disk image, a log) fails at once with a clear message
+// instead of filling memory (docs/scene-format-extensions.md, "Reading files").
+struct ReadLimits {
+  std::uint64_t scene_bytes = std::uint64_t(64) << 20;    // scene JSON files (and scene text): 64 MiB
+  std::uint64_t mesh_bytes = std::uint64_t(2) << 30;      // mesh files (OBJ): 2 GiB
+  std::uint64_t material_bytes = std::uint64_t(64) << 20; // material files (MTL): 64 MiB
+};
+
 // Reads and validates a scene file (docs/scene-format.md). `overrides` are
 // "json.path=value" strings (e.g. "render.samples=4",
 // "lights[1].shadow.method=volume") applied to the JSON before validation, so
 // they are checked like the file itself.
-Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::string>& overrides = {},
+                      const ReadLimits& limits = {});
 
 // The same from JSON text in memory; relative mesh paths resolve against
 // `base_dir`; `label` names the source in error messages.
 Scene load_scene_text(const std::string& json_text, const std::filesystem::path& base_dir, const std::string& label,
-                      const std::vector<std::string>& overrides = {});
+                      const std::vector<std::string>& overrides = {}, const ReadLimits& limits = {});
 
 // Accuracy presets (docs/accuracy.md), in order of increasing accuracy:
 // draft, balanced, exact. apply_quality_preset rewrites the scene's knobs;
