@@ -107,8 +107,7 @@ CLR_INLINE uint single_tile(__global const clr_RasterTri* t, const clr_ViewParam
  * work-item; the entry total is summed by bin_offsets instead of a counter
  * every work-item would contend for (one shared address: a fifth of the
  * pass's time on 1M triangles). */
-__kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                        volatile __global uint* tile_counts, volatile __global clr_Counters* counters) {
+__kernel void bin_count(CLR_PARAMS(bin_count)) {
   uint n = raster_tri_count(&view, counters), first, end;
   bin_tri_range(n, &first, &end);
   uint run_tile = CLR_NO_TILE, run_len = 0;
@@ -133,8 +132,7 @@ __kernel void bin_count(__global const clr_RasterTri* setup_tris, clr_ViewParams
 
 /* One work-item: tile_offsets[i] = sum of counts before i; the total is added
  * to the (triangle, tile) entry counter. */
-__kernel void bin_offsets(clr_ViewParams view, __global const uint* tile_counts, __global uint* tile_offsets,
-                          volatile __global clr_Counters* counters) {
+__kernel void bin_offsets(CLR_PARAMS(bin_offsets)) {
   if (get_global_id(0) != 0)
     return;
   uint n = view.tiles_x * view.tiles_y, sum = 0;
@@ -159,9 +157,7 @@ CLR_INLINE void scatter_run(uint run_tile, uint run_first, uint run_len, const c
       bin_tri_ids[slot + k] = run_first + k;
 }
 
-__kernel void bin_scatter(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                          volatile __global uint* tile_fill, __global const uint* tile_offsets,
-                          __global uint* bin_tri_ids, volatile __global clr_Counters* counters) {
+__kernel void bin_scatter(CLR_PARAMS(bin_scatter)) {
   uint n = raster_tri_count(&view, counters), first, end;
   bin_tri_range(n, &first, &end);
   uint run_tile = CLR_NO_TILE, run_first = 0, run_len = 0;

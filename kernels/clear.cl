@@ -4,13 +4,13 @@
  */
 #include "clr_shared.h"
 
-__kernel void clear_u64(__global ulong* dst, ulong value, uint count16) {
+__kernel void clear_u64(CLR_PARAMS(clear_u64)) {
   uint i = get_global_id(0);
   if (i < count16)
     vstore16((ulong16)value, i, dst);
 }
 
-__kernel void clear_u32(__global uint* dst, uint value, uint count16) {
+__kernel void clear_u32(CLR_PARAMS(clear_u32)) {
   uint i = get_global_id(0);
   if (i < count16)
     vstore16((uint16)value, i, dst);

@@ -7,6 +7,10 @@
  * No float3 (16 bytes in OpenCL C), no bool, no size_t, no pointers: buffers
  * are kernel arguments, structs hold sizes and parameters only.
  *
+ * Kernel arguments are declared here too, once per kernel, by name
+ * (clr_kernel_args.h, included at the end): the kernels take their parameter
+ * lists from them and the host binds structs generated from them.
+ *
  * Pipeline, one triangle from scene to pixel (one file per stage in kernels/):
  *   vertex.cl  object -> view -> homogeneous pixel space  (clr_ObjectXform, clr_ViewParams)
  *   setup.cl   cull, clip (clip.clh), snap, edge setup    -> clr_RasterTri
@@ -22,7 +26,9 @@
 #ifdef __OPENCL_VERSION__
 typedef uint clr_u32;
 typedef int clr_i32;
+typedef ulong clr_u64;
 typedef float clr_f32;
+typedef float4 clr_f32x4;
 /* Kernel helpers are forced inline: PoCL's inliner leaves the larger ones
  * (raster_row, the light loop, the shading helpers) as calls, and a call
  * passes every float16 and long16 argument through the stack. */
@@ -57,20 +63,28 @@ typedef float clr_f32;
 #include <cstdint>
 typedef std::uint32_t clr_u32;
 typedef std::int32_t clr_i32;
+typedef std::uint64_t clr_u64;
 typedef float clr_f32;
+struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
+  clr_f32 s[4];
+};
 #endif
 
 /* ---- constants: LOG2 plus derived values ------------------------------ */
 #define CLR_SUBPIXEL_LOG2 8 /* fraction bits of snapped vertex coordinates (1/256 pixel) */
 #define CLR_SUBPIXEL_SIZE (1 << CLR_SUBPIXEL_LOG2)
-#define CLR_TILE_W_LOG2 4 /* tile width in pixels = lanes of one raster work-item (float16) */
+/* Lanes of the vector types every per-sample and per-triangle kernel works in
+ * (float16, int16, long16): samples of a row, triangles of a setup work-item. */
+#define CLR_LANES_LOG2 4
+#define CLR_LANES (1 << CLR_LANES_LOG2)
+#define CLR_TILE_W_LOG2 CLR_LANES_LOG2 /* tile width in pixels = lanes of one raster work-item */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
 #define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
 #ifndef CLR_TILE_H_LOG2
 #define CLR_TILE_H_LOG2 4 /* tile height in pixels = work-items of one raster work-group */
 #endif
 #define CLR_TILE_H (1 << CLR_TILE_H_LOG2)
-#define CLR_SETUP_GROUP 8  /* work-items (16 triangles each) per setup work-group */
+#define CLR_SETUP_GROUP 8  /* work-items (CLR_LANES triangles each) per setup work-group */
 #define CLR_RASTER_GROUP 8 /* tiles (work-items) per raster work-group: 1, 4, 16 and 32 within noise of 8 */
 /* Most work-items a group of setup or raster may have: they sum their counts
  * in local memory (the determinism tests launch 1 and 4x the sizes above). */
@@ -82,6 +96,11 @@ typedef float clr_f32;
 #define CLR_GUARD_PIXELS 16384.0f
 #define CLR_MAX_CLIP_VERTS 9 /* triangle clipped by 5 planes (near + 4 guard) */
 #define CLR_MAX_CLIP_TRIS (CLR_MAX_CLIP_VERTS - 2)
+/* Shadow geometry written per scene triangle (shadow_planar.cl, shadow_volume.cl),
+ * 3 vertices each: the projection clipped to a pentagon is 3 triangles; a
+ * volume is 2 caps and 3 side quads of 2. */
+#define CLR_PLANAR_TRIS 3
+#define CLR_VOLUME_TRIS 8
 
 /* Visibility-buffer key: depth in the high 32 bits, triangle id in the low 32.
  * The smallest key wins, so nearer fragments win and equal depths are broken
@@ -117,7 +136,7 @@ typedef float clr_f32;
 #define CLR_VTX_REC(k) ((k) < 4 ? 0 : (k) < 7 ? 1 : 2)
 #define CLR_VTX_SUB(k) ((k) < 4 ? (k) : (k) < 7 ? (k)-4 : (k)-7)
 #define CLR_VTX_AT(k, v, stride) ((size_t)CLR_VTX_REC(k) * 4 * (stride) + 4 * (size_t)(v) + CLR_VTX_SUB(k))
-#define CLR_VERTEX_BLOCK 16 /* vertices per work-item; object ranges are padded to it */
+#define CLR_VERTEX_BLOCK CLR_LANES /* vertices per work-item (in lanes); object ranges are padded to it */
 
 /* Gouraud and flat colours are carried as colour sets: set 0 holds
  * ke + ka*I_a + the lights without shadows, set 1+k the light with shadow
@@ -161,7 +180,7 @@ typedef float clr_f32;
 typedef struct clr_ObjectXform {
   clr_f32 mv[12];                     /* object -> view space, rows 0..2 of a 3x4 matrix, row-major */
   clr_f32 normal[12];                 /* inverse transpose of mv's 3x3 block, rows 0..2 padded to 4 */
-  clr_u32 first_vertex, vertex_count; /* the object's range in the vertex arrays (16-aligned) */
+  clr_u32 first_vertex, vertex_count; /* the object's range in the vertex arrays (CLR_VERTEX_BLOCK-aligned) */
   clr_u32 shading;                    /* CLR_SHADING_* of the object */
   clr_u32 two_sided;                  /* 1: cull none (back faces drawn and lit flipped) */
   clr_u32 cull_back;                  /* 1: back faces are culled in this view */
@@ -267,6 +286,9 @@ typedef struct clr_ShadowLight {
 /* A stored transparent fragment of the per-pixel linked lists (oit_insert.cl),
  * linked through `next` from oit_heads[sample]; CLR_OIT_END ends a list. */
 #define CLR_OIT_END 0xFFFFFFFFu
+/* Transparency `weighted` accumulates per sample, in 64-bit fixed point:
+ * r, g, b (sum c a w), sum a w, sum log2 (1 - a) (oit_weighted.cl). */
+#define CLR_WEIGHTED_CHANNELS 5
 typedef struct clr_OitNode {
   clr_f32 rgb[3]; /* shaded colour (linear) */
   clr_f32 alpha;
@@ -287,5 +309,7 @@ typedef struct clr_Counters {
   clr_u32 oit_nodes;    /* 0: transparent fragments to store (may exceed the pool) */
   clr_u32 oit_max_list; /* 0: longest per-sample transparent list the resolve walked */
 } clr_Counters;         /* 32 bytes */
+
+#include "clr_kernel_args.h"
 
 #endif /* CLR_SHARED_H */

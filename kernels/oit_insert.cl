@@ -11,10 +11,7 @@
 #include "lib/raster_row.clh"
 #include "lib/shade_sample.clh"
 
-__kernel void oit_insert(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                         __global const uint* tile_offsets, __global const uint* bin_tri_ids, __global const ulong* vis,
-                         uint pitch, CLR_SHADE_PARAMS, volatile __global uint* heads, __global clr_OitNode* nodes,
-                         uint node_capacity, volatile __global clr_Counters* counters) {
+__kernel void oit_insert(CLR_PARAMS(oit_insert)) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);

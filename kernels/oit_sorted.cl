@@ -35,8 +35,7 @@ CLR_INLINE void sift_down(__global uint* ids, __global const clr_RasterTri* tris
   }
 }
 
-__kernel void tile_sort(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                        __global const uint* tile_offsets, __global uint* bin_tri_ids) {
+__kernel void tile_sort(CLR_PARAMS(tile_sort)) {
   uint tile = get_global_id(0);
   if (tile >= view.tiles_x * view.tiles_y)
     return;
@@ -54,9 +53,7 @@ __kernel void tile_sort(__global const clr_RasterTri* setup_tris, clr_ViewParams
   }
 }
 
-__kernel void sorted_blend(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                           __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-                           __global const ulong* vis, uint pitch, CLR_SHADE_PARAMS, __global float* color) {
+__kernel void sorted_blend(CLR_PARAMS(sorted_blend)) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);

@@ -13,7 +13,6 @@
 #include "lib/shade_sample.clh"
 
 #define WB_ONE 1048576.0f /* 2^20: fixed-point scale */
-#define WB_CHANNELS 5     /* r, g, b (c a w), a w, log2 prod (1 - a) */
 
 CLR_INLINE float16 wb_weight(float16 z, float16 alpha) {
   float16 a = z * 0.2f, b = z * (1.0f / 200.0f);
@@ -21,9 +20,7 @@ CLR_INLINE float16 wb_weight(float16 z, float16 alpha) {
   return alpha * clamp(10.0f / (1e-5f + a * a + b3 * b3), 1e-2f, 3e3f);
 }
 
-__kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                                  __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-                                  __global const ulong* vis, uint pitch, CLR_SHADE_PARAMS, __global long* accum) {
+__kernel void weighted_accumulate(CLR_PARAMS(weighted_accumulate)) {
   uint tile = get_group_id(0);
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
@@ -33,7 +30,7 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
   size_t offset = (size_t)y * pitch + x0;
   uint16 opaque = convert_uint16(vload16(0, vis + offset) >> 32);
   float16 sx = lane_sample_x((uint)x0), sy = (float16)((float)y + 0.5f);
-  long16 acc[WB_CHANNELS] = {0, 0, 0, 0, 0};
+  long16 acc[CLR_WEIGHTED_CHANNELS] = {0, 0, 0, 0, 0};
   uint begin = tile_offsets[tile], end = min(tile_offsets[tile + 1], view.bin_capacity);
   for (uint i = begin; i < end; ++i) {
     prefetch_ahead(setup_tris, bin_tri_ids, i, end);
@@ -56,16 +53,15 @@ __kernel void weighted_accumulate(__global const clr_RasterTri* setup_tris, clr_
     clr_v3 c = shade_block(tri, back, sx, sy, d, &view, &sp, &in, &alpha);
     alpha = clamp(alpha, 0.0f, 1.0f);
     float16 w = wb_weight(d, alpha);
-    float16 v[WB_CHANNELS] = {c.x * w, c.y * w, c.z * w, w, fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
-    for (int k = 0; k < WB_CHANNELS; ++k)
+    float16 v[CLR_WEIGHTED_CHANNELS] = {c.x * w, c.y * w, c.z * w, w, fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
+    for (int k = 0; k < CLR_WEIGHTED_CHANNELS; ++k)
       acc[k] += select((long16)0, convert_long16_rte(v[k] * WB_ONE), keep);
   }
-  for (int k = 0; k < WB_CHANNELS; ++k)
+  for (int k = 0; k < CLR_WEIGHTED_CHANNELS; ++k)
     vstore16(acc[k], 0, accum + (size_t)k * plane_stride + offset);
 }
 
-__kernel void weighted_composite(__global const long* accum, uint plane_stride, uint pitch, uint rows,
-                                 __global float* color) {
+__kernel void weighted_composite(CLR_PARAMS(weighted_composite)) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= pitch || y >= rows)
     return;

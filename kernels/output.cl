@@ -29,8 +29,7 @@ CLR_INLINE float srgb_encode(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-__kernel void output_rgb8(__global const float* color, uint plane_stride, uint pitch, uint samples_log2, uint width,
-                          uint height, uint srgb, __global uchar* out) {
+__kernel void output_rgb8(CLR_PARAMS(output_rgb8)) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= width || y >= height)
     return;
@@ -41,8 +40,7 @@ __kernel void output_rgb8(__global const float* color, uint plane_stride, uint p
   vstore3((uchar3)((uchar)q.x, (uchar)q.y, (uchar)q.z), (size_t)y * width + x, out);
 }
 
-__kernel void output_float(__global const float* color, uint plane_stride, uint pitch, uint samples_log2, uint width,
-                           uint height, __global float* out) {
+__kernel void output_float(CLR_PARAMS(output_float)) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= width || y >= height)
     return;
@@ -55,8 +53,7 @@ CLR_INLINE float16 srgb_encode16(float16 c) {
 }
 
 /* One sample per pixel: 16 pixels of a row per work-item (x0 = 16 * id). */
-__kernel void output_rgb8_row(__global const float* color, uint plane_stride, uint pitch, uint width, uint height,
-                              uint srgb, __global uchar* out) {
+__kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;
@@ -82,8 +79,7 @@ __kernel void output_rgb8_row(__global const float* color, uint plane_stride, ui
   }
 }
 
-__kernel void output_float_row(__global const float* color, uint plane_stride, uint pitch, uint width, uint height,
-                               __global float* out) {
+__kernel void output_float_row(CLR_PARAMS(output_float_row)) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;

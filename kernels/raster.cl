@@ -35,6 +35,15 @@
 #pragma OPENCL EXTENSION cl_khr_int64_base_atomics : enable
 #pragma OPENCL EXTENSION cl_khr_int64_extended_atomics : enable
 
+/* The target's element type (the kernel's `target` argument). */
+#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
+typedef uint clr_raster_target;
+#elif defined(CLR_RASTER_STENCIL)
+typedef int clr_raster_target;
+#else
+typedef ulong clr_raster_target;
+#endif
+
 #if defined(CLR_DEPTH_ONLY)
 typedef uint16 key16;
 #define KEY_CLEAR ((uint16)CLR_DEPTH_CLEAR)
@@ -84,14 +93,8 @@ CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
  * masked); returns how many covered samples were tested. */
 CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris, clr_ViewParams view,
                             __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
-                            volatile __global uint* target,
-#elif defined(CLR_RASTER_STENCIL)
-                            volatile __global int* target,
-#else
-                            volatile __global ulong* target,
-#endif
-                            uint pitch, __global const ulong* scene_vis, __global uint* tile_state) {
+                            volatile __global clr_raster_target* target, uint pitch, __global const ulong* scene_vis,
+                            __global uint* tile_state) {
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
@@ -206,17 +209,7 @@ CLR_INLINE void count_fragments(volatile __global clr_Counters* counters, __loca
   }
 }
 
-__kernel void raster_tiles(__global const clr_RasterTri* setup_tris, clr_ViewParams view,
-                           __global const uint* tile_offsets, __global const uint* bin_tri_ids,
-#if defined(CLR_DEPTH_ONLY) || defined(CLR_RASTER_COUNT) || defined(CLR_RASTER_MASK)
-                           volatile __global uint* target,
-#elif defined(CLR_RASTER_STENCIL)
-                           volatile __global int* target,
-#else
-                           volatile __global ulong* target,
-#endif
-                           uint pitch, volatile __global clr_Counters* counters, __global const ulong* scene_vis,
-                           __global uint* tile_state) {
+__kernel void raster_tiles(CLR_PARAMS(raster_tiles)) {
   __local uint part[CLR_COUNT_GROUP_MAX];
   uint tile = get_global_id(0);
   /* The grid is rounded up to whole work-groups: items past the last tile count 0. */

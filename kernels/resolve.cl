@@ -26,9 +26,7 @@ CLR_INLINE void fold(__global const clr_OitNode* n, long* log_t, long* sum_c, lo
   *sum_a += (long)(a * FIXED_ONE);
 }
 
-__kernel void resolve_sort_blend(__global const uint* heads, __global const clr_OitNode* nodes, uint node_capacity,
-                                 uint pitch, uint rows, __global float* color, uint plane_stride,
-                                 volatile __global clr_Counters* counters) {
+__kernel void resolve_sort_blend(CLR_PARAMS(resolve_sort_blend)) {
   uint x = get_global_id(0), y = get_global_id(1);
   if (x >= pitch || y >= rows)
     return;

@@ -239,9 +239,7 @@ CLR_INLINE uint group_slots(__local GroupCounts* g, uint n_out, uint n_cull, uin
   return slot;
 }
 
-__kernel void setup_triangles(__global const uint4* tris, __global const clr_ObjectXform* xforms,
-                              __global const float* vtx, uint stride, clr_ViewParams view,
-                              __global clr_RasterTri* setup_tris, volatile __global clr_Counters* counters) {
+__kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
   __local GroupCounts group;
   uint first = get_global_id(0) * 16;
   /* Items past the last triangle (the grid is whole work-groups) take part

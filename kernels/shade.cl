@@ -5,8 +5,7 @@
  */
 #include "lib/shade_sample.clh"
 
-__kernel void shade_samples(__global const ulong* vis, uint pitch, clr_ViewParams view, CLR_SHADE_PARAMS,
-                            __global float* color) {
+__kernel void shade_samples(CLR_PARAMS(shade_samples)) {
   uint x0 = get_global_id(0) * 16, y = get_global_id(1);
   if (x0 >= pitch)
     return;

@@ -56,9 +56,7 @@ CLR_INLINE void store_vertex(__global float* out, uint stride, uint v, float4 c)
 
 /* plane: view-space receiver plane (unit normal, offset); light: view-space
  * position (w = 1) or direction the light travels (w = 0). */
-__kernel void planar_project(__global const uint4* tris, __global const uint* caster, __global const float* vtx,
-                             uint stride, float4 plane, float4 light, clr_ViewParams view, __global float* out,
-                             uint out_stride, uint tri_count) {
+__kernel void planar_project(CLR_PARAMS(planar_project)) {
   uint tri = get_global_id(0);
   if (tri >= tri_count)
     return;
@@ -81,8 +79,8 @@ __kernel void planar_project(__global const uint4* tris, __global const uint* ca
       n = s_light < 0.0f ? clip_keep(poly, n, plane) : clip_keep(poly, n, -plane);
     }
   }
-  for (int k = 0; k < 3; ++k) {
-    uint base = 9 * tri + 3 * k; /* 3 output triangles, 3 vertices each */
+  for (int k = 0; k < CLR_PLANAR_TRIS; ++k) {
+    uint base = 3 * (CLR_PLANAR_TRIS * tri + k);
     for (int j = 0; j < 3; ++j) {
       float4 c = (float4)(0.0f, 0.0f, 1.0f, 1.0f); /* degenerate: culled by setup */
       if (k + 2 < n) {

@@ -18,8 +18,6 @@
  */
 #include "clr_shared.h"
 
-#define VOL_TRIS 8 /* per input triangle: 2 caps + 3 quads x 2 */
-
 CLR_INLINE float3 view_pos(__global const float* vtx, uint stride, uint v) {
   return (float3)(vtx[CLR_VTX_AT(CLR_VTX_PX, v, stride)], vtx[CLR_VTX_AT(CLR_VTX_PY, v, stride)],
                   vtx[CLR_VTX_AT(CLR_VTX_PZ, v, stride)]);
@@ -65,17 +63,15 @@ CLR_INLINE void store_tri(__global float* out, uint stride, uint slot, float4 a,
 /* adjacency[t] = (neighbour across edge 0, 1, 2 (edge k = v_k -> v_k+1), flags):
  * neighbour -1 = boundary or non-manifold edge; flags bit k = the neighbour
  * runs edge k in the same direction as t (inconsistent winding). */
-__kernel void volume_extrude(__global const uint4* tris, __global const int4* adjacency, __global const uint* caster,
-                             __global const uint* closed, __global const float* vtx, uint stride, float4 light,
-                             float reach, clr_ViewParams view, __global float* out, uint out_stride, uint tri_count) {
+__kernel void volume_extrude(CLR_PARAMS(volume_extrude)) {
   uint tri = get_global_id(0);
   if (tri >= tri_count)
     return;
   uint4 t = tris[tri];
   float4 none = (float4)(0.0f, 0.0f, 1.0f, 1.0f); /* degenerate: culled by setup */
-  uint base = VOL_TRIS * tri;
+  uint base = CLR_VOLUME_TRIS * tri;
   if (!caster[t.w]) {
-    for (int k = 0; k < VOL_TRIS; ++k)
+    for (int k = 0; k < CLR_VOLUME_TRIS; ++k)
       store_tri(out, out_stride, base + k, none, none, none);
     return;
   }
@@ -90,7 +86,7 @@ __kernel void volume_extrude(__global const uint4* tris, __global const int4* ad
   bool flip = faces_away(p[0], p[1], p[2], light);
   bool one_sided = closed[t.w] != 0;
   if (one_sided && flip) { /* closed mesh: the light-facing half bounds the volume */
-    for (int k = 0; k < VOL_TRIS; ++k)
+    for (int k = 0; k < CLR_VOLUME_TRIS; ++k)
       store_tri(out, out_stride, base + k, none, none, none);
     return;
   }

@@ -68,9 +68,7 @@ CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos
 #endif
 }
 
-__kernel void vertex_transform(__global const float* mesh_pos, __global const float* mesh_nrm, uint mesh_stride,
-                               __global const uint* block_object, __global const clr_ObjectXform* xforms,
-                               clr_ViewParams view, __global float* vtx, uint vtx_stride, uint block_count) {
+__kernel void vertex_transform(CLR_PARAMS(vertex_transform)) {
   uint block = get_global_id(0);
   if (block < block_count)
     vertex_transform_impl(block, mesh_pos, mesh_nrm, mesh_stride, block_object, xforms, view, vtx, vtx_stride);
@@ -120,10 +118,7 @@ CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int firs
 
 /* Gouraud: the equation once per vertex with the vertex normal (both sides for
  * two-sided objects: the back side is lit with the flipped normal). */
-__kernel void vertex_light(__global const float* vtx, uint stride, __global const uint* block_object,
-                           __global const clr_ObjectXform* xforms, __global const uint* vertex_material,
-                           __global const clr_Material* mats, __global const clr_Light* lights, clr_ShadeParams sp,
-                           uint orthographic, __global float* vtx_colors, uint block_count) {
+__kernel void vertex_light(CLR_PARAMS(vertex_light)) {
   uint block = get_global_id(0);
   if (block >= block_count)
     return;
@@ -141,11 +136,7 @@ __kernel void vertex_light(__global const float* vtx, uint stride, __global cons
 }
 
 /* Flat: the equation once per triangle at its centroid with the face normal. */
-__kernel void face_light(__global const float* vtx, uint stride, __global const uint4* tris,
-                         __global const float4* tri_normal, __global const uint* tri_material,
-                         __global const clr_ObjectXform* xforms, __global const clr_Material* mats,
-                         __global const clr_Light* lights, clr_ShadeParams sp, uint orthographic,
-                         __global float* tri_colors, uint tri_stride, uint tri_count) {
+__kernel void face_light(CLR_PARAMS(face_light)) {
   uint block = get_global_id(0);
   if (block * CLR_VERTEX_BLOCK >= tri_count)
     return;

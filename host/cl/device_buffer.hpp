@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cl/error.hpp"
+#include "clr_shared.h"
 
 #include <CL/opencl.hpp>
 #include <algorithm>
@@ -16,10 +17,15 @@ template <class T> class DeviceBuffer {
 public:
   explicit DeviceBuffer(std::string name = "buffer") : name_(std::move(name)) {}
 
-  // Ensures room for `count` elements (at least 1, so the buffer can always be
-  // bound); returns true when it had to reallocate (old contents are lost).
+  // Elements allocated for a request of `count`: at least CLR_LANES, so the
+  // buffer can always be bound and cleared in whole vectors.
+  static std::size_t allocation(std::size_t count) { return std::max<std::size_t>(count, CLR_LANES); }
+  static std::size_t allocation_bytes(std::size_t count) { return allocation(count) * sizeof(T); }
+
+  // Ensures room for `count` elements (allocation(count)); returns true when
+  // it had to reallocate (old contents are lost).
   bool reserve(cl::Context& ctx, std::size_t count) {
-    count = std::max<std::size_t>(count, 16);
+    count = allocation(count);
     if (count <= capacity_ && buffer_())
       return false;
     cl_call("clCreateBuffer(" + name_ + ", " + std::to_string(count * sizeof(T)) + " bytes)",

@@ -1,10 +1,11 @@
 #include "passes/bin_pass.hpp"
 
+#include "render/capacity_policy.hpp"
+
 namespace clr {
 
 BinPass::BinPass(ProgramCache& cache)
-    : count_(cache.kernel("bin.cl", {}, "bin_count")), offsets_(cache.kernel("bin.cl", {}, "bin_offsets")),
-      scatter_(cache.kernel("bin.cl", {}, "bin_scatter")) {}
+    : count_(cache, "bin.cl", {}), offsets_(cache, "bin.cl", {}), scatter_(cache, "bin.cl", {}) {}
 
 void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const clr_ViewParams& params) {
   if (!view.bin_counts_zero) { // a new allocation; afterwards bin_scatter leaves the counters at 0
@@ -13,15 +14,27 @@ void BinPass::enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const cl
   }
   // The raster triangle count is only known on the device: launch over the
   // capacity, kernels stop at the counter.
-  set_args(count_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.view_counters);
-  l.launch("bin", count_, cl::NDRange((params.raster_capacity + CLR_BIN_COUNT_TRIS - 1) / CLR_BIN_COUNT_TRIS),
-           cl::NDRange(64));
-  set_args(offsets_, params, view.bin_counts.buffer(), view.bin_offsets.buffer(), view.view_counters);
-  l.launch("bin", offsets_, cl::NDRange(1), cl::NDRange(1));
-  set_args(scatter_, view.setup_tris.buffer(), params, view.bin_counts.buffer(), view.bin_offsets.buffer(),
-           view.bin_tri_ids.buffer(), view.view_counters);
-  l.launch("bin", scatter_, cl::NDRange((params.raster_capacity + CLR_BIN_COUNT_TRIS - 1) / CLR_BIN_COUNT_TRIS),
-           cl::NDRange(64));
+  cl::NDRange items(launch::items_for(params.raster_capacity, CLR_BIN_COUNT_TRIS)), group(launch::kBinGroup);
+  l.launch("bin",
+           count_.bind({.setup_tris = view.setup_tris,
+                        .view = params,
+                        .tile_counts = view.bin_counts,
+                        .counters = view.view_counters}),
+           items, group);
+  l.launch("bin",
+           offsets_.bind({.view = params,
+                          .tile_counts = view.bin_counts,
+                          .tile_offsets = view.bin_offsets,
+                          .counters = view.view_counters}),
+           cl::NDRange(1), cl::NDRange(1));
+  l.launch("bin",
+           scatter_.bind({.setup_tris = view.setup_tris,
+                          .view = params,
+                          .tile_fill = view.bin_counts,
+                          .tile_offsets = view.bin_offsets,
+                          .bin_tri_ids = view.bin_tri_ids,
+                          .counters = view.view_counters}),
+           items, group);
 }
 
 } // namespace clr

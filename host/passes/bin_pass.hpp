@@ -1,6 +1,7 @@
 // BinPass (kernels/bin.cl): count, prefix-sum, scatter raster triangles into tiles.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "passes/clear_pass.hpp"
@@ -14,7 +15,9 @@ public:
   void enqueue(Launcher& l, ClearPass& clear, ViewBuffers& view, const clr_ViewParams& params);
 
 private:
-  cl::Kernel count_, offsets_, scatter_;
+  StageKernel<kargs::bin_count> count_;
+  StageKernel<kargs::bin_offsets> offsets_;
+  StageKernel<kargs::bin_scatter> scatter_;
 };
 
 } // namespace clr

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cl/device_buffer.hpp"
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 
@@ -10,12 +11,14 @@ namespace clr {
 class ClearPass {
 public:
   explicit ClearPass(ProgramCache& cache);
-  // Clears the first `count` elements (rounded up to 16; buffers hold >= 16).
+  // Clears the first `count` elements (rounded up to CLR_LANES; buffers hold
+  // at least that many, cl/device_buffer.hpp).
   void u32(Launcher& l, const cl::Buffer& buffer, std::size_t count, std::uint32_t value);
   void u64(Launcher& l, const cl::Buffer& buffer, std::size_t count, std::uint64_t value);
 
 private:
-  cl::Kernel clear_u32_, clear_u64_;
+  StageKernel<kargs::clear_u32> clear_u32_;
+  StageKernel<kargs::clear_u64> clear_u64_;
 };
 
 } // namespace clr

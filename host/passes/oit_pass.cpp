@@ -1,70 +1,105 @@
 #include "passes/oit_pass.hpp"
 
 #include "passes/shade_pass.hpp"
+#include "render/capacity_policy.hpp"
 
 namespace clr {
+namespace {
+
+// The transparent view's tile lists and the opaque keys they are tested against.
+kargs::transparent_tiles tile_args(const OitFrame& f) {
+  return {.setup_tris = f.view.setup_tris,
+          .view = f.params,
+          .tile_offsets = f.view.bin_offsets,
+          .bin_tri_ids = f.view.bin_tri_ids,
+          .vis = f.shade.vis,
+          .pitch = f.grid.pitch};
+}
+
+kargs::shade_inputs inputs(const OitFrame& f) {
+  return shade_inputs(f.scene, f.view, f.shade, f.shadows, f.sp, f.grid);
+}
+
+// The per-tile kernels: one work-group per tile, one work-item per row.
+void launch_tile_rows(Launcher& l, const std::string& stage, cl::Kernel& k, const OitFrame& f) {
+  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
+  l.launch_fixed_group(stage, k, cl::NDRange(tiles * launch::kTileRowsGroup), cl::NDRange(launch::kTileRowsGroup));
+}
+
+// The per-sample kernels: one work-item per sample of the padded grid.
+void launch_samples(Launcher& l, const std::string& stage, cl::Kernel& k, const OitFrame& f) {
+  l.launch(stage, k, cl::NDRange(f.grid.pitch, f.grid.rows), cl::NDRange(launch::kPixelGroupX, 1));
+}
+
+} // namespace
 
 OitPass::OitPass(ProgramCache& cache, const FeaturePlan& plan) : method_(plan.transparency) {
   switch (method_) {
   case Transparency::linked_list:
-    insert_ = cache.kernel("oit_insert.cl", plan.program("oit_insert.cl").defines, "oit_insert");
-    resolve_ = cache.kernel("resolve.cl", plan.program("resolve.cl").defines, "resolve_sort_blend");
+    insert_ = {cache, "oit_insert.cl", plan.program("oit_insert.cl").defines};
+    resolve_ = {cache, "resolve.cl", plan.program("resolve.cl").defines};
     break;
   case Transparency::sorted:
-    sort_ = cache.kernel("oit_sorted.cl", plan.program("oit_sorted.cl").defines, "tile_sort");
-    blend_ = cache.kernel("oit_sorted.cl", plan.program("oit_sorted.cl").defines, "sorted_blend");
+    sort_ = {cache, "oit_sorted.cl", plan.program("oit_sorted.cl").defines};
+    blend_ = {cache, "oit_sorted.cl", plan.program("oit_sorted.cl").defines};
     break;
   case Transparency::weighted:
-    accumulate_ = cache.kernel("oit_weighted.cl", plan.program("oit_weighted.cl").defines, "weighted_accumulate");
-    composite_ = cache.kernel("oit_weighted.cl", plan.program("oit_weighted.cl").defines, "weighted_composite");
+    accumulate_ = {cache, "oit_weighted.cl", plan.program("oit_weighted.cl").defines};
+    composite_ = {cache, "oit_weighted.cl", plan.program("oit_weighted.cl").defines};
     break;
   case Transparency::none:
     break;
   }
 }
 
-// The arguments every per-tile transparency kernel starts with, then the shading inputs.
-void OitPass::set_tile_args(cl::Kernel& k, const OitFrame& f, cl_uint& next) {
-  set_args(k, f.view.setup_tris.buffer(), f.params, f.view.bin_offsets.buffer(), f.view.bin_tri_ids.buffer(),
-           f.shade.vis.buffer(), cl_uint(f.grid.pitch));
-  next = ShadePass::bind_inputs(k, 6, f.scene, f.view, f.shade, f.shadows, f.sp, f.grid);
-}
-
 void OitPass::before_shade(Launcher& l, const OitFrame& f) {
-  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
-  cl_uint next = 0;
   if (method_ == Transparency::linked_list) {
-    set_tile_args(insert_, f, next);
-    set_args_from(insert_, next, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(), cl_uint(f.node_capacity),
-                  f.view.view_counters);
-    l.launch_fixed_group("transparency insert", insert_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+    launch_tile_rows(l, "transparency insert",
+                     insert_.bind({.tiles = tile_args(f),
+                                   .inputs = inputs(f),
+                                   .heads = f.shade.oit_heads,
+                                   .nodes = f.shade.oit_nodes,
+                                   .node_capacity = f.node_capacity,
+                                   .counters = f.view.view_counters}),
+                     f);
   } else if (method_ == Transparency::sorted) {
-    set_args(sort_, f.view.setup_tris.buffer(), f.params, f.view.bin_offsets.buffer(), f.view.bin_tri_ids.buffer());
-    l.launch("transparency sort", sort_, cl::NDRange(tiles), cl::NDRange(16));
+    std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
+    l.launch("transparency sort",
+             sort_.bind({.setup_tris = f.view.setup_tris,
+                         .view = f.params,
+                         .tile_offsets = f.view.bin_offsets,
+                         .bin_tri_ids = f.view.bin_tri_ids}),
+             cl::NDRange(tiles), cl::NDRange(launch::kTileSortGroup));
   } else if (method_ == Transparency::weighted) {
-    set_tile_args(accumulate_, f, next);
-    set_args_from(accumulate_, next, f.shade.oit_accum.buffer());
-    l.launch_fixed_group("transparency accumulate", accumulate_, cl::NDRange(tiles * CLR_TILE_H),
-                         cl::NDRange(CLR_TILE_H));
+    launch_tile_rows(l, "transparency accumulate",
+                     accumulate_.bind({.tiles = tile_args(f), .inputs = inputs(f), .accum = f.shade.oit_accum}), f);
   }
 }
 
 void OitPass::after_shade(Launcher& l, const OitFrame& f) {
-  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
-  cl_uint next = 0;
+  cl_uint planes = cl_uint(f.grid.count());
   if (method_ == Transparency::linked_list) {
-    set_args(resolve_, f.shade.oit_heads.buffer(), f.shade.oit_nodes.buffer(), cl_uint(f.node_capacity),
-             cl_uint(f.grid.pitch), cl_uint(f.grid.rows), f.shade.color.buffer(), cl_uint(f.grid.count()),
-             f.view.view_counters);
-    l.launch("transparency resolve", resolve_, cl::NDRange(f.grid.pitch, f.grid.rows), cl::NDRange(64, 1));
+    launch_samples(l, "transparency resolve",
+                   resolve_.bind({.heads = f.shade.oit_heads,
+                                  .nodes = f.shade.oit_nodes,
+                                  .node_capacity = f.node_capacity,
+                                  .pitch = f.grid.pitch,
+                                  .rows = f.grid.rows,
+                                  .color = f.shade.color,
+                                  .plane_stride = planes,
+                                  .counters = f.view.view_counters}),
+                   f);
   } else if (method_ == Transparency::sorted) {
-    set_tile_args(blend_, f, next);
-    set_args_from(blend_, next, f.shade.color.buffer());
-    l.launch_fixed_group("transparency blend", blend_, cl::NDRange(tiles * CLR_TILE_H), cl::NDRange(CLR_TILE_H));
+    launch_tile_rows(l, "transparency blend",
+                     blend_.bind({.tiles = tile_args(f), .inputs = inputs(f), .color = f.shade.color}), f);
   } else if (method_ == Transparency::weighted) {
-    set_args(composite_, f.shade.oit_accum.buffer(), cl_uint(f.grid.count()), cl_uint(f.grid.pitch),
-             cl_uint(f.grid.rows), f.shade.color.buffer());
-    l.launch("transparency composite", composite_, cl::NDRange(f.grid.pitch, f.grid.rows), cl::NDRange(64, 1));
+    launch_samples(l, "transparency composite",
+                   composite_.bind({.accum = f.shade.oit_accum,
+                                    .plane_stride = planes,
+                                    .pitch = f.grid.pitch,
+                                    .rows = f.grid.rows,
+                                    .color = f.shade.color}),
+                   f);
   }
 }
 

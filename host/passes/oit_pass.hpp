@@ -8,6 +8,7 @@
 // blends into the shaded opaque colour.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/feature_plan.hpp"
@@ -33,9 +34,13 @@ public:
   void after_shade(Launcher& l, const OitFrame& f);
 
 private:
-  void set_tile_args(cl::Kernel& k, const OitFrame& f, cl_uint& next);
   Transparency method_;
-  cl::Kernel insert_, resolve_, sort_, blend_, accumulate_, composite_;
+  StageKernel<kargs::oit_insert> insert_;
+  StageKernel<kargs::resolve_sort_blend> resolve_;
+  StageKernel<kargs::tile_sort> sort_;
+  StageKernel<kargs::sorted_blend> blend_;
+  StageKernel<kargs::weighted_accumulate> accumulate_;
+  StageKernel<kargs::weighted_composite> composite_;
 };
 
 } // namespace clr

@@ -1,36 +1,34 @@
 #include "passes/output_pass.hpp"
 
+#include "render/capacity_policy.hpp"
+
 namespace clr {
 
 OutputPass::OutputPass(ProgramCache& cache)
-    : rgb8_(cache.kernel("output.cl", {}, "output_rgb8")), float_(cache.kernel("output.cl", {}, "output_float")),
-      rgb8_row_(cache.kernel("output.cl", {}, "output_rgb8_row")),
-      float_row_(cache.kernel("output.cl", {}, "output_float_row")) {}
+    : rgb8_(cache, "output.cl", {}), float_(cache, "output.cl", {}), rgb8_row_(cache, "output.cl", {}),
+      float_row_(cache, "output.cl", {}) {}
 
 void OutputPass::enqueue(Launcher& l, ShadeBuffers& shade, const SampleGrid& grid, std::uint32_t samples_log2,
                          std::uint32_t width, std::uint32_t height, PixelFormat format, bool srgb) {
-  if (samples_log2 == 0) { // no filter: 16 pixels per work-item
-    cl::NDRange global((width + 15) / 16, height), local(1, 8);
-    if (format == PixelFormat::rgb8) {
-      set_args(rgb8_row_, shade.color.buffer(), cl_uint(grid.count()), cl_uint(grid.pitch), cl_uint(width),
-               cl_uint(height), cl_uint(srgb ? 1 : 0), shade.out_rgb8.buffer());
-      l.launch("output", rgb8_row_, global, local);
-    } else {
-      set_args(float_row_, shade.color.buffer(), cl_uint(grid.count()), cl_uint(grid.pitch), cl_uint(width),
-               cl_uint(height), shade.out_float.buffer());
-      l.launch("output", float_row_, global, local);
-    }
+  kargs::output_image image{.color = shade.color,
+                            .plane_stride = cl_uint(grid.count()),
+                            .pitch = grid.pitch,
+                            .width = width,
+                            .height = height};
+  cl_uint srgb_flag = srgb ? 1 : 0;
+  bool rgb8 = format == PixelFormat::rgb8;
+  if (samples_log2 == 0) { // no filter: CLR_LANES pixels per work-item
+    cl::NDRange global(launch::items_for(width, CLR_LANES), height), local(1, launch::kOutputRowGroupY);
+    l.launch("output",
+             rgb8 ? rgb8_row_.bind({.image = image, .srgb = srgb_flag, .out = shade.out_rgb8})
+                  : float_row_.bind({.image = image, .out = shade.out_float}),
+             global, local);
     return;
   }
-  if (format == PixelFormat::rgb8) {
-    set_args(rgb8_, shade.color.buffer(), cl_uint(grid.count()), cl_uint(grid.pitch), cl_uint(samples_log2),
-             cl_uint(width), cl_uint(height), cl_uint(srgb ? 1 : 0), shade.out_rgb8.buffer());
-    l.launch("output", rgb8_, cl::NDRange(width, height), cl::NDRange(64, 1));
-  } else {
-    set_args(float_, shade.color.buffer(), cl_uint(grid.count()), cl_uint(grid.pitch), cl_uint(samples_log2),
-             cl_uint(width), cl_uint(height), shade.out_float.buffer());
-    l.launch("output", float_, cl::NDRange(width, height), cl::NDRange(64, 1));
-  }
+  l.launch("output",
+           rgb8 ? rgb8_.bind({.image = image, .samples_log2 = samples_log2, .srgb = srgb_flag, .out = shade.out_rgb8})
+                : float_.bind({.image = image, .samples_log2 = samples_log2, .out = shade.out_float}),
+           cl::NDRange(width, height), cl::NDRange(launch::kPixelGroupX, 1));
 }
 
 } // namespace clr

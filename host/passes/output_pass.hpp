@@ -2,6 +2,7 @@
 // so the host only copies finished pixels into the image file.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/frame_buffers.hpp"
@@ -17,7 +18,10 @@ public:
                std::uint32_t width, std::uint32_t height, PixelFormat format, bool srgb);
 
 private:
-  cl::Kernel rgb8_, float_, rgb8_row_, float_row_;
+  StageKernel<kargs::output_rgb8> rgb8_;
+  StageKernel<kargs::output_float> float_;
+  StageKernel<kargs::output_rgb8_row> rgb8_row_;
+  StageKernel<kargs::output_float_row> float_row_;
 };
 
 } // namespace clr

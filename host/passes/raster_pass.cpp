@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "render/capacity_policy.hpp"
 #include "render/feature_plan.hpp"
 
 namespace clr {
@@ -23,18 +24,26 @@ std::vector<std::string> mode_defines(RasterMode mode) {
 } // namespace
 
 RasterPass::RasterPass(ProgramCache& cache, RasterMode mode)
-    : raster_(cache.kernel("raster.cl", mode_defines(mode), "raster_tiles")), mode_(mode) {}
+    : raster_(cache, "raster.cl", mode_defines(mode)), mode_(mode) {}
 
 void RasterPass::enqueue(Launcher& l, ViewBuffers& view, const clr_ViewParams& params, const cl::Buffer& target,
                          std::uint32_t pitch, const cl::Buffer* scene_vis, const cl::Buffer* tile_state) {
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
   if ((mode_ == RasterMode::depth_only || mode_ == RasterMode::visibility) && !tile_state)
     throw std::logic_error("RasterPass: depth-only and visibility targets need their tile state (kernels/raster.cl)");
-  set_args(raster_, view.setup_tris.buffer(), params, view.bin_offsets.buffer(), view.bin_tri_ids.buffer(), target,
-           cl_uint(pitch), view.view_counters, scene_vis ? *scene_vis : target, tile_state ? *tile_state : target);
+  // Modes that read no scene keys or tile state get the target in their place.
+  cl::Kernel& k = raster_.bind({.setup_tris = view.setup_tris,
+                                .view = params,
+                                .tile_offsets = view.bin_offsets,
+                                .bin_tri_ids = view.bin_tri_ids,
+                                .target = target,
+                                .pitch = pitch,
+                                .counters = view.view_counters,
+                                .scene_vis = scene_vis ? *scene_vis : target,
+                                .tile_state = tile_state ? *tile_state : target});
   // One work-item per tile (its rows in private arrays), CLR_RASTER_GROUP
   // tiles per work-group (the kernel adds the group's fragment count once).
-  l.launch("raster", raster_, cl::NDRange(tiles), cl::NDRange(CLR_RASTER_GROUP));
+  l.launch("raster", k, cl::NDRange(tiles), cl::NDRange(launch::kRasterGroup));
 }
 
 } // namespace clr

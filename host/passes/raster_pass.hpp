@@ -3,6 +3,7 @@
 // depth-only views, or coverage counts for tests).
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/frame_buffers.hpp"
@@ -21,7 +22,7 @@ public:
                std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr, const cl::Buffer* tile_state = nullptr);
 
 private:
-  cl::Kernel raster_;
+  StageKernel<kargs::raster_tiles> raster_;
   RasterMode mode_;
 };
 

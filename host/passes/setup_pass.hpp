@@ -1,6 +1,7 @@
 // SetupPass (kernels/setup.cl): cull, clip, snap and emit raster triangles.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/feature_plan.hpp"
@@ -19,7 +20,7 @@ public:
                          ViewBuffers& view, const clr_ViewParams& params);
 
 private:
-  cl::Kernel setup_;
+  StageKernel<kargs::setup_triangles> setup_;
 };
 
 } // namespace clr

@@ -1,6 +1,7 @@
 // ShadePass (kernels/shade.cl): colour per sample from the visibility buffer.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/feature_plan.hpp"
@@ -8,20 +9,20 @@
 
 namespace clr {
 
+// The shading inputs (the shade_inputs group of kernels/clr_kernel_args.h)
+// of the camera view: every kernel that shades takes them.
+kargs::shade_inputs shade_inputs(const SceneBuffers& scene, const ViewBuffers& view, const ShadeBuffers& shade,
+                                 const ShadowBuffers& shadows, const clr_ShadeParams& sp, const SampleGrid& grid);
+
 class ShadePass {
 public:
   ShadePass(ProgramCache& cache, const FeaturePlan& plan);
   void enqueue(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view, ShadeBuffers& shade,
                const ShadowBuffers& shadows, const clr_ViewParams& params, const clr_ShadeParams& sp,
                const SampleGrid& grid);
-  // Sets CLR_SHADE_PARAMS (lib/shade_sample.clh) of any shading kernel, from argument `first`;
-  // returns the index after them.
-  static cl_uint bind_inputs(cl::Kernel& kernel, cl_uint first, const SceneBuffers& scene, const ViewBuffers& view,
-                             const ShadeBuffers& shade, const ShadowBuffers& shadows, const clr_ShadeParams& sp,
-                             const SampleGrid& grid);
 
 private:
-  cl::Kernel shade_;
+  StageKernel<kargs::shade_samples> shade_;
 };
 
 } // namespace clr

@@ -4,12 +4,14 @@
 // camera view's vertex stage; shade.cl applies the bit on the slot's receivers.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
+#include "render/buffer_sizes.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
 
@@ -31,14 +33,15 @@ public:
   void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std::size_t slot_index, const PlanarSlotInputs& in,
                const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params, const cl::Buffer& mask,
                std::uint32_t pitch);
+  void report_buffers(std::vector<AllocatedBuffer>& out) const;
 
 private:
-  cl::Kernel project_;
+  StageKernel<kargs::planar_project> project_;
   SetupPass setup_;
   RasterPass raster_;
   std::vector<DeviceBuffer<std::uint32_t>> casters_; // per slot, per object: 1 = casts
-  DeviceBuffer<cl_uint4> tris_{"planar_tris"};       // fixed: 3 per scene triangle
-  DeviceBuffer<float> vtx_{"planar_vtx"};            // 9 vertices per scene triangle
+  DeviceBuffer<cl_uint4> tris_{"planar_tris"};       // fixed: CLR_PLANAR_TRIS per scene triangle
+  DeviceBuffer<float> vtx_{"planar_vtx"};            // their clip records
   std::uint32_t tri_count_ = 0, stride_ = 0;
 };
 

@@ -4,12 +4,14 @@
 // Runs after the camera view is rasterised (it needs the visibility buffer).
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
+#include "render/buffer_sizes.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
 
@@ -30,16 +32,17 @@ public:
   void enqueue(Launcher& l, ClearPass& clear, BinPass& bin, const VolumeSlotInputs& in, const SceneBuffers& scene,
                ViewBuffers& view, clr_ViewParams params, const cl::Buffer& stencil, const cl::Buffer& scene_vis,
                std::uint32_t pitch);
+  void report_buffers(std::vector<AllocatedBuffer>& out) const;
 
 private:
-  cl::Kernel extrude_;
+  StageKernel<kargs::volume_extrude> extrude_;
   SetupPass setup_;
   RasterPass raster_;
   DeviceBuffer<cl_int4> adjacency_{"volume_adjacency"};
   DeviceBuffer<std::uint32_t> casters_{"volume_casters"};
   DeviceBuffer<std::uint32_t> closed_{"volume_closed"};
-  DeviceBuffer<cl_uint4> tris_{"volume_tris"}; // fixed: 8 per scene triangle
-  DeviceBuffer<float> vtx_{"volume_vtx"};      // 24 vertices per scene triangle
+  DeviceBuffer<cl_uint4> tris_{"volume_tris"}; // fixed: CLR_VOLUME_TRIS per scene triangle
+  DeviceBuffer<float> vtx_{"volume_vtx"};      // their clip records
   std::uint32_t tri_count_ = 0, stride_ = 0;
 };
 

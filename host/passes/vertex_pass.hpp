@@ -2,6 +2,7 @@
 // (Gouraud) and face_light (flat) for the camera view when the plan has them.
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "render/feature_plan.hpp"
@@ -18,7 +19,9 @@ public:
 
 private:
   const FeaturePlan& plan_;
-  cl::Kernel transform_, vertex_light_, face_light_;
+  StageKernel<kargs::vertex_transform> transform_;
+  StageKernel<kargs::vertex_light> vertex_light_;
+  StageKernel<kargs::face_light> face_light_;
 };
 
 } // namespace clr

@@ -2,6 +2,8 @@
 #include "render/feature_plan.hpp"
 
 #include "clr_shared.h"
+#include "render/buffer_sizes.hpp"
+#include "render/capacity_policy.hpp"
 #include "render/scene_geometry.hpp"
 
 #include <sstream>
@@ -149,13 +151,7 @@ void plan_programs(FeaturePlan& p) {
   }
 }
 
-void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
-  std::uint64_t samples = std::uint64_t(p.sample_width) * p.sample_height;
-  std::uint64_t tris = 0, verts = 0;
-  for (const Object& o : scene.objects) {
-    tris += o.mesh->triangles.size();
-    verts += o.mesh->positions.size();
-  }
+void plan_passes(const Scene& scene, FeaturePlan& p) {
   for (const ShadowSlot& s : p.shadows.slots) {
     std::string light = "light " + std::to_string(s.emitter.scene_light) +
                         (s.emitter.sample || scene.lights[std::size_t(s.emitter.scene_light)].area
@@ -194,36 +190,47 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
         {"resolve (max_layers " + std::to_string(p.max_layers) + ")", "blend the sorted lists over the opaque colour"});
   p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
                       "image format conversion on the device"});
-  if (p.shadows.map_texels)
-    p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
+}
+
+template <class T> void add_buffer(FeaturePlan& p, const char* name, std::size_t count, const char* why) {
+  p.buffers.push_back({name, DeviceBuffer<T>::allocation_bytes(count), why});
+}
+
+// The larger buffers, at the sizes the renderer allocates for the first
+// frame (render/buffer_sizes.hpp; the device-sized ones grow on overflow).
+void plan_buffers(FeaturePlan& p, const GeometryLayout& layout, const FrameCapacities& caps) {
+  FrameBufferSizes n = frame_buffer_sizes(p, layout, caps);
+  if (n.shadow_maps)
+    add_buffer<std::uint32_t>(p, "shadow_maps", n.shadow_maps, "every shadow-map face, 32-bit depth");
   if (p.shadow_volumes) {
-    p.buffers.push_back({"volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes),
-                         "a z-fail count per sample and volume light"});
-    p.buffers.push_back({"volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16),
-                         "caps and quads, 8 triangles per caster triangle"});
+    ShadowGeometrySizes g = shadow_geometry_sizes(layout.tri_count, CLR_VOLUME_TRIS);
+    add_buffer<std::int32_t>(p, "volume_stencil", n.volume_stencil, "a z-fail count per sample and volume light");
+    add_buffer<float>(p, "volume_vtx", g.vtx_floats, "caps and side quads, 8 triangles per caster triangle");
+    add_buffer<cl_uint4>(p, "volume_tris", g.tris, "their vertex indices");
+    add_buffer<cl_int4>(p, "volume_adjacency", layout.tri_count, "the neighbour across each edge (silhouettes)");
   }
   if (p.planar_shadows) {
-    p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
-    p.buffers.push_back(
-        {"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
+    ShadowGeometrySizes g = shadow_geometry_sizes(layout.tri_count, CLR_PLANAR_TRIS);
+    add_buffer<std::uint32_t>(p, "planar_mask", n.planar_mask, "one bit per sample and planar-shadow light");
+    add_buffer<float>(p, "planar_vtx", g.vtx_floats, "projected casters, 3 triangles per caster triangle");
+    add_buffer<cl_uint4>(p, "planar_tris", g.tris, "their vertex indices");
   }
-  if (p.transparency == Transparency::weighted)
-    p.buffers.push_back({"oit_accum", samples * 5 * 8, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))"});
-  if (p.transparency == Transparency::linked_list) {
-    p.buffers.push_back({"oit_heads", samples * 4, "list head per sample"});
-    p.buffers.push_back(
-        {"oit_nodes", samples * 32, "node pool, first estimate 1 per sample (grown on overflow, capped)"});
+  if (n.oit_accum)
+    add_buffer<cl_long>(p, "oit_accum", n.oit_accum, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))");
+  if (n.oit_heads) {
+    add_buffer<std::uint32_t>(p, "oit_heads", n.oit_heads, "list head per sample");
+    add_buffer<clr_OitNode>(p, "oit_nodes", n.oit_nodes,
+                            "node pool, first estimate 1 per sample (grown on overflow, capped)");
   }
-  p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
-  p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
-  p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
-  p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
-  if (p.runs_vertex_light())
-    p.buffers.push_back(
-        {"vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets), "Gouraud colour sets per vertex (both sides)"});
-  if (p.runs_face_light())
-    p.buffers.push_back(
-        {"tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets), "flat colour sets per triangle (both sides)"});
+  add_buffer<cl_ulong>(p, "vis", n.vis, "visibility buffer, one 64-bit depth|id key per sample");
+  add_buffer<float>(p, "color", n.color, "linear colour per sample, 3 float planes");
+  add_buffer<float>(p, "vtx", n.vtx, "vertex stage output, CLR_VTX_FLOATS per vertex");
+  add_buffer<clr_RasterTri>(p, "setup_tris", n.setup_tris, "raster triangles (grown on overflow)");
+  add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)");
+  if (n.vtx_colors)
+    add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)");
+  if (n.tri_colors)
+    add_buffer<float>(p, "tri_colors", n.tri_colors, "flat colour sets per triangle (both sides)");
 }
 
 // Features compiled out of this build (CMake options): a clear error, never a
@@ -262,7 +269,7 @@ int aov_code(const std::string& aov) {
                            "triangle-id; see docs/aov.md)");
 }
 
-FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
+FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout) {
   FeaturePlan p;
   p.aov = options.aov;
   p.aov_code = aov_code(options.aov);
@@ -285,8 +292,14 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   reject_compiled_out(scene, p);
   analyse_shadows(scene, p);
   plan_programs(p);
-  plan_passes_and_buffers(scene, p);
+  plan_passes(scene, p);
+  CapacityPolicy policy(options.oit_memory_cap, p.transparency == Transparency::linked_list);
+  plan_buffers(p, layout, policy.first(layout.tri_count, frame_buffer_sizes(p, layout, {}).samples));
   return p;
+}
+
+FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
+  return make_feature_plan(scene, options, geometry_layout(scene));
 }
 
 std::string FeaturePlan::describe() const {

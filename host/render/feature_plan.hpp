@@ -4,6 +4,7 @@
 // `clraster plan SCENE` and `render --stats` print it.
 #pragma once
 
+#include "clraster/clraster.hpp"
 #include "render/shadow_setup.hpp"
 #include "scene/scene.hpp"
 
@@ -29,7 +30,8 @@ struct PlannedProgram {
 };
 
 struct PlanOptions {
-  std::string aov; // "" = colour
+  std::string aov;                                             // "" = colour
+  std::size_t oit_memory_cap = RenderOptions{}.oit_memory_cap; // bytes the transparency node pool may take
 };
 
 struct FeaturePlan {
@@ -75,5 +77,9 @@ inline std::vector<std::string> depth_only_defines() {
 }
 
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options = {});
+// The same for a scene whose flattened geometry is already built (the
+// renderer): its layout sizes the buffers.
+struct GeometryLayout;
+FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout);
 
 } // namespace clr

@@ -7,6 +7,7 @@
 
 #include "cl/device_buffer.hpp"
 #include "clr_shared.h"
+#include "render/buffer_sizes.hpp"
 
 #include <CL/opencl.hpp>
 #include <cstdint>
@@ -25,7 +26,12 @@ struct SceneBuffers {
   DeviceBuffer<clr_Material> materials{"materials"};
   DeviceBuffer<clr_Light> lights{"lights"};
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
+  void report(std::vector<AllocatedBuffer>& out) const;
 };
+
+struct SceneGeometry;
+// Uploads the flattened scene (everything but the lights, which are per frame).
+void upload_scene_buffers(cl::Context& ctx, cl::CommandQueue& q, const SceneGeometry& geometry, SceneBuffers& b);
 
 // Per-view counters sit kCounterStride elements apart so each view's slot is
 // a sub-buffer at a 128-byte-aligned offset.
@@ -69,6 +75,9 @@ struct ViewBuffers {
     view_xforms = s.xforms;
     view_counters = s.counters;
   }
+  // Room for a frame of `view_count` views (sizes: render/buffer_sizes.hpp).
+  void reserve(cl::Context& ctx, const FrameBufferSizes& sizes, std::size_t view_count);
+  void report(std::vector<AllocatedBuffer>& out) const;
 
 private:
   struct ViewSubBuffers {
@@ -94,6 +103,11 @@ struct ShadeBuffers {
   DeviceBuffer<float> color{"color"};                           // 3 planes of the padded sample grid
   DeviceBuffer<std::uint8_t> out_rgb8{"out_rgb8"};
   DeviceBuffer<float> out_float{"out_float"};
+  // Room for the camera view's frame; a new or re-laid-out visibility buffer
+  // gets every tile's state 1 (content unknown).
+  void reserve(cl::Context& ctx, cl::CommandQueue& q, const FrameBufferSizes& sizes, const clr_ViewParams& camera,
+               bool rgb8_output);
+  void report(std::vector<AllocatedBuffer>& out) const;
 };
 
 struct ShadowBuffers {
@@ -107,6 +121,7 @@ struct ShadowBuffers {
   DeviceBuffer<std::uint32_t> planar_mask{"planar_mask"};           // per camera sample: bit per planar slot
   DeviceBuffer<std::uint32_t> object_receivers{"object_receivers"}; // per object: planar slots it receives
   DeviceBuffer<std::int32_t> volume_stencil{"volume_stencil"};      // per volume slot, per camera sample
+  void report(std::vector<AllocatedBuffer>& out) const;
 };
 
 // The padded sample grid of a view: whole tiles, so 16-lane rows never go out of bounds.
@@ -115,6 +130,7 @@ struct SampleGrid {
   std::size_t count() const { return std::size_t(pitch) * rows; }
 };
 
+// The views' tiles_x, tiles_y are tiles_across(width, CLR_TILE_W), tiles_across(height, CLR_TILE_H).
 inline SampleGrid sample_grid(const clr_ViewParams& v) {
   return {v.tiles_x * CLR_TILE_W, v.tiles_y * CLR_TILE_H};
 }

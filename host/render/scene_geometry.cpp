@@ -4,6 +4,8 @@
 // determinant) get their winding reversed so their outside stays front-facing.
 #include "render/scene_geometry.hpp"
 
+#include "render/buffer_sizes.hpp"
+
 #include <map>
 #include <tuple>
 #include <utility>
@@ -149,6 +151,24 @@ SceneGeometry build_scene_geometry(const Scene& scene) {
     g.materials.push_back(device_material(m));
   g.tri_stride = pad_to_block(g.tris.size());
   return g;
+}
+
+GeometryLayout geometry_layout(const Scene& scene) {
+  GeometryLayout l;
+  std::size_t tris = 0;
+  for (const Object& obj : scene.objects) {
+    std::size_t vertices =
+        obj.shading == Shading::gouraud ? object_vertices(obj).source.size() : obj.mesh->positions.size();
+    l.vertex_stride += pad_to_block(vertices);
+    tris += obj.mesh->triangles.size();
+  }
+  l.tri_count = std::uint32_t(tris);
+  l.tri_stride = pad_to_block(tris);
+  return l;
+}
+
+GeometryLayout geometry_layout(const SceneGeometry& g) {
+  return {g.vertex_stride, std::uint32_t(g.tris.size()), g.tri_stride};
 }
 
 } // namespace clr

@@ -39,4 +39,10 @@ struct SceneGeometry {
 
 SceneGeometry build_scene_geometry(const Scene& scene);
 
+// The sizes build_scene_geometry arrives at, without building the arrays
+// (Gouraud objects still split their vertices by material to count them).
+struct GeometryLayout;
+GeometryLayout geometry_layout(const Scene& scene);
+GeometryLayout geometry_layout(const SceneGeometry& geometry);
+
 } // namespace clr

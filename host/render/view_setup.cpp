@@ -1,6 +1,7 @@
 // Matrices in double, converted to float only once composed.
 #include "render/view_setup.hpp"
 
+#include "render/buffer_sizes.hpp"
 #include "scene/area_light_samples.hpp"
 
 #include <algorithm>
@@ -40,8 +41,8 @@ clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std
   v.far = float(camera.far);
   v.width = width;
   v.height = height;
-  v.tiles_x = (width + CLR_TILE_W - 1) / CLR_TILE_W;
-  v.tiles_y = (height + CLR_TILE_H - 1) / CLR_TILE_H;
+  v.tiles_x = tiles_across(width, CLR_TILE_W);
+  v.tiles_y = tiles_across(height, CLR_TILE_H);
   return v;
 }
 
@@ -69,6 +70,16 @@ std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeomet
     out.push_back(x);
   }
   return out;
+}
+
+glm::dvec4 emitter_in_view(const Emitter& e, const glm::dmat4& view) {
+  if (e.type == LightType::directional)
+    return glm::dvec4(glm::normalize(glm::dmat3(view) * e.direction), 0.0);
+  return view * glm::dvec4(e.position, 1.0);
+}
+
+clr_f32x4 to_f32x4(const glm::dvec4& v) {
+  return {{float(v.x), float(v.y), float(v.z), float(v.w)}};
 }
 
 namespace {

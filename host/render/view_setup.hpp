@@ -33,6 +33,14 @@ struct Emitter {
   int slot = -1;                                 // shadow slot, -1: no shadow
 };
 
+// The emitter in the view of `view` (world -> view) as shadow geometry takes
+// it: its position (w = 1), or for a directional light the unit direction
+// its light travels in (w = 0).
+glm::dvec4 emitter_in_view(const Emitter& e, const glm::dmat4& view);
+
+// A double vector as the float4 of a kernel argument.
+clr_f32x4 to_f32x4(const glm::dvec4& v);
+
 // Every emitter of the scene, in device order (point, spot, directional),
 // shadow slots numbered in scene-light order (so the first shadowed light
 // owns the first slots, which the `shadow` AOV shows).

@@ -5,6 +5,7 @@
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
 #include "passes/vertex_pass.hpp"
+#include "render/capacity_policy.hpp"
 #include "render/feature_plan.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/view_setup.hpp"
@@ -38,30 +39,20 @@ SceneCoverage scene_coverage(const Scene& s) {
   FeaturePlan plan = make_feature_plan(s);
   SceneGeometry g = build_scene_geometry(s);
   SceneBuffers b;
-  b.vertex_stride = g.vertex_stride;
-  b.block_count = g.vertex_stride / CLR_VERTEX_BLOCK;
-  b.tri_count = std::uint32_t(g.tris.size());
-  b.tri_stride = g.tri_stride;
-  b.mesh_pos.upload(ctx, q, g.positions);
-  b.mesh_nrm.upload(ctx, q, g.normals);
-  b.block_object.upload(ctx, q, g.block_object);
-  std::vector<cl_uint4> tris(g.tris.size());
-  for (std::size_t i = 0; i < g.tris.size(); ++i)
-    for (int k = 0; k < 4; ++k)
-      tris[i].s[k] = g.tris[i][k];
-  b.tris.upload(ctx, q, tris);
-  b.tri_material.upload(ctx, q, g.tri_material);
+  upload_scene_buffers(ctx, q, g, b);
 
   ViewBuffers view;
   glm::dmat4 world_to_view = look_at(s.camera.eye, s.camera.target, s.camera.up);
   view.xforms.upload(ctx, q, object_xforms(s, g, world_to_view, true));
   clr_ViewParams params = camera_view_params(s.camera, plan.sample_width, plan.sample_height);
   params.samples_log2 = std::uint32_t(plan.samples_log2);
-  params.tri_count = b.tri_count;
-  params.raster_capacity = b.tri_count * CLR_MAX_CLIP_TRIS + 16;
-  params.bin_capacity = 4 * params.raster_capacity + 4096;
+  // Room for every triangle clipped to the most pieces, so the loop below
+  // rarely grows them (as the renderer does).
+  FrameCapacities caps;
+  caps.raster_tris = b.tri_count * CLR_MAX_CLIP_TRIS + 16;
+  caps.bin_entries = 4 * caps.raster_tris + 4096;
+  CapacityPolicy policy(0, false);
   SampleGrid grid = sample_grid(params);
-  std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
 
   ClearPass clear(env.cache);
   VertexPass vertex(env.cache, plan, true);
@@ -72,13 +63,9 @@ SceneCoverage scene_coverage(const Scene& s) {
   r.width = int(params.width);
   r.height = int(params.height);
   r.pitch = grid.pitch;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    view.vtx.reserve(ctx, std::size_t(CLR_VTX_FLOATS) * b.vertex_stride);
-    view.setup_tris.reserve(ctx, params.raster_capacity);
-    view.reserve_bin_counts(ctx, tiles);
-    view.bin_offsets.reserve(ctx, tiles + 1);
-    view.bin_tri_ids.reserve(ctx, params.bin_capacity);
-    view.counters.reserve(ctx, kCounterStride);
+  for (int attempt = 0; attempt <= CapacityPolicy::kMaxRetries; ++attempt) {
+    params = with_capacities(params, b.tri_count, caps);
+    view.reserve(ctx, frame_buffer_sizes(plan, geometry_layout(g), caps), 1);
     DeviceBuffer<std::uint32_t> target("coverage");
     target.reserve(ctx, grid.count());
     Launcher l(q);
@@ -91,15 +78,8 @@ SceneCoverage scene_coverage(const Scene& s) {
     raster.enqueue(l, view, params, target.buffer(), grid.pitch);
     l.collect();
     r.counters = view.counters.download(q, 1).front();
-    if (r.counters.raster_tris > params.raster_capacity) {
-      params.raster_capacity = r.counters.raster_tris;
-      params.bin_capacity = std::max(params.bin_capacity, 4 * params.raster_capacity);
+    if (policy.grow(caps, {r.counters.raster_tris, r.counters.bin_entries, 0}))
       continue;
-    }
-    if (r.counters.bin_entries > params.bin_capacity) {
-      params.bin_capacity = r.counters.bin_entries;
-      continue;
-    }
     r.counts = target.download(q, grid.count());
     return r;
   }

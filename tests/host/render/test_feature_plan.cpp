@@ -93,7 +93,7 @@ Strings passes_with(const Strings& before_camera, const Strings& after_camera, c
 // scene has, then `colour_sets` (vtx_colors for Gouraud, tri_colors for flat).
 Strings buffers_with(const Strings& shadow_and_oit = {}, const Strings& colour_sets = {}) {
   Strings b = shadow_and_oit;
-  for (const char* n : {"vis (depth|id keys)", "color (3 float planes)", "vtx", "setup_tris"})
+  for (const char* n : {"vis", "color", "vtx", "setup_tris", "bin_tri_ids"})
     b.push_back(n);
   b.insert(b.end(), colour_sets.begin(), colour_sets.end());
   return b;
@@ -387,7 +387,7 @@ std::vector<PlanCase> plan_cases() {
        },
        "",
        passes_with({"shadow volume for light 1 (extrude, setup, bin, z-fail stencil raster)"}, {}),
-       buffers_with({"volume_stencil", "volume_vtx + volume_tris"}),
+       buffers_with({"volume_stencil", "volume_vtx", "volume_tris", "volume_adjacency"}),
        expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG"}),
        0,
        {{"volume_stencil", kSamples * 4}}});
@@ -402,7 +402,7 @@ std::vector<PlanCase> plan_cases() {
        },
        "",
        passes_with({"planar shadow for light 1 on 1 receiver object(s) (project, setup, bin, mask raster)"}, {}),
-       buffers_with({"planar_mask", "planar_vtx + planar_tris"}),
+       buffers_with({"planar_mask", "planar_vtx", "planar_tris"}),
        expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW", "CLR_HAS_PHONG"}),
        0,
        {{"planar_mask", kSamples * 4}}});
@@ -426,9 +426,9 @@ std::vector<PlanCase> plan_cases() {
                     "planar shadow for light 2 on 1 receiver object(s) (project, setup, bin, mask raster)",
                     "shadow map 1 x 128^2 for light 3 (depth-only vertex, setup, bin, raster)"},
                    {"vertex_light"}),
-       buffers_with(
-           {"shadow_maps", "volume_stencil", "volume_vtx + volume_tris", "planar_mask", "planar_vtx + planar_tris"},
-           {"vtx_colors"}),
+       buffers_with({"shadow_maps", "volume_stencil", "volume_vtx", "volume_tris", "volume_adjacency", "planar_mask",
+                     "planar_vtx", "planar_tris"},
+                    {"vtx_colors"}),
        expected_programs({"CLR_HAS_POINT", "CLR_HAS_SPOT", "CLR_HAS_DIRECTIONAL"},
                          {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=3", "CLR_HAS_SHADOW_MAP", "CLR_HAS_PLANAR_SHADOW",
                           "CLR_HAS_SHADOW_VOLUME", "CLR_HAS_PHONG", "CLR_HAS_GOURAUD", "CLR_COLOR_SETS=4"}),
@@ -474,7 +474,7 @@ std::vector<PlanCase> plan_cases() {
        buffers_with({"oit_heads", "oit_nodes"}),
        expected_programs(kPoint, kPhong, Transparency::linked_list),
        0,
-       {{"oit_heads", kSamples * 4}, {"oit_nodes", kSamples * 32}}});
+       {{"oit_heads", kSamples * 4}, {"oit_nodes", (kSamples + 1024) * sizeof(clr_OitNode)}}});
 
   c.push_back(
       {"TransparencyLinkedListMaxLayers5", transparent(Transparency::linked_list, 5), "",
@@ -523,7 +523,7 @@ std::vector<PlanCase> plan_cases() {
        },
        "shadow",
        passes_with({"planar shadow for light 1 on 1 receiver object(s) (project, setup, bin, mask raster)"}, {}),
-       buffers_with({"planar_mask", "planar_vtx + planar_tris"}),
+       buffers_with({"planar_mask", "planar_vtx", "planar_tris"}),
        expected_programs(kPoint, {"CLR_HAS_SHADOWS", "CLR_SHADOW_SLOTS=1", "CLR_HAS_PLANAR_SHADOW",
                                   "CLR_AOV=" + std::to_string(CLR_AOV_SHADOW), "CLR_HAS_PHONG"})});
 
@@ -595,8 +595,8 @@ TEST_P(FeaturePlanTable, PassesBuffersAndDefinesAreExactlyTheExpectedOnes) {
   EXPECT_EQ(plan.sample_width, std::uint32_t(kW) << c.samples_log2);
   EXPECT_EQ(plan.sample_height, std::uint32_t(kH) << c.samples_log2);
   std::uint64_t samples = std::uint64_t(plan.sample_width) * plan.sample_height;
-  EXPECT_EQ(bytes["vis (depth|id keys)"], samples * 8);
-  EXPECT_EQ(bytes["color (3 float planes)"], samples * 12);
+  EXPECT_EQ(bytes["vis"], samples * sizeof(std::uint64_t));
+  EXPECT_EQ(bytes["color"], samples * 3 * sizeof(float));
   for (const auto& [name, size] : c.sizes)
     EXPECT_EQ(bytes[name], size) << name;
 }

@@ -1,0 +1,41 @@
+#include "render/view_layout.hpp"
+
+#include "render/view_setup.hpp"
+
+namespace clr {
+
+ViewLayout::ViewLayout(const FeaturePlan& plan)
+    : faces_(plan.shadows.face_count()), planar_(std::size_t(plan.planar_shadows)),
+      volumes_(std::size_t(plan.shadow_volumes)), transparent_(plan.transparency != Transparency::none) {}
+
+std::vector<clr_ObjectXform> ViewLayout::object_records(const Scene& scene, const SceneGeometry& geometry,
+                                                        const ShadowPlan& shadows,
+                                                        const glm::dmat4& camera_view) const {
+  std::size_t objects = scene.objects.size();
+  std::vector<clr_ObjectXform> camera = object_xforms(scene, geometry, camera_view, true);
+  std::vector<clr_ObjectXform> out;
+  out.reserve(count() * objects);
+  // The opaque pass skips the transparent objects; the transparent pass the others.
+  out.insert(out.end(), camera.begin(), camera.end());
+  if (transparent_)
+    for (std::size_t o = 0; o < objects; ++o)
+      out[o].skip = scene.objects[o].transparent ? 1 : 0;
+  for (const ShadowSlot& s : shadows.slots)
+    for (const ShadowFace& f : s.faces) {
+      // Shadow views: no culling (open meshes and back faces cast), casters only.
+      std::vector<clr_ObjectXform> face = object_xforms(scene, geometry, f.light_view, false);
+      for (std::size_t o = 0; o < objects; ++o)
+        face[o].skip = scene.objects[o].casts_shadows ? 0 : 1;
+      out.insert(out.end(), face.begin(), face.end());
+    }
+  // Planar and volume views rasterise their own triangles as object 0: no culling.
+  out.resize(transparent() * objects, clr_ObjectXform{});
+  if (transparent_) {
+    for (std::size_t o = 0; o < objects; ++o)
+      camera[o].skip = scene.objects[o].transparent ? 0 : 1;
+    out.insert(out.end(), camera.begin(), camera.end());
+  }
+  return out;
+}
+
+} // namespace clr
