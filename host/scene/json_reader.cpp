@@ -304,7 +304,8 @@ std::vector<Node> Node::elements() const {
 Object::Object(const Node& node, std::span<const KeySpec> keys) : node_(node), keys_(keys) {
   if (!node.json().is_object())
     node.fail("expected an object, got " + describe(node.json()));
-  for (const auto& [key, value] : node.json().items()) {
+  for (const auto& item : node.json().items()) {
+    const std::string& key = item.key(); // a structured binding cannot be captured before C++20 (clang < 16)
     const bool known = std::any_of(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.name == key; });
     if (!known && !is_extension_key(key))
       throw SceneError(node.file(), child_path(node.path(), key), unknown_key_reason(key, keys));
