@@ -193,7 +193,8 @@ def parse_stats(text):
 def parse_plan_mib(text):
     """Sum of the planned buffers in MiB, and the planned transparency node pool alone."""
     total = nodes = 0.0
-    for name, kib in re.findall(r"^  (.+?)  (\d+) KiB", text, re.M):
+    device = text.split("buffers:", 1)[-1].split("kernel programs:", 1)[0]  # not the host copies
+    for name, kib in re.findall(r"^  (.+?)  (\d+) KiB", device, re.M):
         total += int(kib) / 1024.0
         if name.startswith("oit_nodes"):
             nodes += int(kib) / 1024.0

@@ -80,4 +80,12 @@ std::string message(int code, const std::string& call, const std::string& log) {
 ClError::ClError(int code, std::string call, std::string build_log)
     : DeviceError(message(code, call, build_log), code), call_(std::move(call)), build_log_(std::move(build_log)) {}
 
+void throw_cl_error(int code, const std::string& call) {
+  if (code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES || code == CL_OUT_OF_HOST_MEMORY)
+    throw MemoryError("out of memory: " + message(code, call, "") +
+                          "; lower the image size, samples or shadow-map resolution",
+                      0, 0, code);
+  throw ClError(code, call);
+}
+
 } // namespace clr

@@ -22,7 +22,12 @@ private:
   std::string build_log_;
 };
 
-// Runs `f`, turning a cl::Error thrown inside into a ClError naming `call`:
+// Throws the ClError for `code` in `call`, or for the codes that mean memory
+// ran out (CL_MEM_OBJECT_ALLOCATION_FAILURE, CL_OUT_OF_RESOURCES,
+// CL_OUT_OF_HOST_MEMORY) a clr::MemoryError carrying the code.
+[[noreturn]] void throw_cl_error(int code, const std::string& call);
+
+// Runs `f`, turning a cl::Error thrown inside into a ClError (or MemoryError) naming `call`:
 // a string, or a callable returning one, called only on failure (the frame
 // loop's launches and argument settings would otherwise build a string each:
 // several microseconds of host time a launch, taken from the device's

@@ -23,7 +23,7 @@ template <class Call, class F> decltype(auto) cl_call(const Call& call, F&& f) {
       log += text;
     throw ClError(e.err(), describe_call(call), log);
   } catch (const cl::Error& e) {
-    throw ClError(e.err(), describe_call(call) + " (" + e.what() + ")");
+    throw_cl_error(e.err(), describe_call(call) + " (" + e.what() + ")");
   }
 }
 

@@ -4,6 +4,7 @@
 #include "clr_shared.h"
 #include "render/scene_geometry.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -149,13 +150,9 @@ void plan_programs(FeaturePlan& p) {
   }
 }
 
+void plan_buffers(const Scene& scene, FeaturePlan& p);
+
 void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
-  std::uint64_t samples = std::uint64_t(p.sample_width) * p.sample_height;
-  std::uint64_t tris = 0, verts = 0;
-  for (const Object& o : scene.objects) {
-    tris += o.mesh->triangles.size();
-    verts += o.mesh->positions.size();
-  }
   for (const ShadowSlot& s : p.shadows.slots) {
     std::string light = "light " + std::to_string(s.emitter.scene_light) +
                         (s.emitter.sample || scene.lights[std::size_t(s.emitter.scene_light)].area
@@ -194,36 +191,80 @@ void plan_passes_and_buffers(const Scene& scene, FeaturePlan& p) {
         {"resolve (max_layers " + std::to_string(p.max_layers) + ")", "blend the sorted lists over the opaque colour"});
   p.passes.push_back({p.samples > 1 ? "output (box filter " + std::to_string(p.samples) + " samples)" : "output",
                       "image format conversion on the device"});
+  plan_buffers(scene, p);
+}
+
+// What sizes each buffer, in the words a user changes it with.
+constexpr const char* kImageKnob = "image size x samples (image.width/height or --width/--height, render.samples)";
+constexpr const char* kMeshKnob = "the triangle and vertex counts of the meshes";
+
+void plan_buffers(const Scene& scene, FeaturePlan& p) {
+  const std::uint64_t samples = std::uint64_t(p.sample_width) * p.sample_height;
+  const std::uint64_t pixels = std::uint64_t(p.width) * p.height;
+  std::uint64_t tris = 0, verts = 0, padded_verts = 0;
+  for (const Object& o : scene.objects) {
+    tris += o.mesh->triangles.size();
+    verts += o.mesh->positions.size();
+    padded_verts += (o.mesh->positions.size() + CLR_VERTEX_BLOCK - 1) / CLR_VERTEX_BLOCK * CLR_VERTEX_BLOCK;
+  }
+  auto add = [&p](std::string name, std::uint64_t bytes, std::string why, std::string knob, bool host = false) {
+    p.buffers.push_back({std::move(name), bytes, std::move(why), std::move(knob), host});
+  };
+  const std::string lights = " x lights with that shadow method (lights[].shadow.method)";
   if (p.shadows.map_texels)
-    p.buffers.push_back({"shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth"});
+    add("shadow_maps", p.shadows.map_texels * 4, "every shadow-map face, 32-bit depth",
+        "shadow-map resolution^2 x faces (lights[].shadow.resolution, area.samples)");
   if (p.shadow_volumes) {
-    p.buffers.push_back({"volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes),
-                         "a z-fail count per sample and volume light"});
-    p.buffers.push_back({"volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16),
-                         "caps and quads, 8 triangles per caster triangle"});
+    add("volume_stencil", samples * 4 * std::uint64_t(p.shadow_volumes), "a z-fail count per sample and volume light",
+        kImageKnob + lights);
+    add("volume_vtx + volume_tris", tris * (24 * 16 + 8 * 16 + 16), "caps and quads, 8 triangles per caster triangle",
+        kMeshKnob);
   }
   if (p.planar_shadows) {
-    p.buffers.push_back({"planar_mask", samples * 4, "one bit per sample and planar-shadow light"});
-    p.buffers.push_back(
-        {"planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle"});
+    add("planar_mask", samples * 4, "one bit per sample and planar-shadow light", kImageKnob);
+    add("planar_vtx + planar_tris", tris * (9 * 16 + 3 * 16), "projected casters, 3 triangles per caster triangle",
+        kMeshKnob);
   }
   if (p.transparency == Transparency::weighted)
-    p.buffers.push_back({"oit_accum", samples * 5 * 8, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))"});
+    add("oit_accum", samples * 5 * 8, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))", kImageKnob);
   if (p.transparency == Transparency::linked_list) {
-    p.buffers.push_back({"oit_heads", samples * 4, "list head per sample"});
-    p.buffers.push_back(
-        {"oit_nodes", samples * 32, "node pool, first estimate 1 per sample (grown on overflow, capped)"});
+    add("oit_heads", samples * 4, "list head per sample", kImageKnob);
+    add("oit_nodes", std::uint64_t(p.oit_nodes) * sizeof(clr_OitNode),
+        "node pool, first estimate 1 per sample (grown on overflow, capped)",
+        std::string(kImageKnob) + ", capped by --oit-memory");
   }
-  p.buffers.push_back({"vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample"});
-  p.buffers.push_back({"color (3 float planes)", samples * 12, "linear colour per sample"});
-  p.buffers.push_back({"vtx", verts * 10 * 4, "vertex stage output"});
-  p.buffers.push_back({"setup_tris", tris * 96, "raster triangles (grown on overflow)"});
+  add("vis (depth|id keys)", samples * 8, "visibility buffer, one 64-bit key per sample", kImageKnob);
+  add("color (3 float planes)", samples * 12, "linear colour per sample", kImageKnob);
+  add("vtx", verts * 10 * 4, "vertex stage output", kMeshKnob);
+  add("setup_tris", std::uint64_t(p.raster_capacity) * sizeof(clr_RasterTri), "raster triangles (grown on overflow)",
+      kMeshKnob);
   if (p.runs_vertex_light())
-    p.buffers.push_back(
-        {"vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets), "Gouraud colour sets per vertex (both sides)"});
+    add("vtx_colors", verts * 2 * 3 * 4 * std::uint64_t(p.color_sets), "Gouraud colour sets per vertex (both sides)",
+        std::string(kMeshKnob) + " x shadowed lights");
   if (p.runs_face_light())
-    p.buffers.push_back(
-        {"tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets), "flat colour sets per triangle (both sides)"});
+    add("tri_colors", tris * 2 * 3 * 4 * std::uint64_t(p.color_sets), "flat colour sets per triangle (both sides)",
+        std::string(kMeshKnob) + " x shadowed lights");
+  add("bin_tri_ids", std::uint64_t(p.bin_capacity) * 4, "triangle ids per tile (grown on overflow)", kMeshKnob);
+  const std::uint64_t geometry = padded_verts * (6 * 4 + 4) + tris * (16 + 4 + 16);
+  add("scene geometry", geometry, "positions, normals, indices, materials", kMeshKnob);
+  add("output image", pixels * 12, "the image in its pixel format (float RGB at most)",
+      "image size (image.width/height or --width/--height)");
+  add("scene geometry", geometry, "the arrays uploaded, kept for the next frame", kMeshKnob, true);
+  add("image read-back", pixels * 12, "the returned image", "image size (image.width/height or --width/--height)",
+      true);
+}
+
+// The first capacities of the buffers that grow: the renderer's starting
+// point, so the budget counts what is allocated first.
+void plan_capacities(const Scene& scene, const PlanOptions& options, FeaturePlan& p) {
+  std::uint64_t tris = 0;
+  for (const Object& o : scene.objects)
+    tris += o.mesh->triangles.size();
+  p.raster_capacity = std::uint32_t(std::min<std::uint64_t>(tris + tris / 8 + 1024, 0xFFFFFFF0u));
+  p.bin_capacity = std::uint32_t(std::min<std::uint64_t>(2ull * p.raster_capacity + 4096, 0xFFFFFFF0u));
+  if (p.transparency == Transparency::linked_list)
+    p.oit_nodes = std::uint32_t(std::min<std::uint64_t>(
+        {1ull * p.sample_width * p.sample_height + 1024, 0xFFFFFFF0u, options.oit_memory_cap / sizeof(clr_OitNode)}));
 }
 
 // Features compiled out of this build (CMake options): a clear error, never a
@@ -285,6 +326,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options) {
   reject_compiled_out(scene, p);
   analyse_shadows(scene, p);
   plan_programs(p);
+  plan_capacities(scene, options, p);
   plan_passes_and_buffers(scene, p);
   return p;
 }
@@ -294,9 +336,13 @@ std::string FeaturePlan::describe() const {
   s << "passes:\n";
   for (const PlannedPass& pass : passes)
     s << "  " << pass.name << "  (" << pass.why << ")\n";
+  auto list = [&](bool host) {
+    for (const PlannedBuffer& b : buffers)
+      if (b.host == host)
+        s << "  " << b.name << "  " << (b.bytes + 1023) / 1024 << " KiB  (" << b.why << ")\n";
+  };
   s << "buffers:\n";
-  for (const PlannedBuffer& b : buffers)
-    s << "  " << b.name << "  " << (b.bytes + 1023) / 1024 << " KiB  (" << b.why << ")\n";
+  list(false);
   s << "kernel programs:\n";
   for (const PlannedProgram& prog : programs) {
     s << "  " << prog.file;
@@ -306,6 +352,11 @@ std::string FeaturePlan::describe() const {
       s << " -D" << d;
     s << "  (" << prog.why << ")\n";
   }
+  // Last, so that the buffer section stays the device's (bench/ sums it).
+  s << "host copies:\n";
+  list(true);
+  s << "memory: " << format_bytes(total_bytes(buffers))
+    << " planned, host and device (the budget, docs/reliability.md)\n";
   return s.str();
 }
 

@@ -4,6 +4,7 @@
 // `clraster plan SCENE` and `render --stats` print it.
 #pragma once
 
+#include "render/memory_budget.hpp"
 #include "render/shadow_setup.hpp"
 #include "scene/scene.hpp"
 
@@ -16,11 +17,6 @@ namespace clr {
 struct PlannedPass {
   std::string name, why;
 };
-struct PlannedBuffer {
-  std::string name;
-  std::uint64_t bytes = 0;
-  std::string why;
-};
 struct PlannedProgram {
   std::string file;
   std::vector<std::string> defines;
@@ -29,7 +25,8 @@ struct PlannedProgram {
 };
 
 struct PlanOptions {
-  std::string aov; // "" = colour
+  std::string aov;                                       // "" = colour
+  std::uint64_t oit_memory_cap = std::uint64_t(2) << 30; // RenderOptions::oit_memory_cap
 };
 
 struct FeaturePlan {
@@ -57,7 +54,12 @@ struct FeaturePlan {
   std::string aov;
   int aov_code = 0; // CLR_AOV_*
 
-  // Derived: what runs, what is allocated, what is compiled.
+  // First capacities of the buffers that grow on overflow (elements); the
+  // renderer starts from these and the memory budget counts them.
+  std::uint32_t raster_capacity = 0, bin_capacity = 0, oit_nodes = 0;
+
+  // Derived: what runs, what is allocated (device buffers and the host copies
+  // a render keeps, each with the knob that sizes it), what is compiled.
   std::vector<PlannedPass> passes;
   std::vector<PlannedBuffer> buffers;
   std::vector<PlannedProgram> programs;

@@ -21,12 +21,14 @@
 #include "passes/vertex_pass.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
+#include "render/memory_budget.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/view_setup.hpp"
 #include "scene/scene_indices.hpp"
 
 #include <chrono>
 #include <cstring>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -137,6 +139,7 @@ struct Renderer::Impl {
     Staged<clr_ObjectXform> xforms;
   } staging;
   std::uint32_t raster_capacity = 0, bin_capacity = 0;
+  MemoryCaps memory_caps; // taken when the scene was prepared
 
   // Views: the camera (opaque objects), every shadow-map face, every planar
   // slot, every volume slot, then the camera again for the transparent objects.
@@ -149,9 +152,13 @@ struct Renderer::Impl {
   std::size_t view_count() const {
     return transparent_view_index() + (transparent_view() ? 1 : 0);
   }
+  // The node pool's cap (--oit-memory); its growth is checked against the
+  // memory budget like every buffer's.
   std::uint32_t max_oit_nodes() const {
     return std::uint32_t(std::min<std::size_t>(options.oit_memory_cap / sizeof(clr_OitNode), 0xFFFFFFF0u));
   }
+  MemoryCaps current_memory_caps() const;
+  void check_grown_buffers() const;
   void enqueue_transparent(Launcher& l, const clr_ViewParams& params, const LightSetup& lights);
   void prepare_planar();
   void prepare_volumes();
@@ -175,7 +182,9 @@ void Renderer::Impl::prepare(const Scene& s) {
   validate_scene_indices(s); // the plan and the geometry index materials and vertices with them
   scene = s;
   staging = ViewStaging{}; // a new scene's records are written whatever the buffers hold
-  plan = make_feature_plan(s, PlanOptions{options.aov});
+  plan = make_feature_plan(s, PlanOptions{options.aov, options.oit_memory_cap});
+  memory_caps = current_memory_caps();
+  check_memory_budget("render", plan.buffers, memory_caps); // before the first allocation
   geometry = build_scene_geometry(s);
   cl::Context& ctx = device.context();
   cl::CommandQueue& q = device.queue();
@@ -208,18 +217,47 @@ void Renderer::Impl::prepare(const Scene& s) {
 #if CLR_WITH_TRANSPARENCY
   oit_pass = plan.transparency != Transparency::none ? std::make_unique<OitPass>(cache, plan) : nullptr;
 #endif
-  oit_capacity = plan.transparency == Transparency::linked_list
-                     ? std::min<std::uint32_t>(std::uint32_t(std::min<std::uint64_t>(
-                                                   1ull * plan.sample_width * plan.sample_height + 1024, 0xFFFFFFF0u)),
-                                               max_oit_nodes())
-                     : 0;
-  // First guesses; overflow grows them and re-renders (counted in stats.retries).
-  raster_capacity = b.tri_count + b.tri_count / 8 + 1024;
-  bin_capacity = 2 * raster_capacity + 4096;
+  // The plan's first guesses; overflow grows them and re-renders (counted in stats.retries).
+  oit_capacity = plan.oit_nodes;
+  raster_capacity = plan.raster_capacity;
+  bin_capacity = plan.bin_capacity;
   stats.device = device.info().describe();
   stats.plan = plan.describe();
   stats.prepare_ms = ms_since(t0);
   stats.compile = cache.stats();
+}
+
+// The smallest of the memory limit, the machine's memory and the device's.
+MemoryCaps Renderer::Impl::current_memory_caps() const {
+  MemoryCaps caps;
+  if (options.memory_limit)
+    caps.total = {options.memory_limit, "the memory limit, --memory-limit"};
+  caps.total = tighter(caps.total, machine_memory());
+  const DeviceInfo& d = device.info();
+  if (d.global_mem_bytes)
+    caps.device = {d.global_mem_bytes, "the device's global memory, CL_DEVICE_GLOBAL_MEM_SIZE"};
+  if (d.max_alloc_bytes)
+    caps.single_alloc = {d.max_alloc_bytes, "CL_DEVICE_MAX_MEM_ALLOC_SIZE"};
+  return caps;
+}
+
+// The plan's buffers with the grown ones at their new sizes, against the caps
+// of the prepared scene: growth past the budget fails before it allocates.
+void Renderer::Impl::check_grown_buffers() const {
+  std::vector<PlannedBuffer> grown = plan.buffers;
+  std::string which;
+  for (PlannedBuffer& b : grown) {
+    std::uint64_t now = b.host                    ? b.bytes
+                        : b.name == "setup_tris"  ? std::uint64_t(raster_capacity) * sizeof(clr_RasterTri)
+                        : b.name == "bin_tri_ids" ? std::uint64_t(bin_capacity) * 4
+                        : b.name == "oit_nodes"   ? std::uint64_t(oit_capacity) * sizeof(clr_OitNode)
+                                                  : b.bytes;
+    if (now > b.bytes) {
+      which += (which.empty() ? "" : ", ") + b.name + " to " + format_bytes(now);
+      b.bytes = now;
+    }
+  }
+  check_memory_budget("render (growing " + which + " after an overflow)", grown, memory_caps);
 }
 
 clr_ViewParams Renderer::Impl::with_capacities(clr_ViewParams p) const {
@@ -577,6 +615,7 @@ RenderResult Renderer::Impl::render_frame(const Camera& camera, const Renderer::
     if (grow_after_overflow(counters)) {
       if (attempt >= kMaxRetries)
         throw std::runtime_error("render: buffers still overflow after " + std::to_string(kMaxRetries) + " retries");
+      check_grown_buffers();
       ++stats.retries;
       continue;
     }
@@ -604,8 +643,20 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
+namespace {
+// The host's own allocations fail as the device's do: a clr::MemoryError.
+template <class F> decltype(auto) host_memory_checked(F&& f) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    throw MemoryError("render: out of host memory (std::bad_alloc); lower the image size, samples or the meshes' "
+                      "size, or raise what the process may use");
+  }
+}
+} // namespace
+
 void Renderer::prepare(const Scene& scene) {
-  impl_->prepare(scene);
+  host_memory_checked([&] { impl_->prepare(scene); });
 }
 
 RenderResult Renderer::render_frame(const Camera* camera) {
@@ -615,7 +666,7 @@ RenderResult Renderer::render_frame(const Camera* camera) {
 RenderResult Renderer::render_frame(const Camera* camera, const FrameOptions& frame) {
   if (!impl_->scene)
     throw std::logic_error("Renderer::render_frame before prepare");
-  return impl_->render_frame(camera ? *camera : impl_->scene->camera, frame);
+  return host_memory_checked([&] { return impl_->render_frame(camera ? *camera : impl_->scene->camera, frame); });
 }
 
 RenderResult Renderer::render(const Scene& scene) {

@@ -11,8 +11,9 @@
 //
 // A Renderer keeps its compiled programs and device buffers between calls.
 // Scenes come from a file, from JSON text, or are built in memory
-// (clraster/scene.hpp). Errors are clr::SceneError (the input) and
-// clr::DeviceError (OpenCL), both clr::Error (clraster/errors.hpp).
+// (clraster/scene.hpp). Errors are clr::SceneError (the input),
+// clr::DeviceError (OpenCL) and clr::MemoryError (over the memory budget, or an
+// allocation refused), all clr::Error (clraster/errors.hpp).
 // This header and the ones it includes use only the standard library and GLM.
 #pragma once
 
@@ -72,9 +73,15 @@ struct RenderOptions {
   std::string device; // "" = CLRASTER_DEVICE or the first CPU device; else "platform:device" or a name substring
   std::string aov;    // "" = final colour (see docs/aov.md)
   OutputFormat format = OutputFormat::float_rgb;
-  bool srgb = false;                                     // rgb8 only: sRGB-encode
-  bool disk_cache = true;                                // compiled programs cached on disk
-  std::size_t oit_memory_cap = std::size_t(2) << 30;     // transparency node pool limit, bytes
+  bool srgb = false;                                 // rgb8 only: sRGB-encode
+  bool disk_cache = true;                            // compiled programs cached on disk
+  std::size_t oit_memory_cap = std::size_t(2) << 30; // transparency node pool limit, bytes
+  // Host plus device bytes a render may plan and grow to; 0 = what the device
+  // (global memory, largest allocation) and the machine (available memory,
+  // RLIMIT_AS) allow, which also bound a larger value. A render over it fails
+  // with clr::MemoryError before it allocates, and so does a buffer's growth
+  // after an overflow (the node pool's too) that would pass it.
+  std::uint64_t memory_limit = 0;
   std::filesystem::path cache_dir;                       // overrides the default cache directory
   WorkGroupSizes work_groups = WorkGroupSizes::standard; // for determinism tests
 };

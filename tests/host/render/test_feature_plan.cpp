@@ -90,12 +90,15 @@ Strings passes_with(const Strings& before_camera, const Strings& after_camera, c
 }
 
 // Buffer names in plan order: `shadow_and_oit` first, then the ones every
-// scene has, then `colour_sets` (vtx_colors for Gouraud, tri_colors for flat).
+// scene has, then `colour_sets` (vtx_colors for Gouraud, tri_colors for flat),
+// then the bin lists, the geometry inputs, the output and the host copies.
 Strings buffers_with(const Strings& shadow_and_oit = {}, const Strings& colour_sets = {}) {
   Strings b = shadow_and_oit;
   for (const char* n : {"vis (depth|id keys)", "color (3 float planes)", "vtx", "setup_tris"})
     b.push_back(n);
   b.insert(b.end(), colour_sets.begin(), colour_sets.end());
+  for (const char* n : {"bin_tri_ids", "scene geometry", "output image", "scene geometry", "image read-back"})
+    b.push_back(n);
   return b;
 }
 
@@ -474,7 +477,7 @@ std::vector<PlanCase> plan_cases() {
        buffers_with({"oit_heads", "oit_nodes"}),
        expected_programs(kPoint, kPhong, Transparency::linked_list),
        0,
-       {{"oit_heads", kSamples * 4}, {"oit_nodes", kSamples * 32}}});
+       {{"oit_heads", kSamples * 4}, {"oit_nodes", (kSamples + 1024) * 32}}});
 
   c.push_back(
       {"TransparencyLinkedListMaxLayers5", transparent(Transparency::linked_list, 5), "",
