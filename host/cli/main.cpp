@@ -13,12 +13,14 @@
 #include "image/render_output.hpp"
 #include "reference/reference_command.hpp"
 #include "render/feature_plan.hpp"
+#include "render/memory_budget.hpp"
 #include "render/quality_preset.hpp"
 #include "scene/scene_error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -40,10 +42,11 @@ constexpr int kMaxImageSide = 1 << 16; // the scene format's own bound on image.
 
 struct RenderArgs {
   std::string scene, out, device, aov, quality;
-  std::string format;           // png | exr: the format of `-o -` (stdout)
-  std::string stats_json;       // --stats-json FILE
-  int width = 0, height = 0;    // 0: the scene's
-  double oit_memory_mib = 2048; // the transparency node pool's cap
+  std::string format;             // png | exr: the format of `-o -` (stdout)
+  std::string stats_json;         // --stats-json FILE
+  int width = 0, height = 0;      // 0: the scene's
+  double oit_memory_mib = 2048;   // the transparency node pool's cap
+  std::uint64_t memory_limit = 0; // --memory-limit; 0: none
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
 };
@@ -95,6 +98,7 @@ int run_render(const RenderArgs& a) {
   options.srgb = a.srgb;
   options.disk_cache = !a.no_cache;
   options.oit_memory_cap = std::size_t(a.oit_memory_mib * 1024.0 * 1024.0);
+  options.memory_limit = a.memory_limit;
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
   clr::Renderer renderer(options);
   clr::RenderResult image = renderer.render(scene);
@@ -118,6 +122,7 @@ struct BenchArgs {
   int frames = 10, warmup = 2;
   bool orbit = false;
   bool rebuild_shadow_maps = false;
+  std::uint64_t memory_limit = 0;
   std::vector<std::string> overrides;
 };
 
@@ -142,6 +147,7 @@ int run_bench(const BenchArgs& a) {
     clr::apply_quality_preset(scene, a.quality);
   clr::RenderOptions options;
   options.device = a.device;
+  options.memory_limit = a.memory_limit;
   clr::Renderer renderer(options);
   auto t0 = std::chrono::steady_clock::now();
   renderer.prepare(scene);
@@ -244,6 +250,26 @@ std::string check_sample_count(const std::string& text) {
   return root * root == n ? std::string() : "samples must be a square (1, 4, 9, 16, ...)";
 }
 
+// --memory-limit SIZE on `cmd` into `bytes` (strictly parsed: a bad value is a usage error).
+CLI::Option* add_memory_limit(CLI::App* cmd, std::uint64_t& bytes) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--memory-limit", [&bytes](const std::string& text) { bytes = clr::parse_memory_size(text); },
+          "cap on the host plus device memory the render plans and grows to, e.g. 512M, 2G (K, M, G, T: binary "
+          "multiples); over it the render fails before it starts")
+      ->type_name("SIZE")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            try {
+              clr::parse_memory_size(text);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          },
+          "SIZE"));
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -275,6 +301,7 @@ int main(int argc, char** argv) {
                    "cap of the transparency node pool in MiB (default 2048); fragments beyond it are "
                    "dropped and counted in --stats")
       ->check(CLI::Range(0.001, 1048576.0));
+  CLI::Option* render_limit = add_memory_limit(cmd_render, render.memory_limit);
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
   std::string plan_scene, plan_aov, plan_quality;
   std::vector<std::string> plan_overrides;
@@ -312,6 +339,21 @@ int main(int argc, char** argv) {
   cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)")
       ->check(CLI::Validator(check_sample_count, "SQUARE"));
   cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");
+  add_memory_limit(cmd_ref, ref.render.memory_limit);
+  cmd_ref
+      ->add_option("--max-work", ref.render.max_work,
+                   "most ray casts (pixels x samples x (1 + light samples)) the render may take; default " +
+                       std::to_string(clr::ref::ReferenceOptions::kDefaultMaxWork))
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            std::uint64_t n = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+            return error == std::errc() && end == text.data() + text.size() && n > 0
+                       ? std::string()
+                       : "a whole number from 1 to 18446744073709551615 is needed, not '" +
+                             clr::shorten_for_message(text, 40) + "'";
+          },
+          "N"));
   BenchArgs bench;
   CLI::App* cmd_bench = app.add_subcommand("bench", "render N frames, reusing programs and buffers");
   cmd_bench->add_option("scene", bench.scene, "scene file")->required();
@@ -324,6 +366,7 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--device", bench.device, "OpenCL device");
   cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
+  add_memory_limit(cmd_bench, bench.memory_limit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -333,6 +376,13 @@ int main(int argc, char** argv) {
     if (*cmd_render) {
       if (render.out == "-" && !*format) {
         std::cerr << "clraster: -o - (stdout) needs --format png or --format exr (see `clraster render --help`)\n";
+        return kExitUsage;
+      }
+      if (*render_limit && cmd_render->count("--oit-memory") &&
+          render.oit_memory_mib * 1024.0 * 1024.0 > double(render.memory_limit)) {
+        std::cerr << "clraster: --oit-memory " << render.oit_memory_mib << " MiB is above --memory-limit "
+                  << clr::format_bytes(render.memory_limit)
+                  << ": the node pool is a part of the budget (see `clraster render --help`)\n";
         return kExitUsage;
       }
       return run_render(render);

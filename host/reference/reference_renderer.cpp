@@ -184,7 +184,55 @@ const char* aov_name(Aov aov) {
   return "?";
 }
 
+std::vector<PlannedBuffer> reference_buffers(const Scene& scene) {
+  std::uint64_t verts = 0, tris = 0;
+  for (const Object& o : scene.objects)
+    if (o.mesh) {
+      verts += o.mesh->positions.size();
+      tris += o.mesh->triangles.size();
+    }
+  const char* mesh_knob = "the triangle and vertex counts of the meshes";
+  const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
+  // World geometry: positions and normals in double, weld ids and rings
+  // (world_geometry.hpp); the BVH: Embree's copy of the vertices and indices
+  // plus its nodes, measured at under 160 bytes a triangle (high quality).
+  return {
+      {"world geometry", verts * (2 * 24 + 8) + tris * (24 + 12), "double positions, normals, rings", mesh_knob, true},
+      {"Embree BVH", verts * 16 + tris * (12 + 160), "vertices, indices and nodes (estimate)", mesh_knob, true},
+      {"image", pixels * 3 * sizeof(float), "linear float RGB",
+       "image size (image.width/height or --set image.width=...)", true}};
+}
+
+std::uint64_t reference_work(const Scene& scene, const ReferenceOptions& options) {
+  const std::uint64_t pixels = std::uint64_t(scene.image.width) * std::uint64_t(scene.image.height);
+  const std::uint64_t samples =
+      options.aov == Aov::triangle_id ? 1 : std::uint64_t(options.samples > 0 ? options.samples : scene.render.samples);
+  const std::uint64_t light_samples = expand_lights(scene, options.area_light_samples).emitters.size();
+  std::uint64_t work = 0; // saturating: --samples and the light count are each bounded, their product is not
+  if (__builtin_mul_overflow(pixels, samples, &work) || __builtin_mul_overflow(work, 1 + light_samples, &work))
+    return UINT64_MAX;
+  return work;
+}
+
+namespace {
+void check_reference_caps(const Scene& scene, const ReferenceOptions& options) {
+  const std::uint64_t work = reference_work(scene, options);
+  if (work > options.max_work)
+    throw std::invalid_argument("reference: " + std::to_string(work) +
+                                " ray casts (pixels x samples x (1 + light samples)) are over the limit " +
+                                std::to_string(options.max_work) +
+                                " (--max-work); lower the image size, --samples or area.samples, or raise "
+                                "--max-work");
+  MemoryCaps caps;
+  if (options.memory_limit)
+    caps.total = {options.memory_limit, "the memory limit, --memory-limit"};
+  caps.total = tighter(caps.total, machine_memory());
+  check_memory_budget("reference", reference_buffers(scene), caps);
+}
+} // namespace
+
 FloatImage render_reference(const Scene& scene, const ReferenceOptions& options) {
+  check_reference_caps(scene, options);
   const Frame frame(scene, options);
   FloatImage image = make_float_image(scene.image.width, scene.image.height, 3);
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());

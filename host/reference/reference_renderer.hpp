@@ -6,8 +6,10 @@
 #pragma once
 
 #include "image/float_image.hpp"
+#include "render/memory_budget.hpp"
 #include "scene/scene.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -35,7 +37,20 @@ struct ReferenceOptions {
   // its plane (planar-shadow ground truth); false: exact visibility everywhere.
   bool planar_shadows_on_plane_only = false;
   int threads = 0; // rows are spread over this many threads; 0 = hardware concurrency
+  // Caps checked before any work (docs/reference-renderer.md, "Limits"): the
+  // bytes the render's arrays may take (0 = what the machine has; a larger
+  // value is bounded by it too), and the work, pixels x samples per pixel x
+  // (1 + light samples), each a ray cast (camera ray or shadow ray per light
+  // sample at the nearest surface).
+  std::uint64_t memory_limit = 0;
+  std::uint64_t max_work = kDefaultMaxWork;
+  static constexpr std::uint64_t kDefaultMaxWork = std::uint64_t(1) << 34; // about 17e9: tens of minutes on 2 cores
 };
+
+// The buffers a reference render allocates (host memory), each with the knob
+// that sizes it, and its work as ReferenceOptions::max_work counts it.
+std::vector<PlannedBuffer> reference_buffers(const Scene& scene);
+std::uint64_t reference_work(const Scene& scene, const ReferenceOptions& options);
 
 // Epsilons, as fractions of the diagonal D of the scene's world bounding box
 // (D = 1 for an empty or single-point scene).
@@ -48,7 +63,8 @@ struct ReferenceEpsilons {
 
 // Linear float RGB, scene.image.width x height, row 0 at the top.
 // Throws std::invalid_argument for scenes it cannot render (bad indices,
-// degenerate camera, non-square sample count) and std::runtime_error for
+// degenerate camera, non-square sample count), clr::MemoryError over the
+// memory budget, std::invalid_argument over max_work too, and std::runtime_error for
 // Embree failures.
 FloatImage render_reference(const Scene& scene, const ReferenceOptions& options = {});
 
