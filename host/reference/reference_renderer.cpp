@@ -218,7 +218,7 @@ namespace {
 void check_reference_caps(const Scene& scene, const ReferenceOptions& options) {
   const std::uint64_t work = reference_work(scene, options);
   if (work > options.max_work)
-    throw std::invalid_argument("reference: " + std::to_string(work) +
+    throw std::invalid_argument(std::to_string(work) +
                                 " ray casts (pixels x samples x (1 + light samples)) are over the limit " +
                                 std::to_string(options.max_work) +
                                 " (--max-work); lower the image size, --samples or area.samples, or raise "
@@ -227,7 +227,7 @@ void check_reference_caps(const Scene& scene, const ReferenceOptions& options) {
   if (options.memory_limit)
     caps.total = {options.memory_limit, "the memory limit, --memory-limit"};
   caps.total = tighter(caps.total, machine_memory());
-  check_memory_budget("reference", reference_buffers(scene), caps);
+  check_memory_budget("the render", reference_buffers(scene), caps); // "clraster reference: the render needs ..."
 }
 } // namespace
 

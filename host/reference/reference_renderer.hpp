@@ -44,7 +44,9 @@ struct ReferenceOptions {
   // sample at the nearest surface).
   std::uint64_t memory_limit = 0;
   std::uint64_t max_work = kDefaultMaxWork;
-  static constexpr std::uint64_t kDefaultMaxWork = std::uint64_t(1) << 34; // about 17e9: tens of minutes on 2 cores
+  // 2^32, about 4.3e9: some 20 minutes on 2 cores at the 3.5e6 casts a second
+  // measured for scenes/default.json (docs/reference-renderer.md, "Limits").
+  static constexpr std::uint64_t kDefaultMaxWork = std::uint64_t(1) << 32;
 };
 
 // The buffers a reference render allocates (host memory), each with the knob

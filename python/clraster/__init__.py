@@ -167,6 +167,28 @@ class Scene:
 SceneLike = Union[Scene, Mapping[str, Any], PathLike]
 
 
+class OutOfMemoryError(Error, MemoryError):
+    """A render over its memory budget (found before it starts: the message
+    names the largest buffer, its size, the budget and the knob that sizes it),
+    or an allocation the OpenCL runtime or the host refused. ``needed`` and
+    ``budget`` are bytes (0 when not known), ``code`` the OpenCL error code."""
+
+    def __init__(self, message: str, needed: int = 0, budget: int = 0, code: int = 0):
+        super().__init__(message)
+        self.needed, self.budget, self.code = needed, budget, code
+
+
+def _memory_limit(limit: Union[None, int, str]) -> int:
+    """Bytes from an int or a size such as "512M" (K, M, G, T: binary multiples); 0 for None."""
+    if limit is None:
+        return 0
+    if isinstance(limit, str):
+        return _clraster.parse_memory_size(limit)
+    if isinstance(limit, bool) or not isinstance(limit, int) or limit <= 0:
+        raise ValueError(f"memory_limit must be a positive number of bytes or a size such as '512M', not {limit!r}")
+    return limit
+
+
 def _camera(camera: Mapping[str, Any]):
     """A camera dict in the scene format's ``camera`` form, checked by the loader."""
     doc = {"format": _FORMAT, "image": {"width": 1, "height": 1}, "camera": dict(camera)}
@@ -179,7 +201,9 @@ class Renderer:
     device: None (CLRASTER_DEVICE or the first CPU device), "platform:device"
     or a substring of the device name. cache: keep compiled programs on disk
     (cache_dir overrides the default ~/.cache/clraster). oit_memory_mib caps the
-    transparency fragment pool.
+    transparency fragment pool (default 2048). memory_limit (bytes, or a size such as "512M")
+    caps what a render plans and grows to, host plus device: over it, render
+    raises OutOfMemoryError before it starts.
     """
 
     def __init__(
@@ -187,14 +211,19 @@ class Renderer:
         device: Optional[str] = None,
         cache: bool = True,
         cache_dir: Optional[PathLike] = None,
-        oit_memory_mib: float = 2048.0,
+        oit_memory_mib: Optional[float] = None,
+        memory_limit: Union[None, int, str] = None,
     ):
         self._options = dict(
             device=device or "",
             disk_cache=bool(cache),
             cache_dir=os.fspath(cache_dir) if cache_dir else "",
-            oit_memory_mib=float(oit_memory_mib),
+            oit_memory_mib=2048.0 if oit_memory_mib is None else float(oit_memory_mib),
+            memory_limit=_memory_limit(memory_limit),
         )
+        limit = self._options["memory_limit"]
+        if limit and oit_memory_mib is not None and float(oit_memory_mib) * 2**20 > limit:
+            raise ValueError("oit_memory_mib is above memory_limit: the node pool is a part of the budget")
         self._renderers: dict[str, Any] = {}  # one C++ renderer per AOV (its programs differ)
         self._current: Optional[Any] = None
         self._core("")  # the device is chosen (and can fail) here
@@ -309,6 +338,7 @@ __all__ = [
     "Error",
     "SceneError",
     "DeviceError",
+    "OutOfMemoryError",
     "Scene",
     "Renderer",
     "devices",

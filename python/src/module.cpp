@@ -7,13 +7,15 @@
 //   devices(), compare_arrays(), quality_preset_names()
 // C++ exceptions become the package's exception classes: clr::SceneError ->
 // clraster.SceneError (a ValueError with file, path and reason),
-// clr::DeviceError -> clraster.DeviceError, any other clr::Error ->
-// clraster.Error.
+// clr::DeviceError -> clraster.DeviceError, clr::MemoryError ->
+// clraster.OutOfMemoryError (also a Python MemoryError), any other clr::Error
+// -> clraster.Error.
 #include "numpy_scene.hpp"
 
 #include "clraster/clraster.hpp"
 #include "compare/image_compare.hpp"
 #include "image/image_write.hpp"
+#include "render/memory_budget.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -43,13 +45,14 @@ py::array_t<float> to_array(RenderResult&& result) {
 class PyRenderer {
 public:
   PyRenderer(const std::string& device, const std::string& aov, bool disk_cache, const std::string& cache_dir,
-             double oit_memory_mib) {
+             double oit_memory_mib, std::uint64_t memory_limit) {
     RenderOptions o;
     o.device = device;
     o.aov = aov;
     o.disk_cache = disk_cache;
     o.cache_dir = cache_dir;
     o.oit_memory_cap = std::size_t(oit_memory_mib * 1024.0 * 1024.0);
+    o.memory_limit = memory_limit;
     renderer_ = std::make_unique<Renderer>(o);
   }
   void prepare(const PyScene& scene) {
@@ -159,6 +162,8 @@ void translate_errors(std::exception_ptr p) {
       std::rethrow_exception(p);
   } catch (const SceneError& e) {
     raise_package_error("SceneError", py::make_tuple(e.what(), e.file(), e.where(), e.reason()));
+  } catch (const MemoryError& e) {
+    raise_package_error("OutOfMemoryError", py::make_tuple(e.what(), e.needed(), e.budget(), e.code()));
   } catch (const DeviceError& e) {
     raise_package_error("DeviceError", py::make_tuple(e.what(), e.code()));
   } catch (const Error& e) {
@@ -177,8 +182,9 @@ PYBIND11_MODULE(_clraster, m) {
   py::register_exception_translator(translate_errors);
   bind_scene(m);
   py::class_<PyRenderer>(m, "_Renderer")
-      .def(py::init<const std::string&, const std::string&, bool, const std::string&, double>(), py::arg("device"),
-           py::arg("aov"), py::arg("disk_cache"), py::arg("cache_dir"), py::arg("oit_memory_mib"))
+      .def(py::init<const std::string&, const std::string&, bool, const std::string&, double, std::uint64_t>(),
+           py::arg("device"), py::arg("aov"), py::arg("disk_cache"), py::arg("cache_dir"), py::arg("oit_memory_mib"),
+           py::arg("memory_limit"))
       .def("prepare", &PyRenderer::prepare)
       .def("render_frame", &PyRenderer::render_frame, py::arg("camera") = std::nullopt)
       .def("stats_json", &PyRenderer::stats_json)
@@ -189,5 +195,6 @@ PYBIND11_MODULE(_clraster, m) {
   m.def("write_image", &write_image_file, py::arg("path"), py::arg("image"), py::arg("srgb"));
   m.def("compare_arrays", &compare_arrays, py::arg("a"), py::arg("b"), py::arg("threshold"));
   m.def("quality_preset_names", &clr::quality_preset_names);
+  m.def("parse_memory_size", &clr::parse_memory_size, py::arg("text")); // std::invalid_argument -> ValueError
   m.attr("STATS_SCHEMA") = clr::kStatsSchema;
 }

@@ -204,7 +204,7 @@ TEST(ReferenceCaps, WorkIsBoundedAndTheBoundIsExact) {
   const auto start = std::chrono::steady_clock::now();
   expect_one_line_naming(clraster({"reference", scene, "-o", (dir / "hours.png").string(), "--set", "image.width=4096",
                                    "--set", "image.height=4096", "--samples", "1048576"}),
-                         1, {"are over the limit 17179869184 (--max-work)"});
+                         1, {"are over the limit 4294967296 (--max-work)"});
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   EXPECT_FALSE(fs::exists(dir / "hours.png"));
   EXPECT_FALSE(fs::exists(dir / "below.png"));
@@ -216,7 +216,7 @@ TEST(ReferenceCaps, MemoryBudgetNamesTheLargestArray) {
   const fs::path dir = scratch();
   const std::string scene = write_small_scene(dir).string();
   expect_one_line_naming(clraster({"reference", scene, "-o", (dir / "o.exr").string(), "--memory-limit", "8K"}), 1,
-                         {"reference needs ", "but the budget is 8.00 KiB (the memory limit, --memory-limit)",
+                         {"the render needs ", "but the budget is 8.00 KiB (the memory limit, --memory-limit)",
                           "the largest is host buffer image, 14.1 KiB, sized by image size"});
   EXPECT_EQ(clraster({"reference", scene, "-o", (dir / "o.exr").string(), "--memory-limit", "1M"}).exit_code, 0);
 }

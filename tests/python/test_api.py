@@ -62,6 +62,23 @@ def test_device_errors_are_their_own_type():
         clraster.Renderer(device="no-such-device-anywhere")
 
 
+def test_memory_limit_is_a_budget_checked_before_the_render(tmp_path):
+    scene = clraster.Scene({"image": {"width": 40, "height": 30}, "camera": {"eye": [0, 2, 4], "target": [0, 0, 0]},
+                            "materials": {"clay": {"kd": [0.8, 0.6, 0.5]}},
+                            "lights": [{"type": "directional", "direction": [-1, -2, -1]}]})
+    scene.add_mesh([[-1, 0, -1], [1, 0, -1], [0, 0, 1]], [[0, 2, 1]], material="clay")
+    with pytest.raises(clraster.OutOfMemoryError, match=r"the largest is buffer .*sized by") as e:
+        clraster.Renderer(memory_limit="1K").render(scene)
+    assert isinstance(e.value, MemoryError) and isinstance(e.value, clraster.Error)
+    assert e.value.budget == 1024 and e.value.needed > 1024
+    assert clraster.Renderer(memory_limit=e.value.needed).render(scene).shape == (30, 40, 3)
+    for bad in ("0", "1.5G", "lots", 0, -1, True):
+        with pytest.raises(ValueError):
+            clraster.Renderer(memory_limit=bad)
+    with pytest.raises(ValueError, match="above memory_limit"):
+        clraster.Renderer(memory_limit="1M", oit_memory_mib=2)
+
+
 def test_devices_lists_a_cpu_device():
     devices = clraster.devices()
     assert any(d["cpu"] and d["int64_atomics"] for d in devices), devices
