@@ -6,6 +6,7 @@
 #include "render/capacity_policy.hpp"
 #include "render/scene_geometry.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -192,45 +193,76 @@ void plan_passes(const Scene& scene, FeaturePlan& p) {
                       "image format conversion on the device"});
 }
 
-template <class T> void add_buffer(FeaturePlan& p, const char* name, std::size_t count, const char* why) {
-  p.buffers.push_back({name, DeviceBuffer<T>::allocation_bytes(count), why});
+// What sizes each buffer, in the words a user changes it with.
+constexpr const char* kImageKnob = "image size x samples (image.width/height or --width/--height, render.samples)";
+constexpr const char* kMeshKnob = "the triangle and vertex counts of the meshes";
+constexpr const char* kPixelKnob = "image size (image.width/height or --width/--height)";
+
+template <class T>
+void add_buffer(FeaturePlan& p, const char* name, std::size_t count, const char* why, std::string knob) {
+  p.buffers.push_back({name, DeviceBuffer<T>::allocation_bytes(count), why, std::move(knob)});
 }
 
 // The larger buffers, at the sizes the renderer allocates for the first
-// frame (render/buffer_sizes.hpp; the device-sized ones grow on overflow).
-void plan_buffers(FeaturePlan& p, const GeometryLayout& layout, const FrameCapacities& caps) {
+// frame (render/buffer_sizes.hpp; the device-sized ones grow on overflow),
+// then the scene arrays and the image as the memory budget counts them.
+void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layout, const FrameCapacities& caps) {
   FrameBufferSizes n = frame_buffer_sizes(p, layout, caps);
+  const std::string per_light = " x lights with that shadow method (lights[].shadow.method)";
   if (n.shadow_maps)
-    add_buffer<std::uint32_t>(p, "shadow_maps", n.shadow_maps, "every shadow-map face, 32-bit depth");
+    add_buffer<std::uint32_t>(p, "shadow_maps", n.shadow_maps, "every shadow-map face, 32-bit depth",
+                              "shadow-map resolution^2 x faces (lights[].shadow.resolution, area.samples)");
   if (p.shadow_volumes) {
     ShadowGeometrySizes g = shadow_geometry_sizes(layout.tri_count, CLR_VOLUME_TRIS);
-    add_buffer<std::int32_t>(p, "volume_stencil", n.volume_stencil, "a z-fail count per sample and volume light");
-    add_buffer<float>(p, "volume_vtx", g.vtx_floats, "caps and side quads, 8 triangles per caster triangle");
-    add_buffer<cl_uint4>(p, "volume_tris", g.tris, "their vertex indices");
-    add_buffer<cl_int4>(p, "volume_adjacency", layout.tri_count, "the neighbour across each edge (silhouettes)");
+    add_buffer<std::int32_t>(p, "volume_stencil", n.volume_stencil, "a z-fail count per sample and volume light",
+                             kImageKnob + per_light);
+    add_buffer<float>(p, "volume_vtx", g.vtx_floats, "caps and side quads, 8 triangles per caster triangle", kMeshKnob);
+    add_buffer<cl_uint4>(p, "volume_tris", g.tris, "their vertex indices", kMeshKnob);
+    add_buffer<cl_int4>(p, "volume_adjacency", layout.tri_count, "the neighbour across each edge (silhouettes)",
+                        kMeshKnob);
   }
   if (p.planar_shadows) {
     ShadowGeometrySizes g = shadow_geometry_sizes(layout.tri_count, CLR_PLANAR_TRIS);
-    add_buffer<std::uint32_t>(p, "planar_mask", n.planar_mask, "one bit per sample and planar-shadow light");
-    add_buffer<float>(p, "planar_vtx", g.vtx_floats, "projected casters, 3 triangles per caster triangle");
-    add_buffer<cl_uint4>(p, "planar_tris", g.tris, "their vertex indices");
+    add_buffer<std::uint32_t>(p, "planar_mask", n.planar_mask, "one bit per sample and planar-shadow light",
+                              kImageKnob);
+    add_buffer<float>(p, "planar_vtx", g.vtx_floats, "projected casters, 3 triangles per caster triangle", kMeshKnob);
+    add_buffer<cl_uint4>(p, "planar_tris", g.tris, "their vertex indices", kMeshKnob);
   }
   if (n.oit_accum)
-    add_buffer<cl_long>(p, "oit_accum", n.oit_accum, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))");
+    add_buffer<cl_long>(p, "oit_accum", n.oit_accum, "fixed-point sums per sample (c*a*w, a*w, log prod(1-a))",
+                        kImageKnob);
   if (n.oit_heads) {
-    add_buffer<std::uint32_t>(p, "oit_heads", n.oit_heads, "list head per sample");
+    add_buffer<std::uint32_t>(p, "oit_heads", n.oit_heads, "list head per sample", kImageKnob);
     add_buffer<clr_OitNode>(p, "oit_nodes", n.oit_nodes,
-                            "node pool, first estimate 1 per sample (grown on overflow, capped)");
+                            "node pool, first estimate 1 per sample (grown on overflow, capped)",
+                            std::string(kImageKnob) + ", capped by --oit-memory");
   }
-  add_buffer<cl_ulong>(p, "vis", n.vis, "visibility buffer, one 64-bit depth|id key per sample");
-  add_buffer<float>(p, "color", n.color, "linear colour per sample, 3 float planes");
-  add_buffer<float>(p, "vtx", n.vtx, "vertex stage output, CLR_VTX_FLOATS per vertex");
-  add_buffer<clr_RasterTri>(p, "setup_tris", n.setup_tris, "raster triangles (grown on overflow)");
-  add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)");
+  add_buffer<cl_ulong>(p, "vis", n.vis, "visibility buffer, one 64-bit depth|id key per sample", kImageKnob);
+  add_buffer<float>(p, "color", n.color, "linear colour per sample, 3 float planes", kImageKnob);
+  add_buffer<float>(p, "vtx", n.vtx, "vertex stage output, CLR_VTX_FLOATS per vertex", kMeshKnob);
+  add_buffer<clr_RasterTri>(p, "setup_tris", n.setup_tris, "raster triangles (grown on overflow)", kMeshKnob);
+  add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)",
+                            kMeshKnob);
   if (n.vtx_colors)
-    add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)");
+    add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)",
+                      std::string(kMeshKnob) + " x shadowed lights");
   if (n.tri_colors)
-    add_buffer<float>(p, "tri_colors", n.tri_colors, "flat colour sets per triangle (both sides)");
+    add_buffer<float>(p, "tri_colors", n.tri_colors, "flat colour sets per triangle (both sides)",
+                      std::string(kMeshKnob) + " x shadowed lights");
+  // Counted for the budget, not allocated under these names: the scene's
+  // arrays (several buffers, mesh_pos to materials) and the image at its
+  // widest format; each also kept on the host.
+  std::uint64_t padded_verts = 0;
+  for (const Object& o : scene.objects)
+    padded_verts += (o.mesh->positions.size() + CLR_VERTEX_BLOCK - 1) / CLR_VERTEX_BLOCK * CLR_VERTEX_BLOCK;
+  const std::uint64_t geometry = std::max<std::uint64_t>(padded_verts, layout.vertex_stride) * (6 * 4 + 4) +
+                                 std::uint64_t(layout.tri_stride) * (sizeof(cl_uint4) + 4 + sizeof(cl_float4));
+  const std::uint64_t image = std::uint64_t(n.output) * sizeof(float);
+  p.buffers.push_back({kPlannedSceneGeometry, geometry, "positions, normals, indices, materials", kMeshKnob});
+  p.buffers.push_back({kPlannedOutputImage, image, "the image in its pixel format (float RGB at most)", kPixelKnob});
+  p.buffers.push_back(
+      {kPlannedSceneGeometry, geometry, "the arrays uploaded, kept for the next frame", kMeshKnob, true});
+  p.buffers.push_back({"image read-back", image, "the returned image", kPixelKnob, true});
 }
 
 // Features compiled out of this build (CMake options): a clear error, never a
@@ -294,7 +326,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   plan_programs(p);
   plan_passes(scene, p);
   CapacityPolicy policy(options.oit_memory_cap, p.transparency == Transparency::linked_list);
-  plan_buffers(p, layout, policy.first(layout.tri_count, frame_buffer_sizes(p, layout, {}).samples));
+  plan_buffers(scene, p, layout, policy.first(layout.tri_count, frame_buffer_sizes(p, layout, {}).samples));
   return p;
 }
 
@@ -307,9 +339,13 @@ std::string FeaturePlan::describe() const {
   s << "passes:\n";
   for (const PlannedPass& pass : passes)
     s << "  " << pass.name << "  (" << pass.why << ")\n";
+  auto list = [&](bool host) {
+    for (const PlannedBuffer& b : buffers)
+      if (b.host == host)
+        s << "  " << b.name << "  " << (b.bytes + 1023) / 1024 << " KiB  (" << b.why << ")\n";
+  };
   s << "buffers:\n";
-  for (const PlannedBuffer& b : buffers)
-    s << "  " << b.name << "  " << (b.bytes + 1023) / 1024 << " KiB  (" << b.why << ")\n";
+  list(false);
   s << "kernel programs:\n";
   for (const PlannedProgram& prog : programs) {
     s << "  " << prog.file;
@@ -319,6 +355,11 @@ std::string FeaturePlan::describe() const {
       s << " -D" << d;
     s << "  (" << prog.why << ")\n";
   }
+  // Last, so that the buffer section stays the device's (bench/ sums it).
+  s << "host copies:\n";
+  list(true);
+  s << "memory: " << format_bytes(total_bytes(buffers))
+    << " planned, host and device (the budget, docs/reliability.md)\n";
   return s.str();
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "clraster/clraster.hpp"
+#include "render/memory_budget.hpp"
 #include "render/shadow_setup.hpp"
 #include "scene/scene.hpp"
 
@@ -17,17 +18,17 @@ namespace clr {
 struct PlannedPass {
   std::string name, why;
 };
-struct PlannedBuffer {
-  std::string name;
-  std::uint64_t bytes = 0;
-  std::string why;
-};
 struct PlannedProgram {
   std::string file;
   std::vector<std::string> defines;
   std::string why;
   std::string variant = {}; // "" for the camera view; "depth-only", "mask", "stencil" for light views
 };
+
+// The two entries of FeaturePlan::buffers that the budget counts but no
+// DeviceBuffer bears as its name: the scene's arrays together, and the image.
+inline constexpr const char* kPlannedSceneGeometry = "scene geometry";
+inline constexpr const char* kPlannedOutputImage = "output image";
 
 struct PlanOptions {
   std::string aov;                                             // "" = colour
@@ -59,7 +60,8 @@ struct FeaturePlan {
   std::string aov;
   int aov_code = 0; // CLR_AOV_*
 
-  // Derived: what runs, what is allocated, what is compiled.
+  // Derived: what runs, what is allocated (device buffers and the host copies
+  // a render keeps, each with the knob that sizes it), what is compiled.
   std::vector<PlannedPass> passes;
   std::vector<PlannedBuffer> buffers;
   std::vector<PlannedProgram> programs;

@@ -55,6 +55,8 @@ void RenderPipeline::prepare(const Scene& s) {
   scene_ = s;
   geometry_ = build_scene_geometry(s);
   plan_ = make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap}, geometry_layout(geometry_));
+  memory_caps_ = current_memory_caps();
+  check_memory_budget("render", plan_.buffers, memory_caps_); // before the first allocation
   views_ = ViewLayout(plan_);
   policy_ = CapacityPolicy(options_.oit_memory_cap, plan_.transparency == Transparency::linked_list);
   capacities_ = policy_.first(std::uint32_t(geometry_.tris.size()),
@@ -196,6 +198,40 @@ void RenderPipeline::record_counters(const std::vector<clr_Counters>& counters) 
   }
 }
 
+// The smallest of the memory limit, the machine's memory and the device's.
+MemoryCaps RenderPipeline::current_memory_caps() const {
+  MemoryCaps caps;
+  if (options_.memory_limit)
+    caps.total = {options_.memory_limit, "the memory limit, --memory-limit"};
+  caps.total = tighter(caps.total, machine_memory());
+  const DeviceInfo& d = device_.info();
+  if (d.global_mem_bytes)
+    caps.device = {d.global_mem_bytes, "the device's global memory, CL_DEVICE_GLOBAL_MEM_SIZE"};
+  if (d.max_alloc_bytes)
+    caps.single_alloc = {d.max_alloc_bytes, "CL_DEVICE_MAX_MEM_ALLOC_SIZE"};
+  return caps;
+}
+
+// The plan's buffers with the grown ones at their new sizes, against the caps
+// of the prepared scene: growth past the budget fails before it allocates.
+void RenderPipeline::check_grown_buffers() const {
+  FrameBufferSizes now = frame_buffer_sizes(plan_, geometry_layout(geometry_), capacities_);
+  std::vector<PlannedBuffer> grown = plan_.buffers;
+  std::string which;
+  for (PlannedBuffer& b : grown) {
+    std::uint64_t bytes = b.host                    ? b.bytes
+                          : b.name == "setup_tris"  ? DeviceBuffer<clr_RasterTri>::allocation_bytes(now.setup_tris)
+                          : b.name == "bin_tri_ids" ? DeviceBuffer<std::uint32_t>::allocation_bytes(now.bin_tri_ids)
+                          : b.name == "oit_nodes"   ? DeviceBuffer<clr_OitNode>::allocation_bytes(now.oit_nodes)
+                                                    : b.bytes;
+    if (bytes > b.bytes) {
+      which += (which.empty() ? "" : ", ") + b.name + " to " + format_bytes(bytes);
+      b.bytes = bytes;
+    }
+  }
+  check_memory_budget("render (growing " + which + " after an overflow)", grown, memory_caps_);
+}
+
 RenderResult RenderPipeline::render_frame(const Camera& camera, const Renderer::FrameOptions& frame) {
   if (!scene_)
     throw std::logic_error("Renderer::render_frame before prepare");
@@ -226,6 +262,7 @@ RenderResult RenderPipeline::render_frame(const Camera& camera, const Renderer::
       if (attempt >= CapacityPolicy::kMaxRetries)
         throw std::runtime_error("render: buffers still overflow after " + std::to_string(CapacityPolicy::kMaxRetries) +
                                  " retries");
+      check_grown_buffers();
       ++stats_.retries;
       continue;
     }

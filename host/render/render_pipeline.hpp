@@ -14,6 +14,7 @@
 #include "render/capacity_policy.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
+#include "render/memory_budget.hpp"
 #include "render/scene_geometry.hpp"
 #include "render/staged_upload.hpp"
 #include "render/view_layout.hpp"
@@ -56,6 +57,8 @@ private:
   void enqueue_transparent(Launcher& l, const clr_ViewParams& camera, const LightSetup& lights);
   void read_image(RenderResult& result);
   FrameNeeds needs(const std::vector<clr_Counters>& counters) const;
+  MemoryCaps current_memory_caps() const;
+  void check_grown_buffers() const;
   void record_counters(const std::vector<clr_Counters>& counters);
 
   RenderOptions options_;
@@ -69,6 +72,7 @@ private:
   ViewLayout views_;
   CapacityPolicy policy_{0, false};
   FrameCapacities capacities_;
+  MemoryCaps memory_caps_; // taken when the scene was prepared
   // Device buffers (render/frame_buffers.hpp) and the passes.
   SceneBuffers scene_buffers_;
   ViewBuffers view_buffers_;

@@ -4,6 +4,7 @@
 
 #include "render/render_pipeline.hpp"
 
+#include <new>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,13 +15,25 @@ struct Renderer::Impl {
   RenderPipeline pipeline;
 };
 
+namespace {
+// The host's own allocations fail as the device's do: a clr::MemoryError.
+template <class F> decltype(auto) host_memory_checked(F&& f) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    throw MemoryError("render: out of host memory (std::bad_alloc); lower the image size, samples or the meshes' "
+                      "size, or raise what the process may use");
+  }
+}
+} // namespace
+
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 void Renderer::prepare(const Scene& scene) {
-  impl_->pipeline.prepare(scene);
+  host_memory_checked([&] { impl_->pipeline.prepare(scene); });
 }
 
 RenderResult Renderer::render_frame(const Camera* camera) {
@@ -31,7 +44,7 @@ RenderResult Renderer::render_frame(const Camera* camera, const FrameOptions& fr
   RenderPipeline& p = impl_->pipeline;
   if (!p.prepared())
     throw std::logic_error("Renderer::render_frame before prepare");
-  return p.render_frame(camera ? *camera : p.scene().camera, frame);
+  return host_memory_checked([&] { return p.render_frame(camera ? *camera : p.scene().camera, frame); });
 }
 
 RenderResult Renderer::render(const Scene& scene) {

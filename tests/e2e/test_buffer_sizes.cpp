@@ -55,6 +55,9 @@ TEST_P(BufferSizes, PlanReportsWhatTheRendererAllocates) {
   }
   ASSERT_FALSE(plan.buffers.empty());
   for (const PlannedBuffer& b : plan.buffers) {
+    // The budget's aggregate entries and the host copies bear no buffer's name.
+    if (b.host || b.name == kPlannedSceneGeometry || b.name == kPlannedOutputImage)
+      continue;
     ASSERT_EQ(held.count(b.name), 1u) << "planned but not allocated: " << b.name;
     if (grows_on_overflow(b.name) && pipeline.stats().retries > 0)
       EXPECT_GE(held[b.name], b.bytes) << b.name;

@@ -90,12 +90,15 @@ Strings passes_with(const Strings& before_camera, const Strings& after_camera, c
 }
 
 // Buffer names in plan order: `shadow_and_oit` first, then the ones every
-// scene has, then `colour_sets` (vtx_colors for Gouraud, tri_colors for flat).
+// scene has, then `colour_sets` (vtx_colors for Gouraud, tri_colors for flat),
+// then the geometry inputs, the output and the host copies.
 Strings buffers_with(const Strings& shadow_and_oit = {}, const Strings& colour_sets = {}) {
   Strings b = shadow_and_oit;
   for (const char* n : {"vis", "color", "vtx", "setup_tris", "bin_tri_ids"})
     b.push_back(n);
   b.insert(b.end(), colour_sets.begin(), colour_sets.end());
+  for (const char* n : {"scene geometry", "output image", "scene geometry", "image read-back"})
+    b.push_back(n);
   return b;
 }
 
