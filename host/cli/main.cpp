@@ -47,6 +47,7 @@ struct RenderArgs {
   int width = 0, height = 0;      // 0: the scene's
   double oit_memory_mib = 2048;   // the transparency node pool's cap
   std::uint64_t memory_limit = 0; // --memory-limit; 0: none
+  clr::ReadLimits read_limits;    // --max-scene-size, --max-mesh-size, --max-material-size
   bool stats = false, srgb = false, no_cache = false;
   std::vector<std::string> overrides;
 };
@@ -75,7 +76,7 @@ int run_render(const RenderArgs& a) {
     overrides.push_back("image.width=" + std::to_string(a.width));
   if (a.height > 0)
     overrides.push_back("image.height=" + std::to_string(a.height));
-  clr::Scene scene = clr::load_scene_file(a.scene, overrides);
+  clr::Scene scene = clr::load_scene_file(a.scene, overrides, a.read_limits);
   if (!a.quality.empty())
     clr::apply_quality_preset(scene, a.quality); // after --set: the preset's knobs win
   for (const std::string& w : scene.warnings)
@@ -123,6 +124,7 @@ struct BenchArgs {
   bool orbit = false;
   bool rebuild_shadow_maps = false;
   std::uint64_t memory_limit = 0;
+  clr::ReadLimits read_limits;
   std::vector<std::string> overrides;
 };
 
@@ -142,7 +144,7 @@ clr::Camera orbit_camera(const clr::Camera& base, int i, int frames) {
 }
 
 int run_bench(const BenchArgs& a) {
-  clr::Scene scene = clr::load_scene_file(a.scene, a.overrides);
+  clr::Scene scene = clr::load_scene_file(a.scene, a.overrides, a.read_limits);
   if (!a.quality.empty())
     clr::apply_quality_preset(scene, a.quality);
   clr::RenderOptions options;
@@ -211,8 +213,8 @@ int run_bench(const BenchArgs& a) {
 }
 
 int run_plan(const std::string& scene_path, const std::vector<std::string>& overrides, const std::string& aov,
-             const std::string& quality) {
-  clr::Scene scene = clr::load_scene_file(scene_path, overrides);
+             const std::string& quality, const clr::ReadLimits& limits) {
+  clr::Scene scene = clr::load_scene_file(scene_path, overrides, limits);
   if (!quality.empty())
     clr::apply_quality_preset(scene, quality);
   std::cout << clr::make_feature_plan(scene, clr::PlanOptions{aov}).describe();
@@ -250,13 +252,12 @@ std::string check_sample_count(const std::string& text) {
   return root * root == n ? std::string() : "samples must be a square (1, 4, 9, 16, ...)";
 }
 
-// --memory-limit SIZE on `cmd` into `bytes` (strictly parsed: a bad value is a usage error).
-CLI::Option* add_memory_limit(CLI::App* cmd, std::uint64_t& bytes) {
+// A SIZE option (K, M, G, T suffixes) on `cmd` into `bytes`, strictly parsed:
+// a bad value is a usage error.
+CLI::Option* add_size_option(CLI::App* cmd, const std::string& name, std::uint64_t& bytes, const std::string& help) {
   return cmd
       ->add_option_function<std::string>(
-          "--memory-limit", [&bytes](const std::string& text) { bytes = clr::parse_memory_size(text); },
-          "cap on the host plus device memory the render plans and grows to, e.g. 512M, 2G (K, M, G, T: binary "
-          "multiples); over it the render fails before it starts")
+          name, [&bytes](const std::string& text) { bytes = clr::parse_memory_size(text); }, help)
       ->type_name("SIZE")
       ->check(CLI::Validator(
           [](const std::string& text) {
@@ -268,6 +269,22 @@ CLI::Option* add_memory_limit(CLI::App* cmd, std::uint64_t& bytes) {
             }
           },
           "SIZE"));
+}
+
+CLI::Option* add_memory_limit(CLI::App* cmd, std::uint64_t& bytes) {
+  return add_size_option(cmd, "--memory-limit", bytes,
+                         "cap on the host plus device memory the render plans and grows to, e.g. 512M, 2G (K, M, G, "
+                         "T: binary multiples); over it the render fails before it starts");
+}
+
+// The size caps of the files a scene reads (docs/reliability.md, "Reading inputs").
+void add_read_limits(CLI::App* cmd, clr::ReadLimits& limits) {
+  auto cap = [](const char* kind, std::uint64_t bytes) {
+    return std::string("largest ") + kind + " file read (default " + clr::format_bytes(bytes) + "; K, M, G, T)";
+  };
+  add_size_option(cmd, "--max-scene-size", limits.scene_bytes, cap("scene", limits.scene_bytes));
+  add_size_option(cmd, "--max-mesh-size", limits.mesh_bytes, cap("mesh", limits.mesh_bytes));
+  add_size_option(cmd, "--max-material-size", limits.material_bytes, cap("material (MTL)", limits.material_bytes));
 }
 
 } // namespace
@@ -302,15 +319,18 @@ int main(int argc, char** argv) {
                    "dropped and counted in --stats")
       ->check(CLI::Range(0.001, 1048576.0));
   CLI::Option* render_limit = add_memory_limit(cmd_render, render.memory_limit);
+  add_read_limits(cmd_render, render.read_limits);
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
   std::string plan_scene, plan_aov, plan_quality;
   std::vector<std::string> plan_overrides;
+  clr::ReadLimits plan_limits;
   CLI::App* cmd_plan = app.add_subcommand("plan", "print the feature plan: passes, buffers, kernel variants");
   cmd_plan->add_option("scene", plan_scene, "scene file")->required();
   cmd_plan->add_option("--set", plan_overrides, "override a scene value: json.path=value");
   cmd_plan->add_option("--aov", plan_aov, "plan for an AOV instead of the colour");
   cmd_plan->add_option("--quality", plan_quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
+  add_read_limits(cmd_plan, plan_limits);
   std::string cmp_a, cmp_b;
   clr::CompareCliOptions cmp;
   std::string cmp_diff;
@@ -340,6 +360,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Validator(check_sample_count, "SQUARE"));
   cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");
   add_memory_limit(cmd_ref, ref.render.memory_limit);
+  add_read_limits(cmd_ref, ref.read_limits);
   cmd_ref
       ->add_option("--max-work", ref.render.max_work,
                    "most ray casts (pixels x samples x (1 + light samples)) the render may take; default " +
@@ -367,6 +388,7 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
   add_memory_limit(cmd_bench, bench.memory_limit);
+  add_read_limits(cmd_bench, bench.read_limits);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -392,7 +414,7 @@ int main(int argc, char** argv) {
     if (*cmd_bench)
       return run_bench(bench);
     if (*cmd_plan)
-      return run_plan(plan_scene, plan_overrides, plan_aov, plan_quality);
+      return run_plan(plan_scene, plan_overrides, plan_aov, plan_quality, plan_limits);
     if (*cmd_compare) {
       if (!cmp_diff.empty())
         cmp.diff = cmp_diff;

@@ -20,7 +20,7 @@ int run_reference_command(const std::filesystem::path& scene_path, const std::fi
                           const ReferenceCommandOptions& options, std::ostream& out, std::ostream& err) {
   try {
     check_image_format(out_path); // before a render that may take minutes
-    const Scene scene = load_scene_file(scene_path, options.overrides);
+    const Scene scene = load_scene_file(scene_path, options.overrides, options.read_limits);
     refuse_to_overwrite_inputs(out_path, scene.source_files);
     for (const std::string& w : scene.warnings)
       err << "warning: " << w << "\n";

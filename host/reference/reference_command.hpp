@@ -4,6 +4,8 @@
 // temporary file renamed at the end. The CLI parses arguments and calls this.
 #pragma once
 
+#include "clraster/clraster.hpp"
+
 #include "reference/reference_renderer.hpp"
 
 #include <filesystem>
@@ -17,6 +19,7 @@ struct ReferenceCommandOptions {
   ref::ReferenceOptions render;
   std::vector<std::string> overrides; // "json.path=value", applied before validation
   bool srgb = false;                  // sRGB-encode 8-bit outputs
+  ReadLimits read_limits;             // --max-scene-size, --max-mesh-size, --max-material-size
 };
 
 // Returns 0 after writing `out_path` and printing one summary line to `out`

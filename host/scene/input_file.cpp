@@ -40,9 +40,9 @@ struct KindInfo {
 
 const KindInfo& info(InputKind kind) {
   static const KindInfo table[] = {
-      {"scene file", "ReadLimits::scene_bytes", &ReadLimits::scene_bytes},
-      {"mesh file", "ReadLimits::mesh_bytes", &ReadLimits::mesh_bytes},
-      {"material file", "ReadLimits::material_bytes", &ReadLimits::material_bytes},
+      {"scene file", "--max-scene-size, ReadLimits::scene_bytes", &ReadLimits::scene_bytes},
+      {"mesh file", "--max-mesh-size, ReadLimits::mesh_bytes", &ReadLimits::mesh_bytes},
+      {"material file", "--max-material-size, ReadLimits::material_bytes", &ReadLimits::material_bytes},
   };
   return table[static_cast<int>(kind)];
 }

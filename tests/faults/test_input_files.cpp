@@ -147,17 +147,18 @@ TEST(InputFiles, FileOverItsCapIsRefusedBeforeReading) {
   small.scene_bytes = 100;
   EXPECT_EQ(error_of([&] { load_scene_file(dir / "s.json", {}, small); }),
             (dir / "s.json").generic_string() + ": the scene file is " + size("s.json") +
-                ", over the limit of 100 bytes (ReadLimits::scene_bytes)");
+                ", over the limit of 100 bytes (--max-scene-size, ReadLimits::scene_bytes)");
   small = {};
   small.mesh_bytes = 20;
-  EXPECT_THAT(
-      error_of([&] { load_scene_file(dir / "s.json", {}, small); }),
-      HasSubstr("m.obj: the mesh file is " + size("m.obj") + ", over the limit of 20 bytes (ReadLimits::mesh_bytes)"));
+  EXPECT_THAT(error_of([&] { load_scene_file(dir / "s.json", {}, small); }),
+              HasSubstr("m.obj: the mesh file is " + size("m.obj") +
+                        ", over the limit of 20 bytes (--max-mesh-size, ReadLimits::mesh_bytes)"));
   small = {};
   small.material_bytes = 10;
   EXPECT_THAT(error_of([&] { load_scene_file(dir / "s.json", {}, small); }),
               HasSubstr("m.obj: line 1: mtllib '" + (dir / "m.mtl").generic_string() + "': the material file is " +
-                        size("m.mtl") + ", over the limit of 10 bytes (ReadLimits::material_bytes)"));
+                        size("m.mtl") +
+                        ", over the limit of 10 bytes (--max-material-size, ReadLimits::material_bytes)"));
   // A 3 GiB mesh (sparse: no disk used) fails at once under the default cap.
   write(dir / "huge.obj", "");
   fs::resize_file(dir / "huge.obj", std::uintmax_t(3) << 30);
@@ -165,7 +166,7 @@ TEST(InputFiles, FileOverItsCapIsRefusedBeforeReading) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THAT(error_of([&] { load_scene_file(dir / "huge.json"); }),
               HasSubstr("huge.obj: the mesh file is 3221225472 bytes (3.0 GiB), over the limit of 2147483648 bytes "
-                        "(2.0 GiB) (ReadLimits::mesh_bytes)"));
+                        "(2.0 GiB) (--max-mesh-size, ReadLimits::mesh_bytes)"));
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
 }
 

@@ -223,3 +223,31 @@ TEST(ReferenceCaps, MemoryBudgetNamesTheLargestArray) {
 
 } // namespace
 } // namespace clr::faults
+
+namespace clr::faults {
+namespace {
+
+// The read caps (ReadLimits) on the command line: every subcommand that loads
+// a scene takes them, a file over its cap is an input error naming the option,
+// a bad size is a usage error.
+TEST(ReadLimitsOption, EverySubcommandCapsTheFilesItReads) {
+  const fs::path dir = scratch();
+  const std::string scene = write_small_scene(dir).string(), out = (dir / "o.png").string();
+  const std::vector<std::vector<std::string>> commands = {{"render", scene, "-o", out},
+                                                          {"bench", scene, "--frames", "1"},
+                                                          {"reference", scene, "-o", out},
+                                                          {"plan", scene}};
+  for (std::vector<std::string> args : commands) {
+    SCOPED_TRACE(args[0]);
+    args.insert(args.end(), {"--max-scene-size", "100"});
+    expect_one_line_naming(clraster(args), 1, {"scene.json: the scene file is", "--max-scene-size"});
+  }
+  for (const char* option : {"--max-scene-size", "--max-mesh-size", "--max-material-size"})
+    expect_one_line_naming(clraster({"plan", scene, option, "12X"}), 2, {option, "unknown size suffix"});
+  const Outcome ok = clraster({"plan", scene, "--max-scene-size", "1M", "--max-mesh-size", "1K"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.all();
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"scene.json"});
+}
+
+} // namespace
+} // namespace clr::faults
