@@ -62,8 +62,8 @@ CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global c
 
 /* The passes read each record's bounding box in order, but the hardware
  * prefetcher does not run far enough ahead of two threads striding 96-byte
- * records (a third of bin_count's time was that load on 1M triangles): fetch
- * the box CLR_BIN_PREFETCH records ahead. */
+ * records (docs/performance.md, section 4): fetch the box CLR_BIN_PREFETCH
+ * records ahead. */
 #define CLR_BIN_PREFETCH 16
 CLR_INLINE void prefetch_bbox(__global const clr_RasterTri* setup_tris, uint tri, uint n) {
 #if defined(__clang__)
@@ -76,8 +76,8 @@ CLR_INLINE void prefetch_bbox(__global const clr_RasterTri* setup_tris, uint tri
  * The launch is sized for the capacity (the count is only known here), and
  * PoCL hands each thread a contiguous range of work-groups (half of them each,
  * when there are few): giving the first work-items the triangles gave them all
- * to the first range's thread while the other's groups found none (bin_count
- * of gouraud-flat: 11,363 of 28,305, 0.23 ms on one core). So the runs of
+ * to the first range's thread while the other's groups found none (one core
+ * did the pass; docs/performance.md, section 4). So the runs of
  * CLR_BIN_COUNT_TRIS triangles go to work-items spread evenly over the
  * launch (every stride-th one). */
 CLR_INLINE void bin_tri_range(uint n, uint* first, uint* end) {
@@ -105,8 +105,8 @@ CLR_INLINE uint single_tile(__global const clr_RasterTri* t, const clr_ViewParam
  * for the whole run instead of one per triangle; larger triangles walk their
  * tiles one atomic per entry. The shared entry counter takes one atomic per
  * work-item; the entry total is summed by bin_offsets instead of a counter
- * every work-item would contend for (one shared address: a fifth of the
- * pass's time on 1M triangles). */
+ * every work-item would contend for (one shared address; docs/performance.md,
+ * section 4). */
 __kernel void bin_count(CLR_PARAMS(bin_count)) {
   uint n = raster_tri_count(&view, counters), first, end;
   bin_tri_range(n, &first, &end);

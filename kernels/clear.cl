@@ -1,6 +1,6 @@
 /* clear.cl - resets targets and counters at the start of a pass.
  * Kernels, not clEnqueueFillBuffer: PoCL's fill is single-threaded and 4.5x
- * slower for a framebuffer (pocl-notes section 2). 16 elements per work-item.
+ * slower for a framebuffer (pocl-notes section 2). CLR_LANES elements per work-item.
  */
 #include "clr_shared.h"
 

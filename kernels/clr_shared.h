@@ -2,8 +2,10 @@
  *
  * This header compiles as OpenCL C (kernels) and as C++ (host). Every struct
  * here uses only 4-byte scalars with padding written out, so both compilers
- * agree on the layout; host/cl/shared_layout.cpp static_asserts every size and
- * offset, and tests/kernels/test_layout.cpp checks the device compiler too.
+ * agree on the layout; host/cl/shared_layout.cpp static_asserts the sizes and
+ * the offsets that follow padding, and tests/kernels/test_layout.cpp checks
+ * that the device compiler agrees on every size and field offset
+ * (probe/layout_fields.h). Records are written field by field, never as words.
  * No float3 (16 bytes in OpenCL C), no bool, no size_t, no pointers: buffers
  * are kernel arguments, structs hold sizes and parameters only.
  *
@@ -85,7 +87,7 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 #endif
 #define CLR_TILE_H (1 << CLR_TILE_H_LOG2)
 #define CLR_SETUP_GROUP 8  /* work-items (CLR_LANES triangles each) per setup work-group */
-#define CLR_RASTER_GROUP 8 /* tiles (work-items) per raster work-group: 1, 4, 16 and 32 within noise of 8 */
+#define CLR_RASTER_GROUP 8 /* tiles (work-items) per raster work-group (docs/performance.md, section 4) */
 /* Most work-items a group of setup or raster may have: they sum their counts
  * in local memory (the determinism tests launch 1 and 4x the sizes above). */
 #define CLR_COUNT_GROUP_MAX 64

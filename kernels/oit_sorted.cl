@@ -3,14 +3,12 @@
  * original triangle's centroid view depth, farthest first (ties: higher
  * triangle id first, so the lower id ends in front, as in the visibility
  * buffer and the linked lists), with a heap sort per tile (one work-item per tile).
- * sorted_blend: one work-group per tile, one work-item per row, walks that
- * order and blends each fragment in front of the opaque surface over the
- * shaded opaque colour, c = a*c_src + (1-a)*c_dst. Exact for geometry that
+ * sorted_blend: the tile walk of lib/transparent_tile.clh in that order,
+ * blending each fragment in front of the opaque surface over the shaded
+ * opaque colour, c = a*c_src + (1-a)*c_dst. Exact for geometry that
  * neither intersects nor overlaps cyclically; cheap in memory (no lists).
  */
-#include "lib/depth.clh"
-#include "lib/raster_row.clh"
-#include "lib/shade_sample.clh"
+#include "lib/transparent_tile.clh"
 
 /* Farther first; equal depths by descending triangle id (deterministic: the
  * lower id is drawn last, in front). */
@@ -54,38 +52,17 @@ __kernel void tile_sort(CLR_PARAMS(tile_sort)) {
 }
 
 __kernel void sorted_blend(CLR_PARAMS(sorted_blend)) {
-  uint tile = get_group_id(0);
-  int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
-  int y = (ty << CLR_TILE_H_LOG2) + (int)get_local_id(0);
-  int x0 = tx << CLR_TILE_W_LOG2;
-  long ys = sample_subpixel(y);
-  long16 xs = row_sample_x(x0);
-  size_t offset = (size_t)y * pitch + x0;
-  uint16 opaque = convert_uint16(vload16(0, vis + offset) >> 32);
-  float16 sx = lane_sample_x((uint)x0), sy = (float16)((float)y + 0.5f);
+  TransparentRow row = transparent_row(tile_offsets, vis, pitch, &view);
+  ShadeInputs in;
+  CLR_SHADE_INPUTS_INIT(in, row.offset);
+  size_t offset = row.offset;
   clr_v3 dst = v3(vload16(0, color + offset), vload16(0, color + plane_stride + offset),
                   vload16(0, color + 2 * plane_stride + offset));
-  uint begin = tile_offsets[tile], end = min(tile_offsets[tile + 1], view.bin_capacity);
   bool changed = false;
-  for (uint i = begin; i < end; ++i) {
-    prefetch_ahead(setup_tris, bin_tri_ids, i, end);
-    __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
-    if (y < t->min_y || y > t->max_y)
-      continue;
-    float16 z = 0.0f;
-    long16 cover = raster_row(t, x0, xs, ys, &z);
-    if (!clr_any(cover))
-      continue;
-    int16 keep = convert_int16(cover & depth_within_far(z, &view)) & (depth_key_hi(z, view.orthographic) < opaque);
-    if (!clr_any(keep))
-      continue;
-    uint16 tri = (uint16)t->tri_id;
-    int16 back = (int16)((t->bias & CLR_RASTER_BACK) ? -1 : 0);
-    ShadeInputs in;
-    CLR_SHADE_INPUTS_INIT(in, offset, tri);
-    float16 alpha;
-    clr_v3 c = shade_block(tri, back, sx, sy, view_depth_from_z(z, view.orthographic), &view, &sp, &in, &alpha);
-    alpha = select((float16)0.0f, alpha, keep);
+  TransparentFragments f;
+  while (next_transparent(&row, setup_tris, bin_tri_ids, &view, &f)) {
+    clr_v3 c = shade_transparent(&row, &f, &view, &sp, &in);
+    float16 alpha = select((float16)0.0f, f.alpha, f.keep);
     dst = v3_add(v3_scale(c, alpha), v3_scale(dst, 1.0f - alpha));
     changed = true;
   }

@@ -3,7 +3,7 @@
  * row); averages each pixel's s x s samples (box filter, s = 1, 2 or 4 per
  * axis) and writes either RGB8 (PNG: round(255 * clamp(c, 0, 1)), optional
  * sRGB curve) or float RGB (EXR). One work-item per output pixel, or, with
- * one sample per pixel (no filter), 16 pixels per work-item in vector lanes.
+ * one sample per pixel (no filter), CLR_LANES pixels per work-item in vector lanes.
  */
 #include "clr_shared.h"
 
@@ -52,9 +52,9 @@ CLR_INLINE float16 srgb_encode16(float16 c) {
   return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c, c <= (float16)0.0031308f);
 }
 
-/* One sample per pixel: 16 pixels of a row per work-item (x0 = 16 * id). */
+/* One sample per pixel: CLR_LANES pixels of a row per work-item. */
 __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
-  uint x0 = get_global_id(0) * 16, y = get_global_id(1);
+  uint x0 = get_global_id(0) * CLR_LANES, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;
   size_t in = (size_t)y * pitch + x0;
@@ -66,11 +66,11 @@ __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
   }
   uchar16 r = convert_uchar16_sat_rte(c[0] * 255.0f), g = convert_uchar16_sat_rte(c[1] * 255.0f),
           b = convert_uchar16_sat_rte(c[2] * 255.0f);
-  uchar rr[16], gg[16], bb[16];
+  uchar rr[CLR_LANES], gg[CLR_LANES], bb[CLR_LANES];
   vstore16(r, 0, rr);
   vstore16(g, 0, gg);
   vstore16(b, 0, bb);
-  uint n = min(16u, width - x0);
+  uint n = min((uint)CLR_LANES, width - x0);
   __global uchar* dst = out + 3 * ((size_t)y * width + x0);
   for (uint i = 0; i < n; ++i) {
     dst[3 * i] = rr[i];
@@ -80,15 +80,15 @@ __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
 }
 
 __kernel void output_float_row(CLR_PARAMS(output_float_row)) {
-  uint x0 = get_global_id(0) * 16, y = get_global_id(1);
+  uint x0 = get_global_id(0) * CLR_LANES, y = get_global_id(1);
   if (x0 >= width || y >= height)
     return;
   size_t in = (size_t)y * pitch + x0;
-  float r[16], g[16], b[16];
+  float r[CLR_LANES], g[CLR_LANES], b[CLR_LANES];
   vstore16(vload16(0, color + in), 0, r);
   vstore16(vload16(0, color + plane_stride + in), 0, g);
   vstore16(vload16(0, color + 2 * (size_t)plane_stride + in), 0, b);
-  uint n = min(16u, width - x0);
+  uint n = min((uint)CLR_LANES, width - x0);
   __global float* dst = out + 3 * ((size_t)y * width + x0);
   for (uint i = 0; i < n; ++i) {
     dst[3 * i] = r[i];

@@ -1,6 +1,6 @@
 /* raster.cl - coverage and depth per tile.
- * One work-item per tile, 16 samples of a row in vector lanes (pocl-notes:
- * 22x over one sample per work-item), the tile's rows in private arrays. Each
+ * One work-item per tile, CLR_LANES samples of a row in vector lanes
+ * (pocl-notes), the tile's rows in private arrays. Each
  * work-item walks the tile's triangle list (bin.cl), each triangle over the
  * rows of its bounding box only, keeping the minimum 64-bit depth|id key per
  * sample, so the nearest fragment wins, equal depths go to the lower triangle
@@ -25,8 +25,8 @@
  * they may hold keys (the host sets 1 for every tile of a new or re-laid-out
  * target). An empty tile already CLEAR is not stored again (a fast clear, as
  * GPUs keep per-tile clear flags). shade.cl reads every tile's keys as
- * before: testing the state there made the shadowed shading 5-10 % slower
- * (the large kernel's code changed around the early exit; docs/performance.md).
+ * before: testing the state there made the shadowed shading slower (the large
+ * kernel's code changed around the early exit; docs/performance.md).
  * The other modes add to their targets and store every tile. */
 #if !defined(CLR_RASTER_SHARED_TILES) && !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) &&                    \
     !defined(CLR_RASTER_STENCIL)
@@ -44,50 +44,37 @@ typedef int clr_raster_target;
 typedef ulong clr_raster_target;
 #endif
 
+/* The nearest-key modes' keys: 32-bit depth (shadow maps) or 64-bit depth|id. */
 #if defined(CLR_DEPTH_ONLY)
+typedef uint clr_key;
 typedef uint16 key16;
 #define KEY_CLEAR ((uint16)CLR_DEPTH_CLEAR)
 #define KEY_TAKE(m) convert_int16(m)
+#define key_atomic_min atomic_min
 #else
+typedef ulong clr_key;
 typedef ulong16 key16;
 #define KEY_CLEAR ((ulong16)CLR_KEY_CLEAR)
 #define KEY_TAKE(m) (m)
+#define key_atomic_min atom_min
 #endif
 
-/* Merges one row's nearest keys into the target: test first, atomic only
- * when nearer; or, for tiles owned by one work-group, a plain store. */
-#ifndef CLR_RASTER_SHARED_TILES
-CLR_INLINE void raster_store_row(__global void* dst, key16 best) {
-#ifdef CLR_DEPTH_ONLY
-  vstore16(best, 0, (__global uint*)dst);
-#else
-  vstore16(best, 0, (__global ulong*)dst);
-#endif
+/* Writes one row's nearest keys into the target: for tiles owned by one
+ * work-item, a plain store; for shared tiles, a merge (test first, atomic
+ * only where nearer). */
+CLR_INLINE void raster_store_row(__global clr_key* dst, key16 best) {
+  vstore16(best, 0, dst);
 }
-#endif
-#ifdef CLR_DEPTH_ONLY
-CLR_INLINE void raster_merge_row(volatile __global uint* dst, key16 best) {
-  uint16 cur = vload16(0, (__global uint*)dst);
+CLR_INLINE void raster_merge_row(volatile __global clr_key* dst, key16 best) {
+  key16 cur = vload16(0, (__global clr_key*)dst);
   if (!clr_any(best < cur))
     return;
-  uint b[16];
+  clr_key b[CLR_LANES];
   vstore16(best, 0, b);
-  for (int k = 0; k < 16; ++k)
+  for (int k = 0; k < CLR_LANES; ++k)
     if (b[k] < dst[k])
-      atomic_min(dst + k, b[k]);
+      key_atomic_min(dst + k, b[k]);
 }
-#else
-CLR_INLINE void raster_merge_row(volatile __global ulong* dst, key16 best) {
-  ulong16 cur = vload16(0, (__global ulong*)dst);
-  if (!clr_any(best < cur))
-    return;
-  ulong b[16];
-  vstore16(best, 0, b);
-  for (int k = 0; k < 16; ++k)
-    if (b[k] < dst[k])
-      atom_min(dst + k, b[k]);
-}
-#endif
 
 /* Rasterises tile `tile`: its rows stored whole (or merged, counted,
  * masked); returns how many covered samples were tested. */
@@ -143,9 +130,9 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
       if (!clr_any(mask))
         continue;
 #if defined(CLR_RASTER_COUNT)
-      int c[16];
+      int c[CLR_LANES];
       vstore16(convert_int16(mask), 0, c);
-      for (int k = 0; k < 16; ++k)
+      for (int k = 0; k < CLR_LANES; ++k)
         if (c[k])
           atomic_inc(target + (size_t)y * pitch + x0 + k);
 #elif defined(CLR_RASTER_MASK)
@@ -185,7 +172,7 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
 #elif defined(CLR_RASTER_SHARED_TILES)
     raster_merge_row(target + row, best[r]);
 #elif !defined(CLR_RASTER_COUNT)
-    raster_store_row((__global void*)(target + row), best[r]);
+    raster_store_row((__global clr_key*)(target + row), best[r]);
 #endif
   }
 #ifdef CLR_TILE_STATE
@@ -196,7 +183,7 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
 
 /* Fragments tested: one atomic per work-group. A locked add waits until every
  * store before it has drained, so one per tile stalled each work-item on its
- * tile's 16 freshly written rows (a fifth of a shadow map's raster time). */
+ * tile's freshly written rows (docs/performance.md, section 4). */
 CLR_INLINE void count_fragments(volatile __global clr_Counters* counters, __local uint* part, uint n) {
   part[get_local_id(0)] = n;
   barrier(CLK_LOCAL_MEM_FENCE);

@@ -1,8 +1,9 @@
 /* vertex.cl - the vertex stage: object-space vertices of every object ->
  * view space and homogeneous sample space for one view (camera or light).
  * Consumes mesh_pos/mesh_nrm (SoA, 3 arrays each), block_object (the object of
- * each 16-vertex block) and one clr_ObjectXform per object; produces vtx
- * (CLR_VTX_* records). 16 vertices per work-item in float16 lanes.
+ * each CLR_VERTEX_BLOCK-vertex block) and one clr_ObjectXform per object;
+ * produces vtx (CLR_VTX_* records). CLR_VERTEX_BLOCK (= CLR_LANES) vertices
+ * per work-item in float16 lanes.
  */
 #include "clr_shared.h"
 #include "lib/vec16.clh"
@@ -77,7 +78,7 @@ __kernel void vertex_transform(CLR_PARAMS(vertex_transform)) {
 #ifndef CLR_DEPTH_ONLY
 #include "lib/lighting.clh"
 
-/* Writes the colour sets of one side for 16 items (vertices or triangles). */
+/* Writes the colour sets of one side for CLR_LANES items (vertices or triangles). */
 CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p, clr_v3 n,
                                  clr_v3 v, const clr_Mat16* m, uint side, uint block, __global float* colors,
                                  uint stride) {
@@ -140,9 +141,8 @@ __kernel void face_light(CLR_PARAMS(face_light)) {
   uint block = get_global_id(0);
   if (block * CLR_VERTEX_BLOCK >= tri_count)
     return;
-  uint16 lane = (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  uint16 ti = min(block * CLR_VERTEX_BLOCK + lane, (uint16)(tri_count - 1));
-  /* A whole block reads its 16 consecutive triangle records with four vector
+  uint16 ti = min(block * CLR_VERTEX_BLOCK + convert_uint16(CLR_LANE_INDEX), (uint16)(tri_count - 1));
+  /* A whole block reads its CLR_VERTEX_BLOCK consecutive triangle records with four vector
      loads each (the buffers hold tri_count records: the last, partial block
      gathers); the lanes nearly always share one object: its matrix is loaded
      once. */

@@ -14,7 +14,7 @@ namespace {
 void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers& scene, ViewBuffers& view,
                    const HarnessOptions& o) {
   std::uint32_t n = std::uint32_t(tris.size() * 3);
-  std::uint32_t stride = (n + 15) / 16 * 16;
+  std::uint32_t stride = tiles_across(n, CLR_VERTEX_BLOCK) * CLR_VERTEX_BLOCK;
   std::vector<float> vtx(std::size_t(CLR_VTX_FLOATS) * stride, 0.0f);
   std::vector<cl_uint4> t(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) {
@@ -41,15 +41,15 @@ void load_vertices(ClEnv& env, const std::vector<HarnessTri>& tris, SceneBuffers
   view.xforms.upload(ctx, q, std::vector<clr_ObjectXform>{x});
   scene.vertex_stride = stride;
   scene.tri_count = std::uint32_t(tris.size());
-  scene.tri_stride = (scene.tri_count + 15) / 16 * 16;
+  scene.tri_stride = tiles_across(scene.tri_count, CLR_VERTEX_BLOCK) * CLR_VERTEX_BLOCK;
 }
 
 clr_ViewParams harness_view(const HarnessOptions& o, std::uint32_t tri_count) {
   clr_ViewParams p{};
   p.width = std::uint32_t(o.width);
   p.height = std::uint32_t(o.height);
-  p.tiles_x = (p.width + CLR_TILE_W - 1) / CLR_TILE_W;
-  p.tiles_y = (p.height + CLR_TILE_H - 1) / CLR_TILE_H;
+  p.tiles_x = tiles_across(p.width, CLR_TILE_W);
+  p.tiles_y = tiles_across(p.height, CLR_TILE_H);
   p.orthographic = o.orthographic ? 1 : 0;
   p.near = o.near;
   p.far = o.far;
@@ -99,11 +99,12 @@ static HarnessResult raster_pass(const std::vector<HarnessTri>& tris, RasterMode
   HarnessResult r;
   r.pitch = grid.pitch;
   for (params.bin_capacity = std::uint32_t(tris.size() * 4 + 64);;) {
-    view.setup_tris.reserve(ctx, params.raster_capacity);
-    view.reserve_bin_counts(ctx, tiles);
-    view.bin_offsets.reserve(ctx, tiles + 1);
-    view.bin_tri_ids.reserve(ctx, params.bin_capacity);
-    view.counters.reserve(ctx, 1);
+    FrameBufferSizes sizes;
+    sizes.setup_tris = params.raster_capacity;
+    sizes.bin_tri_ids = params.bin_capacity;
+    sizes.max_view_tiles = tiles;
+    sizes.vtx = view.vtx.capacity(); // as load_vertices filled it
+    view.reserve(ctx, sizes, 1);
     Launcher l(q);
     view.select_view(0, 1);
     clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
