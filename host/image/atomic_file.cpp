@@ -29,20 +29,6 @@ constexpr int kMaxSymlinkHops = 40; // as the kernel's own limit (ELOOP)
   throw FileWriteError(path, std::strerror(error));
 }
 
-std::string kind_of(mode_t mode) {
-  if (S_ISDIR(mode))
-    return "a directory";
-  if (S_ISFIFO(mode))
-    return "a FIFO";
-  if (S_ISCHR(mode))
-    return "a character device";
-  if (S_ISBLK(mode))
-    return "a block device";
-  if (S_ISSOCK(mode))
-    return "a socket";
-  return S_ISREG(mode) ? "" : "not a regular file";
-}
-
 // The file `path` names after following symlinks (a dangling link names the
 // file it would create); errors name `path`.
 fs::path resolve_symlinks(const fs::path& path) {
@@ -192,7 +178,7 @@ FileWriteError::FileWriteError(const fs::path& path, const std::string& reason)
 
 std::string non_regular_kind(const fs::path& path) {
   struct stat st;
-  return ::stat(path.c_str(), &st) == 0 ? kind_of(st.st_mode) : std::string();
+  return ::stat(path.c_str(), &st) == 0 ? file_kind_for_message(st.st_mode) : std::string();
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
@@ -202,7 +188,7 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
   struct stat st;
   const bool exists = ::stat(target.c_str(), &st) == 0;
   if (exists && !S_ISREG(st.st_mode))
-    throw FileWriteError(path, "it is " + kind_of(st.st_mode) + ", not a regular file");
+    throw FileWriteError(path, "it is " + file_kind_for_message(st.st_mode) + ", not a regular file");
   PendingFile file(path, target);
   file.write_all(bytes);
   if (exists)

@@ -36,7 +36,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
 // `what` names the inputs in the message ("an input of this render").
 void refuse_to_overwrite_inputs(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs);
 
-// What kind of file `path` is, in words ("a directory", "a FIFO", ...), or ""
+// What kind of file `path` is, in words ("a directory", "a FIFO (named pipe)", ...), or ""
 // for a regular file or a path that does not exist.
 std::string non_regular_kind(const std::filesystem::path& path);
 

@@ -2,6 +2,9 @@
 // line of bounded length for an error message.
 #include "image/message_text.hpp"
 
+#include <sys/stat.h>
+#include <utility>
+
 namespace clr {
 namespace {
 
@@ -36,6 +39,19 @@ std::string shorten_for_message(std::string_view text, std::size_t max_chars) {
 
 std::string path_for_message(const std::string& path) {
   return shorten_for_message(path);
+}
+
+std::string file_kind_for_message(mode_t mode) {
+  static const std::pair<mode_t, const char*> kinds[] = {{S_IFREG, ""},
+                                                         {S_IFDIR, "a directory"},
+                                                         {S_IFIFO, "a FIFO (named pipe)"},
+                                                         {S_IFCHR, "a character device"},
+                                                         {S_IFBLK, "a block device"},
+                                                         {S_IFSOCK, "a socket"}};
+  for (const auto& [type, name] : kinds)
+    if ((mode & S_IFMT) == type)
+      return name;
+  return "not a regular file";
 }
 
 } // namespace clr

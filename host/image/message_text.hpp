@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <sys/types.h>
 
 namespace clr {
 
@@ -21,5 +22,10 @@ std::string shorten_for_message(std::string_view text, std::size_t max_chars = k
 
 // A path as messages name it: the user's spelling, shortened as above.
 std::string path_for_message(const std::string& path);
+
+// The kind of a file of mode `mode` (st_mode) as messages name it when it is
+// not a regular file ("a directory", "a FIFO (named pipe)", ...); "" for a
+// regular file. Used for inputs and outputs alike.
+std::string file_kind_for_message(mode_t mode);
 
 } // namespace clr

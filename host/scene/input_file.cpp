@@ -4,6 +4,8 @@
 // checked again with fstat() (it may have been replaced in between).
 #include "scene/input_file.hpp"
 
+#include "image/message_text.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -45,20 +47,6 @@ const KindInfo& info(InputKind kind) {
       {"material file", "--max-material-size, ReadLimits::material_bytes", &ReadLimits::material_bytes},
   };
   return table[static_cast<int>(kind)];
-}
-
-const char* file_type_name(mode_t mode) {
-  if (S_ISDIR(mode))
-    return "a directory";
-  if (S_ISFIFO(mode))
-    return "a FIFO (named pipe)";
-  if (S_ISCHR(mode))
-    return "a character device";
-  if (S_ISBLK(mode))
-    return "a block device";
-  if (S_ISSOCK(mode))
-    return "a socket";
-  return "not a regular file";
 }
 
 // "123 bytes" or "3221225472 bytes (3.0 GiB)".
@@ -109,7 +97,7 @@ private:
 
   void check_regular(const struct stat& st) const {
     if (!S_ISREG(st.st_mode))
-      fail(std::string("is ") + file_type_name(st.st_mode) + ", not a " + input_kind_name(kind_));
+      fail("is " + file_kind_for_message(st.st_mode) + ", not a " + input_kind_name(kind_));
     check_size(static_cast<std::uint64_t>(st.st_size));
   }
 
