@@ -21,7 +21,7 @@ target_link_libraries(clraster_internal INTERFACE OpenCL::OpenCL glm::glm clrast
 file(GLOB_RECURSE renderer_sources CONFIGURE_DEPENDS scene/*.cpp cl/*.cpp render/*.cpp passes/*.cpp image/*.cpp)
 set(excluded_kernels "")
 if(NOT CLRASTER_WITH_SHADOWS)
-  list(FILTER renderer_sources EXCLUDE REGEX "passes/shadow_(planar|volume)_pass\\.cpp$|render/volume_adjacency\\.cpp$")
+  list(FILTER renderer_sources EXCLUDE REGEX "passes/shadow_(planar|volume|geometry)_pass\\.cpp$|render/volume_adjacency\\.cpp$")
   list(APPEND excluded_kernels "shadow_planar.cl" "shadow_volume.cl" "lib/shadow_lookup.clh")
 endif()
 if(NOT CLRASTER_WITH_TRANSPARENCY)

@@ -6,15 +6,11 @@
 namespace clr {
 
 ShadowPlanarPass::ShadowPlanarPass(ProgramCache& cache, const FeaturePlan& plan)
-    : project_(cache, "shadow_planar.cl", {}), setup_(cache, plan, true), raster_(cache, RasterMode::mask) {}
+    : project_(cache, "shadow_planar.cl", {}), geometry_(cache, plan, RasterMode::mask, "planar", CLR_PLANAR_TRIS) {}
 
 void ShadowPlanarPass::prepare(cl::Context& ctx, cl::CommandQueue& q,
                                const std::vector<std::vector<std::uint32_t>>& casters, std::uint32_t tri_count) {
-  tri_count_ = tri_count;
-  ShadowGeometrySizes sizes = shadow_geometry_sizes(tri_count, CLR_PLANAR_TRIS);
-  stride_ = sizes.vertex_stride;
-  tris_.upload(ctx, q, shadow_geometry_tris(sizes.tris));
-  vtx_.reserve(ctx, sizes.vtx_floats);
+  geometry_.prepare(ctx, q, tri_count);
   casters_.clear();
   for (const std::vector<std::uint32_t>& c : casters) {
     casters_.emplace_back("planar_casters");
@@ -33,21 +29,16 @@ void ShadowPlanarPass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std:
                           .plane = to_f32x4(in.plane_view),
                           .light = to_f32x4(in.light_view),
                           .view = params,
-                          .out = vtx_,
-                          .out_stride = stride_,
-                          .tri_count = tri_count_}),
-           cl::NDRange(tri_count_), cl::NDRange(launch::kShadowGeometryGroup));
-  params.tri_count = CLR_PLANAR_TRIS * tri_count_;
+                          .out = geometry_.vtx(),
+                          .out_stride = geometry_.vertex_stride(),
+                          .tri_count = geometry_.scene_tris()}),
+           cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   params.mask_bit = in.bit;
-  clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
-  setup_.enqueue_triangles(l, tris_.buffer(), vtx_.buffer(), stride_, view, params);
-  bin.enqueue(l, clear, view, params);
-  raster_.enqueue(l, view, params, mask, pitch);
+  geometry_.draw(l, clear, bin, view, params, mask, pitch);
 }
 
 void ShadowPlanarPass::report_buffers(std::vector<AllocatedBuffer>& out) const {
-  out.push_back(allocated(tris_));
-  out.push_back(allocated(vtx_));
+  geometry_.report_buffers(out);
 }
 
 } // namespace clr

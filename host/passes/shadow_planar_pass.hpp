@@ -9,8 +9,7 @@
 #include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
-#include "passes/raster_pass.hpp"
-#include "passes/setup_pass.hpp"
+#include "passes/shadow_geometry_pass.hpp"
 #include "render/buffer_sizes.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
@@ -37,12 +36,8 @@ public:
 
 private:
   StageKernel<kargs::planar_project> project_;
-  SetupPass setup_;
-  RasterPass raster_;
+  ShadowGeometryPass geometry_;                      // CLR_PLANAR_TRIS per scene triangle
   std::vector<DeviceBuffer<std::uint32_t>> casters_; // per slot, per object: 1 = casts
-  DeviceBuffer<cl_uint4> tris_{"planar_tris"};       // fixed: CLR_PLANAR_TRIS per scene triangle
-  DeviceBuffer<float> vtx_{"planar_vtx"};            // their clip records
-  std::uint32_t tri_count_ = 0, stride_ = 0;
 };
 
 } // namespace clr

@@ -8,16 +8,12 @@
 namespace clr {
 
 ShadowVolumePass::ShadowVolumePass(ProgramCache& cache, const FeaturePlan& plan)
-    : extrude_(cache, "shadow_volume.cl", {}), setup_(cache, plan, true), raster_(cache, RasterMode::stencil) {}
+    : extrude_(cache, "shadow_volume.cl", {}), geometry_(cache, plan, RasterMode::stencil, "volume", CLR_VOLUME_TRIS) {}
 
 void ShadowVolumePass::prepare(cl::Context& ctx, cl::CommandQueue& q, const std::vector<cl_int4>& adjacency,
                                const std::vector<std::uint32_t>& casters, const std::vector<std::uint32_t>& closed,
                                std::uint32_t tri_count) {
-  tri_count_ = tri_count;
-  ShadowGeometrySizes sizes = shadow_geometry_sizes(tri_count, CLR_VOLUME_TRIS);
-  stride_ = sizes.vertex_stride;
-  tris_.upload(ctx, q, shadow_geometry_tris(sizes.tris));
-  vtx_.reserve(ctx, sizes.vtx_floats);
+  geometry_.prepare(ctx, q, tri_count);
   adjacency_.upload(ctx, q, adjacency);
   casters_.upload(ctx, q, casters);
   closed_.upload(ctx, q, closed);
@@ -36,22 +32,17 @@ void ShadowVolumePass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, cons
                           .light = to_f32x4(in.light_view),
                           .reach = float(in.reach),
                           .view = params,
-                          .out = vtx_,
-                          .out_stride = stride_,
-                          .tri_count = tri_count_}),
-           cl::NDRange(tri_count_), cl::NDRange(launch::kShadowGeometryGroup));
-  params.tri_count = CLR_VOLUME_TRIS * tri_count_;
+                          .out = geometry_.vtx(),
+                          .out_stride = geometry_.vertex_stride(),
+                          .tri_count = geometry_.scene_tris()}),
+           cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   // Z-fail needs every volume face however far: no far plane in this view.
   params.far = std::numeric_limits<float>::infinity();
-  clear.u32(l, view.view_counters, sizeof(clr_Counters) / 4, 0);
-  setup_.enqueue_triangles(l, tris_.buffer(), vtx_.buffer(), stride_, view, params);
-  bin.enqueue(l, clear, view, params);
-  raster_.enqueue(l, view, params, stencil, pitch, &scene_vis);
+  geometry_.draw(l, clear, bin, view, params, stencil, pitch, &scene_vis);
 }
 
 void ShadowVolumePass::report_buffers(std::vector<AllocatedBuffer>& out) const {
-  out.push_back(allocated(tris_));
-  out.push_back(allocated(vtx_));
+  geometry_.report_buffers(out);
   out.push_back(allocated(adjacency_));
 }
 

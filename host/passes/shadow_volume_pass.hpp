@@ -9,8 +9,7 @@
 #include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
-#include "passes/raster_pass.hpp"
-#include "passes/setup_pass.hpp"
+#include "passes/shadow_geometry_pass.hpp"
 #include "render/buffer_sizes.hpp"
 #include "render/feature_plan.hpp"
 #include "render/frame_buffers.hpp"
@@ -36,14 +35,10 @@ public:
 
 private:
   StageKernel<kargs::volume_extrude> extrude_;
-  SetupPass setup_;
-  RasterPass raster_;
+  ShadowGeometryPass geometry_; // CLR_VOLUME_TRIS per scene triangle
   DeviceBuffer<cl_int4> adjacency_{"volume_adjacency"};
   DeviceBuffer<std::uint32_t> casters_{"volume_casters"};
   DeviceBuffer<std::uint32_t> closed_{"volume_closed"};
-  DeviceBuffer<cl_uint4> tris_{"volume_tris"}; // fixed: CLR_VOLUME_TRIS per scene triangle
-  DeviceBuffer<float> vtx_{"volume_vtx"};      // their clip records
-  std::uint32_t tri_count_ = 0, stride_ = 0;
 };
 
 } // namespace clr
