@@ -11,6 +11,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/bench/common.sh"
 clraster="" scenes=()
 for a in "$@"; do
   case "$a" in
@@ -18,12 +19,7 @@ for a in "$@"; do
     *) clraster="$a" ;;
   esac
 done
-if [ -z "$clraster" ]; then
-  for c in "$root/build/rel/clraster" "$root/build/clraster"; do
-    [ -x "$c" ] && { clraster="$c"; break; }
-  done
-fi
-[ -n "$clraster" ] && [ -x "$clraster" ] || { echo "compile_counts.sh: no clraster binary (pass its path)" >&2; exit 2; }
+clraster="$(clr_find_clraster compile_counts.sh "$clraster")"
 [ ${#scenes[@]} -gt 0 ] || scenes=("$root"/scenes/*.json "$root"/scenes/lecture/*.json)
 
 work="$(mktemp -d)"

@@ -20,6 +20,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/bench/common.sh"
 full="$root/build/rel/clraster" minimal="$root/build/min/clraster" rounds=5 frames=10
 scene="$root/bench/ladder/00-base.json"
 while [ $# -gt 0 ]; do
@@ -34,10 +35,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-if [ ! -f "$root/../shared/models/stanford-bunny.obj" ]; then
-  echo "compiled_out.sh: ../shared/models/stanford-bunny.obj is absent: nothing to run" >&2
-  exit 0
-fi
+clr_need_bunny compiled_out.sh
 [ -x "$full" ] || { echo "compiled_out.sh: no full build at $full" >&2; exit 2; }
 if [ ! -x "$minimal" ]; then
   cmake -S "$root" -B "$root/build/min" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCLRASTER_WITH_SHADOWS=OFF \

@@ -27,6 +27,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/bench/common.sh"
 clraster="" frames=10 warmup=2 size=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -39,16 +40,8 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-if [ -z "$clraster" ]; then
-  for c in "$root/build/rel/clraster" "$root/build/clraster"; do
-    [ -x "$c" ] && { clraster="$c"; break; }
-  done
-fi
-[ -n "$clraster" ] && [ -x "$clraster" ] || { echo "ladder.sh: no clraster binary (pass its path)" >&2; exit 2; }
-if [ ! -f "$root/../shared/models/stanford-bunny.obj" ]; then
-  echo "ladder.sh: ../shared/models/stanford-bunny.obj is absent: nothing to run" >&2
-  exit 0
-fi
+clraster="$(clr_find_clraster ladder.sh "$clraster")"
+clr_need_bunny ladder.sh
 
 where="at the steps' size"; [ ${#size[@]} -eq 0 ] || where="with ${size[*]}"
 echo "# clraster bench --frames $frames --warmup $warmup $where, $(date -u '+%Y-%m-%d %H:%M UTC'), $(uname -n), $(nproc) cores"

@@ -21,6 +21,7 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/bench/common.sh"
 clraster="" frames=10 warmup=2 width=1920 height=1080 orbit="" scenes=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,12 +36,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-if [ -z "$clraster" ]; then
-  for c in "$root/build/rel/clraster" "$root/build/clraster"; do
-    [ -x "$c" ] && { clraster="$c"; break; }
-  done
-fi
-[ -n "$clraster" ] && [ -x "$clraster" ] || { echo "run_frames.sh: no clraster binary (pass its path)" >&2; exit 2; }
+clraster="$(clr_find_clraster run_frames.sh "$clraster")"
 
 if [ ${#scenes[@]} -eq 0 ]; then
   scenes=("$root"/scenes/*.json "$root"/scenes/lecture/*.json)
