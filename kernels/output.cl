@@ -52,6 +52,19 @@ CLR_INLINE float16 srgb_encode16(float16 c) {
   return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c, c <= (float16)0.0031308f);
 }
 
+/* The row's pixels x0.. (at most CLR_LANES, within the width) from the
+ * plane arrays R, G, B into the interleaved RGB image OUT. */
+#define STORE_RGB_ROW(OUT, R, G, B)                                                                                    \
+  do {                                                                                                                 \
+    uint n = min((uint)CLR_LANES, width - x0);                                                                         \
+    size_t at = 3 * ((size_t)y * width + x0);                                                                          \
+    for (uint i = 0; i < n; ++i) {                                                                                     \
+      (OUT)[at + 3 * i] = (R)[i];                                                                                      \
+      (OUT)[at + 3 * i + 1] = (G)[i];                                                                                  \
+      (OUT)[at + 3 * i + 2] = (B)[i];                                                                                  \
+    }                                                                                                                  \
+  } while (0)
+
 /* One sample per pixel: CLR_LANES pixels of a row per work-item. */
 __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
   uint x0 = get_global_id(0) * CLR_LANES, y = get_global_id(1);
@@ -70,13 +83,7 @@ __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
   vstore16(r, 0, rr);
   vstore16(g, 0, gg);
   vstore16(b, 0, bb);
-  uint n = min((uint)CLR_LANES, width - x0);
-  __global uchar* dst = out + 3 * ((size_t)y * width + x0);
-  for (uint i = 0; i < n; ++i) {
-    dst[3 * i] = rr[i];
-    dst[3 * i + 1] = gg[i];
-    dst[3 * i + 2] = bb[i];
-  }
+  STORE_RGB_ROW(out, rr, gg, bb);
 }
 
 __kernel void output_float_row(CLR_PARAMS(output_float_row)) {
@@ -88,11 +95,5 @@ __kernel void output_float_row(CLR_PARAMS(output_float_row)) {
   vstore16(vload16(0, color + in), 0, r);
   vstore16(vload16(0, color + plane_stride + in), 0, g);
   vstore16(vload16(0, color + 2 * (size_t)plane_stride + in), 0, b);
-  uint n = min((uint)CLR_LANES, width - x0);
-  __global float* dst = out + 3 * ((size_t)y * width + x0);
-  for (uint i = 0; i < n; ++i) {
-    dst[3 * i] = r[i];
-    dst[3 * i + 1] = g[i];
-    dst[3 * i + 2] = b[i];
-  }
+  STORE_RGB_ROW(out, r, g, b);
 }

@@ -185,6 +185,15 @@ inline int subpx(int k) {
   return (k << 8) + 128;
 }
 
+/* The depth|id key of triangle T at the lanes, from their edge values. */
+CLR_INLINE ulong16 probe_key(__global const int* T, float16 e0, float16 e1, float16 e2) {
+  float16 z = e0 * as_float(T[10]);
+  z = mad(e1, (float16)as_float(T[11]), z);
+  z = mad(e2, (float16)as_float(T[12]), z);
+  z *= as_float(T[13]);
+  return upsample(as_uint16(z), (uint16)(uint)T[14]);
+}
+
 /* 32-bit lanes: E at the row's first sample in 64 bits, then lane steps a*256*k
  * (the renderer's CLR_RASTER_SMALL path). Tests per second = tiles * 256 * ntris / time. */
 __kernel void raster32(__global const int* tris, int ntris, __global ulong* out, int tiles_x) {
@@ -201,11 +210,7 @@ __kernel void raster32(__global const int* tris, int ntris, __global ulong* out,
     int16 e1 = (int16)(int)((long)T[1] * xs + (long)T[4] * ys + (long)T[7]) + step * T[1];
     int16 e2 = (int16)(int)((long)T[2] * xs + (long)T[5] * ys + (long)T[8]) + step * T[2];
     int16 m = (e0 >= (int16)(bias & 1)) & (e1 >= (int16)((bias >> 1) & 1)) & (e2 >= (int16)((bias >> 2) & 1));
-    float16 z = convert_float16(e0) * as_float(T[10]);
-    z = mad(convert_float16(e1), (float16)as_float(T[11]), z);
-    z = mad(convert_float16(e2), (float16)as_float(T[12]), z);
-    z *= as_float(T[13]);
-    ulong16 key = upsample(as_uint16(z), (uint16)(uint)T[14]);
+    ulong16 key = probe_key(T, convert_float16(e0), convert_float16(e1), convert_float16(e2));
     best = select(best, min(best, key), convert_long16(m));
   }
   vstore16(best, 0, out + ((size_t)tile * 16 + row) * 16);
@@ -226,11 +231,7 @@ __kernel void raster64(__global const int* tris, int ntris, __global ulong* out,
     long16 e1 = (long16)T[1] * xs + ((long)T[4] * ys + (long)T[7]);
     long16 e2 = (long16)T[2] * xs + ((long)T[5] * ys + (long)T[8]);
     long16 m = (e0 >= (long16)(bias & 1)) & (e1 >= (long16)((bias >> 1) & 1)) & (e2 >= (long16)((bias >> 2) & 1));
-    float16 z = convert_float16(e0) * as_float(T[10]);
-    z = mad(convert_float16(e1), (float16)as_float(T[11]), z);
-    z = mad(convert_float16(e2), (float16)as_float(T[12]), z);
-    z *= as_float(T[13]);
-    ulong16 key = upsample(as_uint16(z), (uint16)(uint)T[14]);
+    ulong16 key = probe_key(T, convert_float16(e0), convert_float16(e1), convert_float16(e2));
     best = select(best, min(best, key), m);
   }
   vstore16(best, 0, out + ((size_t)tile * 16 + row) * 16);
