@@ -224,6 +224,14 @@
   VAL(clr_u32, count16)
 
 /* ---- shadow geometry ------------------------------------------------------ */
+/* Where a shadow technique writes the clip records of the triangles it
+ * generates from the scene's tri_count (host/passes/shadow_geometry_pass.hpp). */
+#define CLR_ARGS_generated_geometry(BUF, VAL, GROUP)                                                                   \
+  VAL(clr_ViewParams, view)                                                                                            \
+  BUF(float, out) /* clip records of the generated triangles, out_stride apart per component */                        \
+  VAL(clr_u32, out_stride)                                                                                             \
+  VAL(clr_u32, tri_count)
+
 #define CLR_ARGS_planar_project(BUF, VAL, GROUP)                                                                       \
   BUF(const uint4, tris)                                                                                               \
   BUF(const uint, caster) /* per object: 1 = casts onto this plane */                                                  \
@@ -231,10 +239,7 @@
   VAL(clr_u32, stride)                                                                                                 \
   VAL(clr_f32x4, plane) /* view-space receiver plane (unit normal, offset) */                                          \
   VAL(clr_f32x4, light) /* view-space position (w = 1) or travel direction (w = 0) */                                  \
-  VAL(clr_ViewParams, view)                                                                                            \
-  BUF(float, out) /* clip records of the projected triangles */                                                        \
-  VAL(clr_u32, out_stride)                                                                                             \
-  VAL(clr_u32, tri_count)
+  GROUP(generated_geometry, generated)
 
 #define CLR_ARGS_volume_extrude(BUF, VAL, GROUP)                                                                       \
   BUF(const uint4, tris)                                                                                               \
@@ -245,10 +250,7 @@
   VAL(clr_u32, stride)                                                                                                 \
   VAL(clr_f32x4, light)                                                                                                \
   VAL(clr_f32, reach)                                                                                                  \
-  VAL(clr_ViewParams, view)                                                                                            \
-  BUF(float, out)                                                                                                      \
-  VAL(clr_u32, out_stride)                                                                                             \
-  VAL(clr_u32, tri_count)
+  GROUP(generated_geometry, generated)
 
 /* ---- the kernel side: CLR_PARAMS(K) is K's parameter list ----------------- */
 #ifdef __OPENCL_VERSION__

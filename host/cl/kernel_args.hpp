@@ -87,6 +87,7 @@ CLR_KARG_STRUCT_(view_lighting)
 CLR_KARG_STRUCT_(shade_inputs)
 CLR_KARG_STRUCT_(transparent_tiles)
 CLR_KARG_STRUCT_(output_image)
+CLR_KARG_STRUCT_(generated_geometry)
 
 CLR_KARG_STRUCT_(vertex_transform)
 CLR_KARG_STRUCT_(vertex_light)

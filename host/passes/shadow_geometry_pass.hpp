@@ -1,11 +1,12 @@
 // ShadowGeometryPass: what the planar shadows and the shadow volumes have in
 // common. Each scene triangle becomes a fixed number of generated triangles
 // (a fixed index list, made once per scene) over clip records that a
-// technique's kernel writes every frame (vtx()); those are then set up
+// technique's kernel writes every frame (outputs()); those are then set up
 // (depth-only), binned and rasterised in the camera's view like any geometry,
 // into the technique's target (planar_mask bits, the volume stencil).
 #pragma once
 
+#include "cl/kernel_args.hpp"
 #include "cl/launcher.hpp"
 #include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
@@ -28,14 +29,16 @@ public:
   ShadowGeometryPass(ProgramCache& cache, const FeaturePlan& plan, RasterMode mode, const std::string& name,
                      std::uint32_t per_tri);
   void prepare(cl::Context& ctx, cl::CommandQueue& q, std::uint32_t tri_count);
-  // Once the technique's kernel has written vtx(): the generated triangles
+  // Once the technique's kernel has written outputs(): the generated triangles
   // set up, binned and rasterised into `target` (`scene_vis`: RasterPass's).
   void draw(Launcher& l, ClearPass& clear, BinPass& bin, ViewBuffers& view, clr_ViewParams params,
             const cl::Buffer& target, std::uint32_t pitch, const cl::Buffer* scene_vis = nullptr);
   void report_buffers(std::vector<AllocatedBuffer>& out) const;
 
-  DeviceBuffer<float>& vtx() { return vtx_; } // the clip records, vertex_stride() apart per component
-  std::uint32_t vertex_stride() const { return stride_; }
+  // The technique kernel's outputs in the view `params`: the clip records.
+  kargs::generated_geometry outputs(const clr_ViewParams& params) {
+    return {.view = params, .out = vtx_, .out_stride = stride_, .tri_count = tri_count_};
+  }
   std::uint32_t scene_tris() const { return tri_count_; }
 
 private:

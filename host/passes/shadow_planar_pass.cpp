@@ -28,10 +28,7 @@ void ShadowPlanarPass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std:
                           .stride = scene.vertex_stride,
                           .plane = to_f32x4(in.plane_view),
                           .light = to_f32x4(in.light_view),
-                          .view = params,
-                          .out = geometry_.vtx(),
-                          .out_stride = geometry_.vertex_stride(),
-                          .tri_count = geometry_.scene_tris()}),
+                          .generated = geometry_.outputs(params)}),
            cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   params.mask_bit = in.bit;
   geometry_.draw(l, clear, bin, view, params, mask, pitch);

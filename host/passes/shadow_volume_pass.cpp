@@ -31,10 +31,7 @@ void ShadowVolumePass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, cons
                           .stride = scene.vertex_stride,
                           .light = to_f32x4(in.light_view),
                           .reach = float(in.reach),
-                          .view = params,
-                          .out = geometry_.vtx(),
-                          .out_stride = geometry_.vertex_stride(),
-                          .tri_count = geometry_.scene_tris()}),
+                          .generated = geometry_.outputs(params)}),
            cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   // Z-fail needs every volume face however far: no far plane in this view.
   params.far = std::numeric_limits<float>::infinity();
