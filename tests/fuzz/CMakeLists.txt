@@ -6,7 +6,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "(this is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER})")
 endif()
 file(GLOB scene_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/host/scene/*.cpp")
-add_executable(fuzz_scene fuzz_scene.cpp ${scene_sources})
+# message_text.cpp: the loader's messages (file kinds, shortened values) are
+# shared with the image writers; it needs nothing beyond the standard library.
+add_executable(fuzz_scene fuzz_scene.cpp ${scene_sources} "${PROJECT_SOURCE_DIR}/host/image/message_text.cpp")
 target_include_directories(fuzz_scene PRIVATE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/host"
                                               "${CMAKE_CURRENT_SOURCE_DIR}")
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
