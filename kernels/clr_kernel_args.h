@@ -232,23 +232,24 @@
   VAL(clr_u32, out_stride)                                                                                             \
   VAL(clr_u32, tri_count)
 
-#define CLR_ARGS_planar_project(BUF, VAL, GROUP)                                                                       \
+/* What both shadow-geometry kernels read: the scene's triangles, which
+ * objects cast, the camera view's vertex records and the light. */
+#define CLR_ARGS_caster_geometry(BUF, VAL, GROUP)                                                                      \
   BUF(const uint4, tris)                                                                                               \
-  BUF(const uint, caster) /* per object: 1 = casts onto this plane */                                                  \
+  BUF(const uint, caster) /* per object: 1 = casts (for planar: onto this plane) */                                    \
   BUF(const float, vtx)   /* the camera view's records */                                                              \
   VAL(clr_u32, stride)                                                                                                 \
+  VAL(clr_f32x4, light) /* view-space position (w = 1) or travel direction (w = 0) */
+
+#define CLR_ARGS_planar_project(BUF, VAL, GROUP)                                                                       \
+  GROUP(caster_geometry, casters)                                                                                      \
   VAL(clr_f32x4, plane) /* view-space receiver plane (unit normal, offset) */                                          \
-  VAL(clr_f32x4, light) /* view-space position (w = 1) or travel direction (w = 0) */                                  \
   GROUP(generated_geometry, generated)
 
 #define CLR_ARGS_volume_extrude(BUF, VAL, GROUP)                                                                       \
-  BUF(const uint4, tris)                                                                                               \
+  GROUP(caster_geometry, casters)                                                                                      \
   BUF(const int4, adjacency)                                                                                           \
-  BUF(const uint, caster)                                                                                              \
   BUF(const uint, closed)                                                                                              \
-  BUF(const float, vtx)                                                                                                \
-  VAL(clr_u32, stride)                                                                                                 \
-  VAL(clr_f32x4, light)                                                                                                \
   VAL(clr_f32, reach)                                                                                                  \
   GROUP(generated_geometry, generated)
 

@@ -12,6 +12,7 @@
 #include "image/message_text.hpp"
 #include "image/render_output.hpp"
 #include "reference/reference_command.hpp"
+#include "render/aov.hpp"
 #include "render/feature_plan.hpp"
 #include "render/memory_budget.hpp"
 #include "render/quality_preset.hpp"
@@ -307,7 +308,7 @@ int main(int argc, char** argv) {
   cmd_render->add_option("--height", render.height, "override image.height")->check(CLI::Range(1, kMaxImageSide));
   cmd_render->add_option("--set", render.overrides, "override a scene value: json.path=value");
   cmd_render->add_option("--device", render.device, "OpenCL device: platform:device or a name substring");
-  cmd_render->add_option("--aov", render.aov, "write one quantity instead of the colour");
+  cmd_render->add_option("--aov", render.aov, "write one quantity instead of the colour: " + clr::aov_name_list());
   cmd_render->add_option("--quality", render.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
   cmd_render->add_flag("--stats", render.stats, "print the feature plan, per-stage device times and counters");
@@ -327,7 +328,7 @@ int main(int argc, char** argv) {
   CLI::App* cmd_plan = app.add_subcommand("plan", "print the feature plan: passes, buffers, kernel variants");
   cmd_plan->add_option("scene", plan_scene, "scene file")->required();
   cmd_plan->add_option("--set", plan_overrides, "override a scene value: json.path=value");
-  cmd_plan->add_option("--aov", plan_aov, "plan for an AOV instead of the colour");
+  cmd_plan->add_option("--aov", plan_aov, "plan for an AOV instead of the colour: " + clr::aov_name_list());
   cmd_plan->add_option("--quality", plan_quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
   add_read_limits(cmd_plan, plan_limits);
@@ -355,7 +356,7 @@ int main(int argc, char** argv) {
   cmd_ref->add_option("scene", ref_scene, "scene file")->required();
   cmd_ref->add_option("-o,--output", ref_out, "output image (.png or .exr)")->required();
   cmd_ref->add_option("--set", ref.overrides, "override a scene value: json.path=value");
-  cmd_ref->add_option("--aov", ref_aov, "write one quantity instead of the colour");
+  cmd_ref->add_option("--aov", ref_aov, "write one quantity instead of the colour: " + clr::aov_name_list());
   cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)")
       ->check(CLI::Validator(check_sample_count, "SQUARE"));
   cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");

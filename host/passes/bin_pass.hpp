@@ -1,11 +1,8 @@
 // BinPass (kernels/bin.cl): count, prefix-sum, scatter raster triangles into tiles.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
 #include "passes/clear_pass.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

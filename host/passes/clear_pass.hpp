@@ -2,9 +2,7 @@
 #pragma once
 
 #include "cl/device_buffer.hpp"
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

@@ -8,11 +8,7 @@
 // blends into the shaded opaque colour.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

@@ -3,10 +3,7 @@
 // depth-only views, or coverage counts for tests).
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

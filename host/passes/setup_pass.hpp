@@ -1,11 +1,7 @@
 // SetupPass (kernels/setup.cl): cull, clip, snap and emit raster triangles.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

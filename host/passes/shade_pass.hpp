@@ -1,11 +1,7 @@
 // ShadePass (kernels/shade.cl): colour per sample from the visibility buffer.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

@@ -1,5 +1,7 @@
 #include "passes/shadow_geometry_pass.hpp"
 
+#include "render/view_setup.hpp"
+
 namespace clr {
 
 ShadowGeometryPass::ShadowGeometryPass(ProgramCache& cache, const FeaturePlan& plan, RasterMode mode,
@@ -21,6 +23,15 @@ void ShadowGeometryPass::draw(Launcher& l, ClearPass& clear, BinPass& bin, ViewB
   setup_.enqueue_triangles(l, tris_.buffer(), vtx_.buffer(), stride_, view, params);
   bin.enqueue(l, clear, view, params);
   raster_.enqueue(l, view, params, target, pitch, scene_vis);
+}
+
+kargs::caster_geometry ShadowGeometryPass::casters(const SceneBuffers& scene, const ViewBuffers& view,
+                                                   const cl::Buffer& caster, const glm::dvec4& light_view) {
+  return {.tris = scene.tris,
+          .caster = caster,
+          .vtx = view.vtx,
+          .stride = scene.vertex_stride,
+          .light = to_f32x4(light_view)};
 }
 
 void ShadowGeometryPass::report_buffers(std::vector<AllocatedBuffer>& out) const {

@@ -6,16 +6,12 @@
 // into the technique's target (planar_mask bits, the volume stencil).
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
+#include "passes/pass.hpp"
 #include "passes/raster_pass.hpp"
 #include "passes/setup_pass.hpp"
 #include "render/buffer_sizes.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
 
 #include <string>
 #include <vector>
@@ -39,6 +35,10 @@ public:
   kargs::generated_geometry outputs(const clr_ViewParams& params) {
     return {.view = params, .out = vtx_, .out_stride = stride_, .tri_count = tri_count_};
   }
+  // What the technique's kernel reads: the scene's triangles, the casters
+  // (per object), the camera view's vertex records and the light there.
+  static kargs::caster_geometry casters(const SceneBuffers& scene, const ViewBuffers& view, const cl::Buffer& caster,
+                                        const glm::dvec4& light_view);
   std::uint32_t scene_tris() const { return tri_count_; }
 
 private:

@@ -22,12 +22,8 @@ void ShadowPlanarPass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, std:
                                const PlanarSlotInputs& in, const SceneBuffers& scene, ViewBuffers& view,
                                clr_ViewParams params, const cl::Buffer& mask, std::uint32_t pitch) {
   l.launch("planar",
-           project_.bind({.tris = scene.tris,
-                          .caster = casters_.at(slot_index),
-                          .vtx = view.vtx,
-                          .stride = scene.vertex_stride,
+           project_.bind({.casters = geometry_.casters(scene, view, casters_.at(slot_index).buffer(), in.light_view),
                           .plane = to_f32x4(in.plane_view),
-                          .light = to_f32x4(in.light_view),
                           .generated = geometry_.outputs(params)}),
            cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   params.mask_bit = in.bit;

@@ -4,15 +4,11 @@
 // camera view's vertex stage; shade.cl applies the bit on the slot's receivers.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
 #include "passes/bin_pass.hpp"
 #include "passes/clear_pass.hpp"
+#include "passes/pass.hpp"
 #include "passes/shadow_geometry_pass.hpp"
 #include "render/buffer_sizes.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
 
 namespace clr {
 

@@ -23,13 +23,9 @@ void ShadowVolumePass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, cons
                                const SceneBuffers& scene, ViewBuffers& view, clr_ViewParams params,
                                const cl::Buffer& stencil, const cl::Buffer& scene_vis, std::uint32_t pitch) {
   l.launch("volume",
-           extrude_.bind({.tris = scene.tris,
+           extrude_.bind({.casters = geometry_.casters(scene, view, casters_.buffer(), in.light_view),
                           .adjacency = adjacency_,
-                          .caster = casters_,
                           .closed = closed_,
-                          .vtx = view.vtx,
-                          .stride = scene.vertex_stride,
-                          .light = to_f32x4(in.light_view),
                           .reach = float(in.reach),
                           .generated = geometry_.outputs(params)}),
            cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));

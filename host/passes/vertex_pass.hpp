@@ -2,11 +2,7 @@
 // (Gouraud) and face_light (flat) for the camera view when the plan has them.
 #pragma once
 
-#include "cl/kernel_args.hpp"
-#include "cl/launcher.hpp"
-#include "cl/program_cache.hpp"
-#include "render/feature_plan.hpp"
-#include "render/frame_buffers.hpp"
+#include "passes/pass.hpp"
 
 namespace clr {
 

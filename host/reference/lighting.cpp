@@ -36,7 +36,7 @@ double attenuation(const Emitter& e, double s) {
   if (e.type == LightType::directional)
     return 1.0;
   const double denom = e.attenuation.x + e.attenuation.y * s + e.attenuation.z * s * s;
-  return 1.0 / std::max(denom, ReferenceEpsilons::attenuation_floor);
+  return 1.0 / std::max(denom, ReferenceEpsilons::kAttenuationFloor);
 }
 
 // (cos phi)^exponent inside the cone, 0 outside; 0^0 = 1.

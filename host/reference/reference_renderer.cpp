@@ -24,19 +24,6 @@
 namespace clr::ref {
 namespace {
 
-constexpr std::array<std::pair<Aov, const char*>, 10> kAovNames{{
-    {Aov::color, "color"},
-    {Aov::normal, "normal"},
-    {Aov::depth, "depth"},
-    {Aov::albedo, "albedo"},
-    {Aov::diffuse, "diffuse"},
-    {Aov::specular, "specular"},
-    {Aov::ambient, "ambient"},
-    {Aov::emission, "emission"},
-    {Aov::shadow, "shadow"},
-    {Aov::triangle_id, "triangle-id"},
-}};
-
 struct Scratch {
   std::vector<TriangleRef> refs;
   std::vector<SurfaceHit> hits;
@@ -169,20 +156,6 @@ void render_rows(const Frame& frame, FloatImage& image, std::atomic<int>& next_r
 }
 
 } // namespace
-
-std::optional<Aov> parse_aov(std::string_view name) {
-  for (const auto& [aov, text] : kAovNames)
-    if (name == text)
-      return aov;
-  return std::nullopt;
-}
-
-const char* aov_name(Aov aov) {
-  for (const auto& [value, text] : kAovNames)
-    if (value == aov)
-      return text;
-  return "?";
-}
 
 std::vector<PlannedBuffer> reference_buffers(const Scene& scene) {
   std::uint64_t verts = 0, tris = 0;

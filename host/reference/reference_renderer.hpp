@@ -6,6 +6,7 @@
 #pragma once
 
 #include "image/float_image.hpp"
+#include "render/aov.hpp"
 #include "render/memory_budget.hpp"
 #include "scene/scene.hpp"
 
@@ -17,11 +18,10 @@ namespace clr::ref {
 
 using clr::FloatImage;
 
-// What each pixel holds (docs/aov.md). `color` is the shaded, blended image.
-enum class Aov { color, normal, depth, albedo, diffuse, specular, ambient, emission, shadow, triangle_id };
-
-std::optional<Aov> parse_aov(std::string_view name); // "normal", "triangle-id", ...
-const char* aov_name(Aov aov);
+// What each pixel holds: the rasterizer's list (render/aov.hpp, docs/aov.md).
+using clr::Aov;
+using clr::aov_name;
+using clr::parse_aov;
 
 struct ReferenceOptions {
   Aov aov = Aov::color;
@@ -57,10 +57,10 @@ std::uint64_t reference_work(const Scene& scene, const ReferenceOptions& options
 // Epsilons, as fractions of the diagonal D of the scene's world bounding box
 // (D = 1 for an empty or single-point scene).
 struct ReferenceEpsilons {
-  static constexpr double shadow_offset = 1e-5;      // shadow-ray origin offset along the face normal
-  static constexpr double min_light_distance = 1e-9; // s below this: s = this, l = n
-  static constexpr double on_plane = 1e-5;           // planar_shadows_on_plane_only: |plane distance| <= this
-  static constexpr double attenuation_floor = 1e-12; // kc + kl*s + kq*s^2 is at least this (absolute)
+  static constexpr double kShadowOffset = 1e-5;      // shadow-ray origin offset along the face normal
+  static constexpr double kMinLightDistance = 1e-9;  // s below this: s = this, l = n
+  static constexpr double kOnPlane = 1e-5;           // planar_shadows_on_plane_only: |plane distance| <= this
+  static constexpr double kAttenuationFloor = 1e-12; // kc + kl*s + kq*s^2 is at least this (absolute)
 };
 
 // Linear float RGB, scene.image.width x height, row 0 at the top.

@@ -17,9 +17,9 @@ glm::dvec3 safe_normalize(const glm::dvec3& v, const glm::dvec3& fallback) {
 } // namespace
 
 SurfaceShader::SurfaceShader(const ShadeContext& ctx)
-    : ctx_(ctx), eps_offset_(ReferenceEpsilons::shadow_offset * ctx.world.diagonal),
-      min_distance_(ReferenceEpsilons::min_light_distance * ctx.world.diagonal),
-      on_plane_(ReferenceEpsilons::on_plane * ctx.world.diagonal) {}
+    : ctx_(ctx), eps_offset_(ReferenceEpsilons::kShadowOffset * ctx.world.diagonal),
+      min_distance_(ReferenceEpsilons::kMinLightDistance * ctx.world.diagonal),
+      on_plane_(ReferenceEpsilons::kOnPlane * ctx.world.diagonal) {}
 
 Shading SurfaceShader::model_of(const SurfaceHit& hit) const {
   if (!ctx_.options.follow_shading_model)

@@ -2,6 +2,7 @@
 #include "render/feature_plan.hpp"
 
 #include "clr_shared.h"
+#include "render/aov.hpp"
 #include "render/buffer_sizes.hpp"
 #include "render/capacity_policy.hpp"
 #include "render/scene_geometry.hpp"
@@ -289,16 +290,11 @@ const PlannedProgram& FeaturePlan::program(const std::string& file, const std::s
 }
 
 int aov_code(const std::string& aov) {
-  static const char* names[] = {"color",    "normal",  "depth",    "albedo", "diffuse",
-                                "specular", "ambient", "emission", "shadow", "triangle-id"};
   if (aov.empty())
     return CLR_AOV_COLOR;
-  for (int i = 0; i < 10; ++i)
-    if (aov == names[i])
-      return i;
-  throw std::runtime_error("--aov: unknown AOV '" + aov +
-                           "' (normal, depth, albedo, diffuse, specular, ambient, emission, shadow, "
-                           "triangle-id; see docs/aov.md)");
+  if (std::optional<Aov> known = parse_aov(aov))
+    return int(*known);
+  throw std::runtime_error("--aov: unknown AOV '" + aov + "' (" + aov_name_list() + "; see docs/aov.md)");
 }
 
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout) {

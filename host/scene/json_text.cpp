@@ -19,7 +19,7 @@ namespace jr = json_reader;
 using nlohmann::json;
 
 std::string nested_too_deep() {
-  return "nested more than " + std::to_string(max_json_depth) + " levels deep (the limit for scene files)";
+  return "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep (the limit for scene files)";
 }
 
 // The checks of parse_json_text, from the parser's event stream: the first
@@ -34,7 +34,7 @@ public:
     switch (event) {
     case json::parse_event_t::object_start:
     case json::parse_event_t::array_start:
-      if (stack_.size() >= static_cast<std::size_t>(max_json_depth))
+      if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
         throw SceneError(label_, where(), nested_too_deep());
       stack_.emplace_back().array = event == json::parse_event_t::array_start;
       break;
@@ -123,7 +123,7 @@ void check_json_depth(const json& doc, const std::string& label) {
   auto enter = [&](const json& value) {
     if (!value.is_structured())
       return;
-    if (stack.size() >= static_cast<std::size_t>(max_json_depth)) {
+    if (stack.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
       std::string path;
       for (const Level& l : stack)
         path =

@@ -13,7 +13,7 @@ namespace clr {
 
 // Deepest nesting of arrays and objects a scene document may have (the
 // contract's deepest key, objects[i].transform.matrix[k], is at depth 4).
-constexpr int max_json_depth = 64;
+constexpr int kMaxJsonDepth = 64;
 
 // Parses `text`; `label` names it in messages ("<label>: invalid JSON: ...").
 nlohmann::json parse_json_text(std::string_view text, const std::string& label);
@@ -26,7 +26,7 @@ nlohmann::json parse_json_value(std::string_view text, const std::string& label,
                                 const std::string& base_path);
 
 // Fails when `doc` (built in memory or changed by overrides) nests deeper than
-// max_json_depth. Walks the document without recursion.
+// kMaxJsonDepth. Walks the document without recursion.
 void check_json_depth(const nlohmann::json& doc, const std::string& label);
 
 // A nlohmann exception's message without its "[json.exception.x.y] " prefix, on one line.

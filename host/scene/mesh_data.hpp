@@ -17,18 +17,18 @@ namespace clr {
 
 struct MeshCorner {
   std::uint32_t v = 0;  // position index (0-based)
-  std::uint32_t vn = 0; // normal index (0-based), or MeshData::no_normal
+  std::uint32_t vn = 0; // normal index (0-based), or MeshData::kNoNormal
 };
 
 struct MeshData {
-  static constexpr std::uint32_t no_normal = UINT32_MAX;
-  static constexpr std::uint32_t default_material = UINT32_MAX;
+  static constexpr std::uint32_t kNoNormal = UINT32_MAX;
+  static constexpr std::uint32_t kDefaultMaterial = UINT32_MAX;
 
   std::string label;                                 // the file as messages name it
   std::vector<glm::vec3> positions;                  // in file order
   std::vector<glm::vec3> normals;                    // as written (not renormalised)
   std::vector<std::array<MeshCorner, 3>> triangles;  // faces split as the fan (0, i, i+1)
-  std::vector<std::uint32_t> tri_material;           // per triangle: index into materials, or default_material
+  std::vector<std::uint32_t> tri_material;           // per triangle: index into materials, or kDefaultMaterial
   std::vector<Material> materials;                   // the file's, named "<label>:<name>"
   std::vector<std::filesystem::path> material_files; // the material files read (MTL), in order
   std::vector<std::string> unknown_materials;        // names faces use that no material file defines

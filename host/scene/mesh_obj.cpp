@@ -44,10 +44,10 @@ public:
       throw SceneError(out_.label, "", "contains no faces");
   }
 
-  std::vector<std::uint32_t> tri_usemtl;                    // per triangle: index into usemtl_names, or no_usemtl
+  std::vector<std::uint32_t> tri_usemtl;                    // per triangle: index into usemtl_names, or kNoUsemtl
   std::vector<std::string> usemtl_names;                    // in order of first use
   std::vector<std::pair<std::size_t, std::string>> mtllibs; // (line, rest of line)
-  static constexpr std::uint32_t no_usemtl = UINT32_MAX;
+  static constexpr std::uint32_t kNoUsemtl = UINT32_MAX;
 
 private:
   [[noreturn]] void fail(const std::string& reason) const { throw SceneError(out_.label, lt::line_at(line_), reason); }
@@ -116,7 +116,7 @@ private:
       fail("face vertex " + quote(tok) + " is malformed (expected v, v/vt, v//vn or v/vt/vn)");
     MeshCorner c;
     c.v = reference(tok.substr(0, s1), v_, tok);
-    c.vn = MeshData::no_normal;
+    c.vn = MeshData::kNoNormal;
     if (slashes == 0)
       return note_missing_normal(c);
     const std::string_view vt = tok.substr(s1 + 1, slashes == 2 ? s2 - s1 - 1 : std::string_view::npos);
@@ -166,7 +166,7 @@ private:
   lt::Words tok_;
   std::vector<MeshCorner> corners_;
   IndexKind v_{"vertex"}, vt_{"texture coordinate"}, vn_{"normal"};
-  std::uint32_t current_material_ = no_usemtl;
+  std::uint32_t current_material_ = kNoUsemtl;
 };
 
 std::string child_label(const std::string& obj_label, const std::string& name) {
@@ -218,22 +218,22 @@ void load_materials(const ObjScanner& scan, const fs::path& dir, MeshData& obj, 
 }
 
 // Per triangle: its usemtl name resolved to an index into obj.materials (or
-// default_material, the name then listed in obj.unknown_materials).
+// kDefaultMaterial, the name then listed in obj.unknown_materials).
 void resolve_usemtl(const ObjScanner& scan, MeshData& obj) {
   std::vector<std::uint32_t> index;
   for (const std::string& name : scan.usemtl_names) {
     const std::string full = obj.label + ":" + name;
-    std::uint32_t found = MeshData::default_material;
+    std::uint32_t found = MeshData::kDefaultMaterial;
     for (std::size_t i = 0; i < obj.materials.size(); ++i)
       if (obj.materials[i].name == full)
         found = static_cast<std::uint32_t>(i);
-    if (found == MeshData::default_material && !name.empty())
+    if (found == MeshData::kDefaultMaterial && !name.empty())
       obj.unknown_materials.push_back(name);
     index.push_back(found);
   }
   obj.tri_material.reserve(scan.tri_usemtl.size());
   for (const std::uint32_t m : scan.tri_usemtl)
-    obj.tri_material.push_back(m == ObjScanner::no_usemtl ? MeshData::default_material : index[m]);
+    obj.tri_material.push_back(m == ObjScanner::kNoUsemtl ? MeshData::kDefaultMaterial : index[m]);
 }
 
 } // namespace

@@ -27,12 +27,12 @@ std::uint64_t triangle_count(const jr::Object& o, const std::string& kind) {
   if (kind == "cube")
     return 12;
   const auto seg = static_cast<std::uint64_t>(count(o, "segments",
-                                                    kind == "sphere"  ? d::sphere_segments
-                                                    : kind == "torus" ? d::torus_segments
-                                                                      : d::cylinder_segments));
+                                                    kind == "sphere"  ? d::kSphereSegments
+                                                    : kind == "torus" ? d::kTorusSegments
+                                                                      : d::kCylinderSegments));
   if (kind == "cylinder")
     return 4 * seg;
-  const auto rings = static_cast<std::uint64_t>(count(o, "rings", kind == "sphere" ? d::sphere_rings : d::torus_rings));
+  const auto rings = static_cast<std::uint64_t>(count(o, "rings", kind == "sphere" ? d::kSphereRings : d::kTorusRings));
   return kind == "sphere" ? 2 * seg * (rings - 1) : 2 * seg * rings;
 }
 
@@ -42,14 +42,14 @@ Mesh plane(const jr::Object& o) {
     const double s = size->number();
     return make_plane(s, s);
   }
-  const std::vector<double> s = size ? size->numbers() : std::vector<double>(2, d::plane_size);
+  const std::vector<double> s = size ? size->numbers() : std::vector<double>(2, d::kPlaneSize);
   return make_plane(s[0], s[1]);
 }
 
 Mesh cube(const jr::Object& o) {
   const auto size = o.get("size");
   if (!size)
-    return make_cube(glm::dvec3(d::cube_size));
+    return make_cube(glm::dvec3(d::kCubeSize));
   if (size->is_number())
     return make_cube(glm::dvec3(size->number()));
   const std::vector<double> s = size->numbers();
@@ -59,9 +59,9 @@ Mesh cube(const jr::Object& o) {
 } // namespace
 
 void PrimitiveGenerator::spend(const jr::Object& o, std::uint64_t triangles) {
-  if (used_ + triangles > d::max_scene_triangles)
+  if (used_ + triangles > d::kMaxSceneTriangles)
     o.node().fail(std::to_string(triangles) + " triangles would bring the scene's primitives to " +
-                  std::to_string(used_ + triangles) + ", over the limit of " + std::to_string(d::max_scene_triangles));
+                  std::to_string(used_ + triangles) + ", over the limit of " + std::to_string(d::kMaxSceneTriangles));
   used_ += triangles;
 }
 
@@ -72,13 +72,13 @@ Mesh PrimitiveGenerator::generate(const jr::Object& o, const std::string& kind) 
   if (kind == "cube")
     return cube(o);
   if (kind == "sphere")
-    return make_sphere(positive(o, "radius", d::sphere_radius), count(o, "segments", d::sphere_segments),
-                       count(o, "rings", d::sphere_rings));
+    return make_sphere(positive(o, "radius", d::kSphereRadius), count(o, "segments", d::kSphereSegments),
+                       count(o, "rings", d::kSphereRings));
   if (kind == "torus")
-    return make_torus(positive(o, "radius", d::torus_radius), positive(o, "tube", d::torus_tube),
-                      count(o, "segments", d::torus_segments), count(o, "rings", d::torus_rings));
-  return make_cylinder(positive(o, "radius", d::cylinder_radius), positive(o, "height", d::cylinder_height),
-                       count(o, "segments", d::cylinder_segments));
+    return make_torus(positive(o, "radius", d::kTorusRadius), positive(o, "tube", d::kTorusTube),
+                      count(o, "segments", d::kTorusSegments), count(o, "rings", d::kTorusRings));
+  return make_cylinder(positive(o, "radius", d::kCylinderRadius), positive(o, "height", d::kCylinderHeight),
+                       count(o, "segments", d::kCylinderSegments));
 }
 
 } // namespace clr

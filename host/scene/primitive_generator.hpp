@@ -1,7 +1,7 @@
 // A primitive object's mesh from its JSON parameters (defaults and generators
 // in primitives.hpp), under the scene's triangle budget: the triangles of all
 // distinct primitive meshes of one scene may not exceed
-// primitive_defaults::max_scene_triangles, checked before any allocation (a
+// primitive_defaults::kMaxSceneTriangles, checked before any allocation (a
 // few maximal tessellations would otherwise need tens of GB).
 #pragma once
 

@@ -12,7 +12,7 @@
 namespace clr {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 struct Builder {
   Mesh mesh;
@@ -79,7 +79,7 @@ Mesh make_sphere(double radius, int segments, int rings) {
   for (int i = 1; i < rings; ++i) {
     const double theta = std::numbers::pi * i / rings;
     for (int j = 0; j < segments; ++j) {
-      const glm::dvec3 n = std::sin(theta) * around_y(two_pi * j / segments) + glm::dvec3(0, std::cos(theta), 0);
+      const glm::dvec3 n = std::sin(theta) * around_y(kTwoPi * j / segments) + glm::dvec3(0, std::cos(theta), 0);
       b.vertex(radius * n, n);
     }
   }
@@ -96,9 +96,9 @@ Mesh make_sphere(double radius, int segments, int rings) {
 Mesh make_torus(double radius, double tube, int segments, int rings) {
   Builder b;
   for (int i = 0; i < segments; ++i) {
-    const glm::dvec3 radial = around_y(two_pi * i / segments);
+    const glm::dvec3 radial = around_y(kTwoPi * i / segments);
     for (int j = 0; j < rings; ++j) {
-      const double v = two_pi * j / rings;
+      const double v = kTwoPi * j / rings;
       const glm::dvec3 n = std::cos(v) * radial + glm::dvec3(0, std::sin(v), 0);
       b.vertex(radius * radial + tube * n, n);
     }
@@ -115,7 +115,7 @@ Mesh make_cylinder(double radius, double height, int segments) {
   const double h = height / 2;
   const std::uint32_t side = 0; // side vertex (bottom j) = 2j, (top j) = 2j + 1
   for (int j = 0; j < segments; ++j) {
-    const glm::dvec3 n = around_y(two_pi * j / segments);
+    const glm::dvec3 n = around_y(kTwoPi * j / segments);
     b.vertex(radius * n + glm::dvec3(0, -h, 0), n);
     b.vertex(radius * n + glm::dvec3(0, h, 0), n);
   }
@@ -127,7 +127,7 @@ Mesh make_cylinder(double radius, double height, int segments) {
     const glm::dvec3 n(0, y > 0 ? 1 : -1, 0);
     const auto centre = b.vertex({0, y, 0}, n);
     for (int j = 0; j < segments; ++j)
-      b.vertex(radius * around_y(two_pi * j / segments) + glm::dvec3(0, y, 0), n);
+      b.vertex(radius * around_y(kTwoPi * j / segments) + glm::dvec3(0, y, 0), n);
     auto rim = [&](int j) { return centre + 1 + static_cast<std::uint32_t>(j % segments); };
     for (int j = 0; j < segments; ++j) {
       if (y > 0)

@@ -14,23 +14,23 @@ namespace clr {
 // Defaults (docs/scene-format-extensions.md): every default primitive exactly
 // fills the cube [-1, 1]^3, and tessellation limits keep meshes sane.
 namespace primitive_defaults {
-constexpr double plane_size = 2.0; // [sx, sz]
-constexpr double cube_size = 2.0;  // edge length per axis
-constexpr double sphere_radius = 1.0;
-constexpr int sphere_segments = 32;   // slices around the y axis
-constexpr int sphere_rings = 16;      // bands from pole to pole
-constexpr double torus_radius = 0.75; // axis (y) to the centre of the tube
-constexpr double torus_tube = 0.25;   // radius of the tube
-constexpr int torus_segments = 48;    // steps around the y axis
-constexpr int torus_rings = 16;       // steps around the tube
-constexpr double cylinder_radius = 1.0;
-constexpr double cylinder_height = 2.0; // centred: y in [-height/2, height/2]
-constexpr int cylinder_segments = 32;
-constexpr int max_segments = 4096; // upper bound for segments and rings
+constexpr double kPlaneSize = 2.0; // [sx, sz]
+constexpr double kCubeSize = 2.0;  // edge length per axis
+constexpr double kSphereRadius = 1.0;
+constexpr int kSphereSegments = 32;   // slices around the y axis
+constexpr int kSphereRings = 16;      // bands from pole to pole
+constexpr double kTorusRadius = 0.75; // axis (y) to the centre of the tube
+constexpr double kTorusTube = 0.25;   // radius of the tube
+constexpr int kTorusSegments = 48;    // steps around the y axis
+constexpr int kTorusRings = 16;       // steps around the tube
+constexpr double kCylinderRadius = 1.0;
+constexpr double kCylinderHeight = 2.0; // centred: y in [-height/2, height/2]
+constexpr int kCylinderSegments = 32;
+constexpr int kMaxSegments = 4096; // upper bound for segments and rings
 // Upper bound for the triangles of all distinct primitive meshes of one scene:
 // any single primitive fits (a 4096 x 4096 torus has exactly 2^25), several
 // maximal ones do not (each needs ~1.5 GB while loading).
-constexpr unsigned long long max_scene_triangles = 1ull << 25;
+constexpr unsigned long long kMaxSceneTriangles = 1ull << 25;
 } // namespace primitive_defaults
 
 // y = 0 plane, normal +y, x in [-sx/2, sx/2], z in [-sz/2, sz/2]: 4 vertices, 2 triangles.

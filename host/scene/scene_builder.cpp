@@ -185,7 +185,7 @@ std::string SceneBuilder::primitive_geometry(const jr::Object& o, const std::str
     g.primitive = primitives_.generate(o, kind);
     if (normals != NormalSource::file_or_area && normals != NormalSource::mesh)
       weld_and_recompute_normals(*g.primitive, weighting_of(normals));
-    std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(), MeshData::default_material);
+    std::fill(g.primitive->tri_material.begin(), g.primitive->tri_material.end(), MeshData::kDefaultMaterial);
     geometry_.emplace(key, std::move(g));
   }
   return key;
@@ -202,7 +202,7 @@ std::shared_ptr<const Mesh> SceneBuilder::final_mesh(const PendingObject& p) {
   const Geometry& g = geometry_.at(p.geometry);
   Mesh mesh = g.file ? build_mesh(*g.file, p.normals) : *g.primitive;
   for (std::uint32_t& m : mesh.tri_material)
-    m = m == MeshData::default_material ? default_material_ : g.material_base + m;
+    m = m == MeshData::kDefaultMaterial ? default_material_ : g.material_base + m;
   auto shared = std::make_shared<const Mesh>(std::move(mesh));
   meshes_.emplace(key, shared);
   return shared;

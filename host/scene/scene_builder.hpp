@@ -50,7 +50,7 @@ private:
   struct Geometry {
     std::optional<MeshData> file;
     std::uint32_t material_base = 0;
-    std::optional<Mesh> primitive; // tri_material = MeshData::default_material
+    std::optional<Mesh> primitive; // tri_material = MeshData::kDefaultMaterial
   };
 
   std::string primitive_kind(const json_reader::Node& node) const;

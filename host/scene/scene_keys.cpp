@@ -17,19 +17,19 @@ namespace {
 namespace jr = json_reader;
 using K = jr::ValueKind;
 
-constexpr double max_side = 16384;
+constexpr double kMaxSide = 16384;
 
 namespace vl = value_limits;
 
 const jr::Range any = {};
 // Numbers the kernels use as floats: a nonzero value may not underflow.
 const jr::Range unit = jr::in_float(jr::closed(0, 1));
-const jr::Range non_negative = jr::in_float(jr::closed(0, vl::max_float));
-const jr::Range positive = jr::in_float(jr::left_open(0, vl::max_float));
-const jr::Range radiance = jr::in_float(jr::closed(0, vl::max_radiance));
+const jr::Range non_negative = jr::in_float(jr::closed(0, vl::kMaxFloat));
+const jr::Range positive = jr::in_float(jr::left_open(0, vl::kMaxFloat));
+const jr::Range radiance = jr::in_float(jr::closed(0, vl::kMaxRadiance));
 // World-space coordinates and lengths.
-const jr::Range coordinate = jr::closed(-vl::max_coordinate, vl::max_coordinate);
-const jr::Range length = jr::in_float(jr::left_open(0, vl::max_coordinate));
+const jr::Range coordinate = jr::closed(-vl::kMaxCoordinate, vl::kMaxCoordinate);
+const jr::Range length = jr::in_float(jr::left_open(0, vl::kMaxCoordinate));
 
 KeySpec vector3(std::string_view name, const jr::Range& range = {}) {
   return {name, K::numbers, range, 3};
@@ -39,8 +39,8 @@ const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object}, {"c
                              {"materials", K::object}, {"lights", K::array}, {"objects", K::array},
                              {"render", K::object}};
 
-const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, max_side)},
-                              {"height", K::integer, jr::closed(1, max_side)},
+const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, kMaxSide)},
+                              {"height", K::integer, jr::closed(1, kMaxSide)},
                               {"background", K::colour, radiance}};
 
 const KeySpec camera_keys[] = {vector3("eye", coordinate),
@@ -87,7 +87,7 @@ const auto directional_keys = light_subset<5>({"type", "color", "intensity", "di
 
 const KeySpec shadow_keys[] = {{"method", K::text},
                                {"resolution", K::integer, jr::closed(16, 16384)},
-                               {"bias", K::number, jr::in_float(jr::closed(0, vl::max_coordinate))},
+                               {"bias", K::number, jr::in_float(jr::closed(0, vl::kMaxCoordinate))},
                                {"pcf", K::integer, jr::closed(1, 32)},
                                {"plane", K::numbers, any, 4},
                                {"area", K::object}};
@@ -97,31 +97,31 @@ const KeySpec area_keys[] = {{"size", K::numbers, length, 2}, {"samples", K::int
 const KeySpec transform_keys[] = {
     vector3("translate", coordinate),
     {"rotate", K::numbers, any, 4},
-    {"scale", K::number_or_numbers, jr::closed(-vl::max_transform_scale, vl::max_transform_scale), 3},
+    {"scale", K::number_or_numbers, jr::closed(-vl::kMaxTransformScale, vl::kMaxTransformScale), 3},
     {"matrix", K::numbers, any, 16}};
 
 // Objects: their own keys, then the parameters of their primitive.
-constexpr std::size_t object_key_count = 8;
-constexpr std::array<KeySpec, object_key_count> object_keys = {{{"mesh", K::text},
-                                                                {"primitive", K::text},
-                                                                {"material", K::text},
-                                                                {"transform", K::object},
-                                                                {"shading", K::text},
-                                                                {"normals", K::text},
-                                                                {"cull", K::text},
-                                                                {"casts_shadows", K::boolean}}};
+constexpr std::size_t kObjectKeyCount = 8;
+constexpr std::array<KeySpec, kObjectKeyCount> kObjectKeys = {{{"mesh", K::text},
+                                                               {"primitive", K::text},
+                                                               {"material", K::text},
+                                                               {"transform", K::object},
+                                                               {"shading", K::text},
+                                                               {"normals", K::text},
+                                                               {"cull", K::text},
+                                                               {"casts_shadows", K::boolean}}};
 
 constexpr KeySpec segments(int min) {
-  return {"segments", K::integer, jr::Range{double(min), double(primitive_defaults::max_segments)}};
+  return {"segments", K::integer, jr::Range{double(min), double(primitive_defaults::kMaxSegments)}};
 }
 constexpr KeySpec rings(int min) {
-  return {"rings", K::integer, jr::Range{double(min), double(primitive_defaults::max_segments)}};
+  return {"rings", K::integer, jr::Range{double(min), double(primitive_defaults::kMaxSegments)}};
 }
 
-template <std::size_t N> constexpr std::array<KeySpec, object_key_count + N> with_parameters(std::array<KeySpec, N> p) {
-  std::array<KeySpec, object_key_count + N> out;
-  std::copy(object_keys.begin(), object_keys.end(), out.begin());
-  std::copy(p.begin(), p.end(), out.begin() + object_key_count);
+template <std::size_t N> constexpr std::array<KeySpec, kObjectKeyCount + N> with_parameters(std::array<KeySpec, N> p) {
+  std::array<KeySpec, kObjectKeyCount + N> out;
+  std::copy(kObjectKeys.begin(), kObjectKeys.end(), out.begin());
+  std::copy(p.begin(), p.end(), out.begin() + kObjectKeyCount);
   return out;
 }
 
@@ -151,7 +151,7 @@ const NamedKeys light_types[] = {{"ambient", {"lights[] ambient", ambient_keys}}
                                  {"directional", {"lights[] directional", directional_keys}},
                                  {"spot", {"lights[] spot", light_keys}}};
 const NamedKeys object_kinds[] = {
-    {"mesh", {"objects[] mesh", object_keys}},  {"plane", {"objects[] plane", plane_keys}},
+    {"mesh", {"objects[] mesh", kObjectKeys}},  {"plane", {"objects[] plane", plane_keys}},
     {"cube", {"objects[] cube", cube_keys}},    {"sphere", {"objects[] sphere", sphere_keys}},
     {"torus", {"objects[] torus", torus_keys}}, {"cylinder", {"objects[] cylinder", cylinder_keys}}};
 
@@ -175,12 +175,12 @@ std::span<const KeySpec> light(std::string_view type) {
 }
 
 std::span<const KeySpec> object(std::string_view kind) {
-  return find(object_kinds, kind, object_keys);
+  return find(object_kinds, kind, kObjectKeys);
 }
 
 std::vector<std::string_view> primitive_parameters(std::string_view kind) {
   std::vector<std::string_view> out;
-  for (const KeySpec& k : object(kind).subspan(object_key_count))
+  for (const KeySpec& k : object(kind).subspan(kObjectKeyCount))
     out.push_back(k.name);
   return out;
 }

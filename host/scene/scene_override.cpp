@@ -66,8 +66,8 @@ template <class Fail> std::vector<PathSegment> parse_override_path(const std::st
   }
   if (segments.empty())
     fail("empty path (expected path=value, e.g. render.samples=4)");
-  if (segments.size() > static_cast<std::size_t>(max_json_depth))
-    fail("the path has more than " + std::to_string(max_json_depth) + " parts (the nesting limit for scene files)");
+  if (segments.size() > static_cast<std::size_t>(kMaxJsonDepth))
+    fail("the path has more than " + std::to_string(kMaxJsonDepth) + " parts (the nesting limit for scene files)");
   return segments;
 }
 

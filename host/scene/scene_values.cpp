@@ -24,7 +24,7 @@ double peak_attenuation(const Light& l) {
   if (l.type == LightType::ambient || l.type == LightType::directional)
     return 1;
   const double kc = static_cast<float>(l.attenuation.x), kl = static_cast<float>(l.attenuation.y),
-               kq = static_cast<float>(l.attenuation.z), d = vl::min_light_distance;
+               kq = static_cast<float>(l.attenuation.z), d = vl::kMinLightDistance;
   return 1.0 / (kc + kl * d + kq * d * d);
 }
 
@@ -41,15 +41,15 @@ void check_light_radiance(const Scene& scene) {
     if (!std::isfinite(peak))
       throw SceneError(scene.path, light_path(i), "color x intensity overflows float");
     total += peak * peak_attenuation(l);
-    if (!(total <= vl::max_radiance))
+    if (!(total <= vl::kMaxRadiance))
       throw SceneError(scene.path, light_path(i),
                        "the lights' peak radiance (color x intensity" +
                            std::string(l.type == LightType::point || l.type == LightType::spot
                                            ? " x attenuation at the shader's minimum distance " +
-                                                 format_number(vl::min_light_distance)
+                                                 format_number(vl::kMinLightDistance)
                                            : "") +
                            ", summed over the lights so far) reaches " + format_approx(total) + ", over the limit of " +
-                           format_number(vl::max_radiance) +
+                           format_number(vl::kMaxRadiance) +
                            " (sums over lights and samples must stay finite in float)");
   }
 }
@@ -79,10 +79,10 @@ void check_object_extents(const Scene& scene) {
     if (!scene.objects[i].mesh)
       continue;
     const double extent = world_extent(scene.objects[i]);
-    if (!(extent <= vl::max_coordinate))
+    if (!(extent <= vl::kMaxCoordinate))
       throw SceneError(scene.path, "objects[" + std::to_string(i) + "]",
                        "reaches " + format_number(extent) + " in world space, beyond the limit of +-" +
-                           format_number(vl::max_coordinate) +
+                           format_number(vl::kMaxCoordinate) +
                            " for coordinates (distances squared must stay finite in float)");
   }
 }
@@ -103,7 +103,7 @@ void check_transform_scale(const glm::dmat4& model, const std::string& file, con
   const double grow = max_element(linear);
   // inverse(L) = inverse(L / g) / g: the determinant of L itself may underflow.
   const double shrink = grow > 0 ? max_element(glm::inverse(linear / grow)) / grow : HUGE_VAL;
-  const double limit = vl::max_transform_scale;
+  const double limit = vl::kMaxTransformScale;
   if (!(grow <= limit))
     throw SceneError(file, where,
                      "scales by up to " + format_approx(grow) + ", over the limit of " + format_number(limit));

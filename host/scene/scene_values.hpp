@@ -16,7 +16,7 @@ namespace clr {
 void check_scene_values(const Scene& scene);
 
 // Throws SceneError(file, where, ...) when `model`'s 3x3 part or its inverse
-// has an element over value_limits::max_transform_scale.
+// has an element over value_limits::kMaxTransformScale.
 void check_transform_scale(const glm::dmat4& model, const std::string& file, const std::string& where);
 
 } // namespace clr

@@ -39,9 +39,9 @@ glm::dvec4 parse_plane(const jr::Node& node) {
     node.fail("the plane normal (a, b, c) has zero length");
   const double len = m * glm::length(n / m);
   const double d = v[3] / len; // the plane's distance from the origin
-  if (!(std::abs(d) <= value_limits::max_coordinate))
+  if (!(std::abs(d) <= value_limits::kMaxCoordinate))
     node.fail("the plane lies " + format_number(std::abs(d)) + " from the origin, beyond the limit of " +
-              format_number(value_limits::max_coordinate) + " for coordinates");
+              format_number(value_limits::kMaxCoordinate) + " for coordinates");
   return glm::dvec4(n / len, d);
 }
 

@@ -8,7 +8,7 @@ namespace {
 
 namespace keys = scene_keys;
 
-constexpr long long max_image_samples = 1LL << 28; // width * height * samples
+constexpr long long kMaxImageSamples = 1LL << 28; // width * height * samples
 
 void parse_projection(const jr::Object& o, Camera& c) {
   const auto projection = o.get("projection");
@@ -76,10 +76,10 @@ Image parse_image(const jr::Node& node) {
 
 void check_image_size(const jr::Node& node, const Image& image, const Render& render) {
   const long long samples = 1LL * image.width * image.height * render.samples;
-  if (samples > max_image_samples)
+  if (samples > kMaxImageSamples)
     node.fail(std::to_string(image.width) + " x " + std::to_string(image.height) + " pixels x " +
               std::to_string(render.samples) + " samples is an absurd image size (" + std::to_string(samples) +
-              " samples; at most 2^28 = " + std::to_string(max_image_samples) + ")");
+              " samples; at most 2^28 = " + std::to_string(kMaxImageSamples) + ")");
 }
 
 Camera parse_camera(const jr::Node& node) {

@@ -11,26 +11,26 @@ namespace clr::value_limits {
 
 // Smallest magnitude of a nonzero value converted to float: below it the
 // value underflows (to a denormal, which the kernels may flush, or to 0).
-constexpr double min_float = FLT_MIN;
-constexpr double max_float = FLT_MAX;
+constexpr double kMinFloat = FLT_MIN;
+constexpr double kMaxFloat = FLT_MAX;
 
 // Radiance-like values (light colours and intensities, the background) and
 // the lights' summed peak radiance: sums over lights, samples and
 // transparency layers then stay finite in float with a factor 3e8 to spare.
-constexpr double max_radiance = 1e30;
+constexpr double kMaxRadiance = 1e30;
 
 // World-space coordinates (the camera, lights, every object's extent) and
 // world-space lengths: squared distances (1e30) stay finite in float, and
 // so do projections of them.
-constexpr double max_coordinate = 1e15;
+constexpr double kMaxCoordinate = 1e15;
 
 // Largest element of an object transform's 3x3 part and of its inverse (the
 // normal transform): normals stay finite in float.
-constexpr double max_transform_scale = 1e15;
+constexpr double kMaxTransformScale = 1e15;
 
 // The distance below which the shader clamps a point light's distance
 // (CLR_MIN_LIGHT_DISTANCE in kernels/lib/lighting.clh): attenuation is
 // largest there.
-constexpr double min_light_distance = 1e-6;
+constexpr double kMinLightDistance = 1e-6;
 
 } // namespace clr::value_limits

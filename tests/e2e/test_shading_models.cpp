@@ -253,7 +253,7 @@ TEST(Aov, EveryAovAgreesWithTheReference) {
                        ref::Aov::emission, ref::Aov::shadow}) {
     ref::ReferenceOptions ro;
     ro.aov = aov;
-    float err = max_interior_error(s, render(s, ref::aov_name(aov)), ro);
+    float err = max_interior_error(s, render(s, std::string(ref::aov_name(aov))), ro);
     EXPECT_LT(err, 2e-4f) << ref::aov_name(aov);
   }
 }

@@ -33,8 +33,8 @@ RayReference stable_reference(const Scene& s, double delta) {
   return ref;
 }
 
-double float_position_delta(double max_coordinate) {
-  return 4.0 * max_coordinate / 16777216.0;
+double float_position_delta(double kMaxCoordinate) {
+  return 4.0 * kMaxCoordinate / 16777216.0;
 }
 
 // Coverage equals the stable reference wherever that is unambiguous; returns

@@ -87,8 +87,8 @@ TEST(SceneMeshObj, AllIndexForms) {
   ASSERT_EQ(obj.triangles.size(), 5u);
   for (const auto& t : obj.triangles)
     EXPECT_EQ(glm::uvec3(t[0].v, t[1].v, t[2].v), glm::uvec3(0, 1, 2));
-  EXPECT_EQ(obj.triangles[0][0].vn, MeshData::no_normal);
-  EXPECT_EQ(obj.triangles[1][2].vn, MeshData::no_normal);
+  EXPECT_EQ(obj.triangles[0][0].vn, MeshData::kNoNormal);
+  EXPECT_EQ(obj.triangles[1][2].vn, MeshData::kNoNormal);
   EXPECT_EQ(obj.triangles[2][2].vn, 2u);
   EXPECT_EQ(obj.triangles[4][1].vn, 1u);
   EXPECT_EQ(obj.first_corner_without_normal, "line 10");
@@ -192,13 +192,13 @@ TEST(SceneMeshObj, MtlMapping) {
   EXPECT_EQ(obj.materials[4].name, "mtl.obj:with spaces in name");
   // Per triangle: the quad (before any usemtl) uses the default, then one each.
   EXPECT_EQ(obj.tri_material,
-            (std::vector<std::uint32_t>{MeshData::default_material, MeshData::default_material, 0, 1, 2, 3, 4}));
+            (std::vector<std::uint32_t>{MeshData::kDefaultMaterial, MeshData::kDefaultMaterial, 0, 1, 2, 3, 4}));
   EXPECT_TRUE(obj.unknown_materials.empty());
 }
 
 TEST(SceneMeshObj, UnknownUsemtlUsesDefaultMaterial) {
   const MeshData obj = load_text("unknown_mtl", std::string(test::small_obj()) + "usemtl nothing\nf 1 2 3\n");
-  EXPECT_EQ(obj.tri_material.back(), MeshData::default_material);
+  EXPECT_EQ(obj.tri_material.back(), MeshData::kDefaultMaterial);
   EXPECT_EQ(obj.unknown_materials, std::vector<std::string>{"nothing"});
 }
 
