@@ -8,6 +8,7 @@
 #include "passes/setup_pass.hpp"
 #include "passes/shade_pass.hpp"
 #include "passes/vertex_pass.hpp"
+#include "render/scene_motion.hpp"
 #include "render/shadow_passes.hpp"
 #include "scene/scene_indices.hpp"
 
@@ -76,6 +77,29 @@ void RenderPipeline::prepare(const Scene& s) {
   stats_.plan = plan_.describe();
   stats_.prepare_ms = ms_since(t0);
   stats_.compile = cache_.stats();
+}
+
+// The lights and object records are written per frame already (Staged), so a
+// moved scene needs its shadow plan again (light views, volume reach, the
+// directional maps fitted to the moved bounds), and a slot's maps are
+// rebuilt only when its light views changed or a shadow caster moved.
+void RenderPipeline::update(const Scene& s) {
+  if (!scene_ || !differs_only_in_motion(*scene_, s))
+    return prepare(s);
+  FeaturePlan next =
+      make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap}, geometry_layout(geometry_));
+  if (!same_plan_structure(plan_, next))
+    return prepare(s);
+  const std::vector<bool> unchanged = unchanged_shadow_maps(*scene_, plan_, s, next);
+  for (std::size_t slot = 0; slot < unchanged.size(); ++slot)
+    if (!unchanged[slot])
+      shadows_->invalidate_map(slot);
+  plan_.shadows = std::move(next.shadows); // the passes read the plan they were built from
+  scene_->camera = s.camera;
+  scene_->lights = s.lights;
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    scene_->objects[i].model = s.objects[i].model;
+  scene_->animation = s.animation;
 }
 
 clr_ViewParams RenderPipeline::camera_params(const Camera& camera) const {

@@ -38,6 +38,8 @@ public:
   RenderPipeline& operator=(const RenderPipeline&) = delete;
 
   void prepare(const Scene& scene);
+  // Renderer::update: the moved scene's records, or prepare() when more changed.
+  void update(const Scene& scene);
   bool prepared() const { return scene_.has_value(); }
   const Scene& scene() const { return *scene_; }
   RenderResult render_frame(const Camera& camera, const Renderer::FrameOptions& frame);

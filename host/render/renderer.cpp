@@ -36,6 +36,10 @@ void Renderer::prepare(const Scene& scene) {
   host_memory_checked([&] { impl_->pipeline.prepare(scene); });
 }
 
+void Renderer::update(const Scene& scene) {
+  host_memory_checked([&] { impl_->pipeline.update(scene); });
+}
+
 RenderResult Renderer::render_frame(const Camera* camera) {
   return render_frame(camera, FrameOptions{});
 }

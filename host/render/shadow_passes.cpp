@@ -46,7 +46,7 @@ ShadowPasses::~ShadowPasses() = default;
 
 void ShadowPasses::prepare(cl::Context& ctx, cl::CommandQueue& q, const Scene& scene, const SceneGeometry& geometry,
                            std::uint32_t tri_count) {
-  maps_valid_ = false;
+  maps_valid_.clear();
   map_stages_.clear();
   for (const ShadowSlot& s : plan_.shadows.slots)
     map_stages_.push_back(map_stage_name(scene, s));
@@ -124,10 +124,14 @@ void ShadowPasses::reserve(cl::Context& ctx, const FrameBufferSizes& sizes) {
 
 // Depth-only pipeline for every shadow-map face, into its part of the atlas.
 void ShadowPasses::enqueue_maps(const ShadowFrame& f, const FrameCapacities& caps) {
-  if (maps_valid_ || !depth_vertex_)
+  if (!depth_vertex_)
     return;
   std::size_t face_index = 0;
-  for (std::size_t slot = 0; slot < plan_.shadows.slots.size(); ++slot)
+  for (std::size_t slot = 0; slot < plan_.shadows.slots.size(); ++slot) {
+    if (slot < maps_valid_.size() && maps_valid_[slot]) {
+      face_index += plan_.shadows.slots[slot].faces.size();
+      continue;
+    }
     for (const ShadowFace& face : plan_.shadows.slots[slot].faces) {
       f.views.select_view(f.layout.shadow_face(face_index), f.objects);
       clr_ViewParams params = with_capacities(face.params, f.scene.tri_count, caps);
@@ -142,6 +146,7 @@ void ShadowPasses::enqueue_maps(const ShadowFrame& f, const FrameCapacities& cap
       depth_raster_->enqueue(f.l, f.views, params, target, face.params.width, nullptr, &tile_state);
       ++face_index;
     }
+  }
 }
 
 // After the camera's vertex stage: each planar slot's projected casters into planar_mask.

@@ -52,10 +52,14 @@ public:
   // The camera-dependent records (camera view -> light), written without blocking.
   void upload_records(cl::Context& ctx, cl::CommandQueue& q, const glm::dmat4& camera_view);
   void reserve(cl::Context& ctx, const FrameBufferSizes& sizes);
-  void invalidate_maps() { maps_valid_ = false; }
-  void maps_built() { maps_valid_ = true; }
+  void invalidate_maps() { maps_valid_.clear(); }
+  void invalidate_map(std::size_t slot) {
+    if (slot < maps_valid_.size())
+      maps_valid_[slot] = false;
+  }
+  void maps_built() { maps_valid_.assign(plan_.shadows.slots.size(), true); }
 
-  // Every shadow-map face, unless the atlas still holds them.
+  // Every shadow-map face of the slots whose maps the atlas does not hold.
   void enqueue_maps(const ShadowFrame& f, const FrameCapacities& caps);
   // After the camera's vertex stage (planar) and raster (volumes).
   void enqueue_planar(const ShadowFrame& f, const clr_ViewParams& camera, const glm::dmat4& camera_view);
@@ -76,7 +80,7 @@ private:
   ShadowBuffers buffers_;
   Staged<clr_ShadowLight> lights_;
   Staged<clr_ShadowView> views_;
-  bool maps_valid_ = false;             // built for the prepared scene
+  std::vector<bool> maps_valid_;        // per slot: its faces in the atlas are current (empty: none is)
   std::vector<std::string> map_stages_; // per slot: its timing scope
   // The depth-only specialisation of the camera's stages, for map faces.
   std::unique_ptr<VertexPass> depth_vertex_;

@@ -7,6 +7,7 @@
 #include "scene/input_file.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/json_text.hpp"
+#include "scene/scene_animation.hpp"
 #include "scene/scene_builder.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_keys.hpp"
@@ -63,6 +64,7 @@ Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::stri
       b.parse_object(obj);
   b.finish();
   check_scene_values(scene);
+  sections::parse_animation(o, scene); // last: it moves the finished scene to time 0
   return std::move(scene);
 }
 

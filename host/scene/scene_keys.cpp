@@ -35,9 +35,9 @@ KeySpec vector3(std::string_view name, const jr::Range& range = {}) {
   return {name, K::numbers, range, 3};
 }
 
-const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object}, {"camera", K::object},
-                             {"materials", K::object}, {"lights", K::array}, {"objects", K::array},
-                             {"render", K::object}};
+const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object},    {"camera", K::object},
+                             {"materials", K::object}, {"lights", K::array},    {"objects", K::array},
+                             {"render", K::object},    {"animation", K::object}};
 
 const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, max_side)},
                               {"height", K::integer, jr::closed(1, max_side)},
@@ -50,7 +50,9 @@ const KeySpec camera_keys[] = {vector3("eye", coordinate),
                                {"fov_y", K::number, jr::in_float(jr::open(0, 180))},
                                {"height", K::number, length},
                                {"near", K::number, positive},
-                               {"far", K::number, positive}};
+                               {"far", K::number, positive},
+                               {"keys", K::array},
+                               {"orbit", K::object}};
 
 const KeySpec render_keys[] = {{"reflection", K::text},
                                {"transparency", K::object},
@@ -72,7 +74,8 @@ const KeySpec light_keys[] = {{"type", K::text},
                               {"exponent", K::number, non_negative},
                               {"attenuation", K::numbers, non_negative, 3},
                               {"shadow", K::object},
-                              {"area", K::object}};
+                              {"area", K::object},
+                              {"keys", K::array}};
 
 template <std::size_t N> std::array<KeySpec, N> light_subset(const std::array<std::string_view, N>& names) {
   std::array<KeySpec, N> out;
@@ -81,9 +84,10 @@ template <std::size_t N> std::array<KeySpec, N> light_subset(const std::array<st
   return out;
 }
 
-const auto ambient_keys = light_subset<3>({"type", "color", "intensity"});
-const auto point_keys = light_subset<7>({"type", "color", "intensity", "position", "attenuation", "shadow", "area"});
-const auto directional_keys = light_subset<5>({"type", "color", "intensity", "direction", "shadow"});
+const auto ambient_keys = light_subset<4>({"type", "color", "intensity", "keys"});
+const auto point_keys =
+    light_subset<8>({"type", "color", "intensity", "position", "attenuation", "shadow", "area", "keys"});
+const auto directional_keys = light_subset<6>({"type", "color", "intensity", "direction", "shadow", "keys"});
 
 const KeySpec shadow_keys[] = {{"method", K::text},
                                {"resolution", K::integer, jr::closed(16, 16384)},
@@ -98,7 +102,25 @@ const KeySpec transform_keys[] = {
     vector3("translate", coordinate),
     {"rotate", K::numbers, any, 4},
     {"scale", K::number_or_numbers, jr::closed(-vl::max_transform_scale, vl::max_transform_scale), 3},
-    {"matrix", K::numbers, any, 16}};
+    {"matrix", K::numbers, any, 16},
+    {"keys", K::array}};
+
+// Animation (docs/scene-format-extensions.md, "Animation"): the frame range
+// and rate, and the keys of each animated section, whose values have the
+// ranges of the keys they animate.
+const KeySpec animation_keys[] = {{"fps", K::number, jr::left_open(0, 1000)},
+                                  {"frames", K::numbers, jr::closed(0, 1e7), 2}};
+const KeySpec key_time = {"time", K::number, jr::closed(0, 1e9)};
+const KeySpec camera_key_keys[] = {key_time, find_key(camera_keys, "eye"), find_key(camera_keys, "target"),
+                                   find_key(camera_keys, "up"), find_key(camera_keys, "fov_y")};
+const KeySpec orbit_keys[] = {vector3("center", coordinate),
+                              {"radius", K::number, length},
+                              {"height", K::number, coordinate},
+                              {"turns", K::number, jr::closed(-1e6, 1e6)}};
+const KeySpec light_key_keys[] = {key_time, find_key(light_keys, "position"), find_key(light_keys, "direction"),
+                                  find_key(light_keys, "color"), find_key(light_keys, "intensity")};
+const KeySpec transform_key_keys[] = {key_time, find_key(transform_keys, "translate"),
+                                      find_key(transform_keys, "rotate"), find_key(transform_keys, "scale")};
 
 // Objects: their own keys, then the parameters of their primitive.
 constexpr std::size_t object_key_count = 8;
@@ -168,6 +190,8 @@ std::span<const KeySpec> find(std::span<const NamedKeys> table, std::string_view
 const std::span<const KeySpec> root = root_keys, image = image_keys, camera = camera_keys, render = render_keys,
                                transparency = transparency_keys, material = material_keys, transform = transform_keys,
                                shadow = shadow_keys, area = area_keys, any_light = light_keys,
+                               animation = animation_keys, camera_key = camera_key_keys, orbit = orbit_keys,
+                               light_key = light_key_keys, transform_key = transform_key_keys,
                                any_primitive_parameter = all_parameters;
 
 std::span<const KeySpec> light(std::string_view type) {
@@ -206,6 +230,11 @@ const std::vector<Section>& sections() {
     for (const NamedKeys& n : object_kinds)
       out.push_back(n.section);
     out.push_back({"objects[].transform", transform});
+    out.insert(out.end(), {{"animation", animation},
+                           {"camera.keys[]", camera_key},
+                           {"camera.orbit", orbit},
+                           {"lights[].keys[]", light_key},
+                           {"objects[].transform.keys[]", transform_key}});
     return out;
   }();
   return all;

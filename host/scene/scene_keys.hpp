@@ -22,6 +22,9 @@ struct Section {
 };
 
 extern const std::span<const KeySpec> root, image, camera, render, transparency, material, transform, shadow, area;
+// Animation: the root section, and one key of the camera, of a light, of an
+// object's transform; the camera's orbit.
+extern const std::span<const KeySpec> animation, camera_key, orbit, light_key, transform_key;
 
 // The keys of a light of each type, and of all types (to name a key that
 // belongs to another type).

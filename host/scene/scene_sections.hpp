@@ -24,6 +24,7 @@ Render parse_render(const jr::Node& node);
 Material parse_material(const jr::Node& node, const std::string& name);
 Light parse_light(const jr::Node& node);
 glm::dmat4 parse_transform(const jr::Node& node);
+glm::dvec3 parse_scale(const jr::Node& node); // a transform's `scale`: a number or 3, none zero
 
 inline double max_abs(const glm::dvec3& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});

@@ -26,13 +26,6 @@ glm::dmat4 parse_matrix(const jr::Node& node) {
   return m;
 }
 
-glm::dvec3 parse_scale(const jr::Node& node) {
-  const glm::dvec3 s = node.is_number() ? glm::dvec3(node.number()) : node.vec3();
-  if (s.x == 0 || s.y == 0 || s.z == 0)
-    node.fail("a zero scale makes the object degenerate");
-  return s;
-}
-
 glm::dmat4 parse_model(const jr::Object& o) {
   if (const auto m = o.get("matrix")) {
     if (o.has("translate") || o.has("rotate") || o.has("scale"))
@@ -53,6 +46,13 @@ glm::dmat4 parse_model(const jr::Object& o) {
 }
 
 } // namespace
+
+glm::dvec3 parse_scale(const jr::Node& node) {
+  const glm::dvec3 s = node.is_number() ? glm::dvec3(node.number()) : node.vec3();
+  if (s.x == 0 || s.y == 0 || s.z == 0)
+    node.fail("a zero scale makes the object degenerate");
+  return s;
+}
 
 Material parse_material(const jr::Node& node, const std::string& name) {
   const jr::Object o(node, keys::material);

@@ -85,13 +85,22 @@ void check_image_size(const jr::Node& node, const Image& image, const Render& re
 Camera parse_camera(const jr::Node& node) {
   const jr::Object o(node, keys::camera);
   Camera c;
-  c.eye = o.require("eye").vec3();
-  c.target = o.require("target").vec3();
+  // An orbit sets eye and target at every time (scene_animation.hpp), and
+  // its view is checked there.
+  const bool orbit = o.has("orbit");
+  if (orbit) {
+    jr::reject_key(o.node(), "eye", "is set by camera.orbit (leave it out)");
+    jr::reject_key(o.node(), "target", "is set by camera.orbit (leave it out)");
+  } else {
+    c.eye = o.require("eye").vec3();
+    c.target = o.require("target").vec3();
+  }
   if (const auto up = o.get("up"))
     c.up = up->vec3();
   parse_projection(o, c);
   parse_clip_planes(o, c);
-  check_view(o, c);
+  if (!orbit)
+    check_view(o, c);
   return c;
 }
 

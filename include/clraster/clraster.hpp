@@ -54,6 +54,15 @@ Scene load_scene_file(const std::filesystem::path& path, const std::vector<std::
 Scene load_scene_text(const std::string& json_text, const std::filesystem::path& base_dir, const std::string& label,
                       const std::vector<std::string>& overrides = {}, const ReadLimits& limits = {});
 
+// Animated scenes (docs/scene-format-extensions.md, "Animation"). The loaded
+// scene is the scene at time 0. scene_at_frame gives the scene at frame
+// `frame` (time frame / fps): camera, lights and object transforms from their
+// keys; SceneError for a frame outside the declared range, or for a camera
+// that has no view there (eye on target, up along the view). A scene without
+// an animation section is the same at every frame >= 0.
+Scene scene_at_frame(const Scene& scene, int frame);
+Scene scene_at_time(const Scene& scene, double time);
+
 // Accuracy presets (docs/accuracy.md), in order of increasing accuracy:
 // draft, balanced, exact. apply_quality_preset rewrites the scene's knobs;
 // std::invalid_argument for an unknown name.
@@ -103,6 +112,12 @@ public:
 
   RenderResult render(const Scene& scene); // prepare + render_frame
   void prepare(const Scene& scene);        // check, plan, compile, upload
+  // The prepared scene moved: `scene` is it at another time (scene_at_frame),
+  // the same but for its camera, lights and object transforms. Only what
+  // changed is planned and uploaded again: a shadow map whose light views
+  // did not change is kept, others are rendered again. Any other difference
+  // prepares `scene` anew (programs stay compiled in memory).
+  void update(const Scene& scene);
   // The prepared scene again, from its own camera or `camera`. FrameOptions::
   // image false renders the frame into device memory only (no output
   // conversion, no read-back: a frame loop's inner frames);

@@ -6,6 +6,8 @@
 // (huge coordinates, camera-relative view transforms); per-vertex data is float.
 #pragma once
 
+#include "clraster/animation.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -127,6 +129,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Object> objects;
   Render render;
+  std::optional<Animation> animation;              // the scene's `animation` section and keys, if any
   std::vector<std::string> warnings;               // non-fatal findings of loading, one line each (the CLI prints them)
   std::vector<std::filesystem::path> source_files; // every file loading read (scene, meshes, MTL): never an output
 };

@@ -49,6 +49,7 @@ const char* base_scene = R"({
   "camera": { "eye": [0, 2, 6], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45, "height": 4,
               "near": 0.1, "far": 100 },
   "render": { "samples": 1, "transparency": { "method": "linked-list", "max_layers": 8 } },
+  "animation": { "fps": 10, "frames": [0, 10] },
   "materials": {
     "m": { "ka": 0.2, "kd": [0.8, 0.5, 0.3], "ks": 0.5, "ke": 0, "ns": 20, "alpha": 1 },
     "glass": { "kd": 0.9, "ks": 0.3, "alpha": 0.5 }
@@ -104,6 +105,19 @@ const std::map<std::string, std::vector<Context>>& contexts() {
       {"objects[] cube", {{"/objects/3"}}},
       {"objects[] plane", {{"/objects/4"}}},
       {"objects[].transform", {{"/objects/1/transform"}, {"/objects/2/transform"}}},
+      // Animation keys at time 0, so the values are the ones rendered.
+      {"animation", {{"/animation"}}},
+      {"camera.keys[]",
+       {{"/camera/keys/0", {R"(camera.keys=[{"time": 0, "eye": [0, 2, 6], "target": [0, 0, 0], "up": [0, 1, 0],
+                                             "fov_y": 45}])"}}}},
+      {"camera.orbit", {{"/camera/orbit", {R"(camera={"orbit": {"center": [0, 0, 0], "radius": 6, "height": 2,
+                                                                "turns": 1}})"}}}},
+      {"lights[].keys[]",
+       {{"/lights/2/keys/0", {R"(lights[2].keys=[{"time": 0, "position": [-2, 4, 2], "direction": [0.5, -1, -0.5],
+                                                  "color": [1, 0.9, 0.8], "intensity": 1}])"}}}},
+      {"objects[].transform.keys[]",
+       {{"/objects/1/transform/keys/0",
+         {R"(objects[1].transform.keys=[{"time": 0, "translate": [1, 0, 0], "rotate": [1, 0, 0, 30], "scale": 1}])"}}}},
   };
   return all;
 }
