@@ -6,6 +6,7 @@
 // 1 input or runtime error, 2 usage, 3 `compare` found a difference. No
 // partial output file, and no output over a file the command reads.
 #include "cl/program_cache.hpp"
+#include "cli/sequence.hpp"
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
 #include "image/atomic_file.hpp"
@@ -42,8 +43,10 @@ constexpr int kMaxImageSide = 1 << 16; // the scene format's own bound on image.
 
 struct RenderArgs {
   std::string scene, out, device, aov, quality;
-  std::string format;             // png | exr: the format of `-o -` (stdout)
-  std::string stats_json;         // --stats-json FILE
+  std::string format;        // png | exr: the format of `-o -` (stdout)
+  std::string stats_json;    // --stats-json FILE
+  std::string frames, shard; // --frames A:B[:STEP], --shard I/N
+  bool resume = false;
   int width = 0, height = 0;      // 0: the scene's
   double oit_memory_mib = 2048;   // the transparency node pool's cap
   std::uint64_t memory_limit = 0; // --memory-limit; 0: none
@@ -88,7 +91,7 @@ int run_render(const RenderArgs& a) {
     throw std::runtime_error("--format " + a.format + " disagrees with the output file " +
                              clr::path_for_message(a.out) + " (--format is for -o -)");
   clr::ImageKind kind = clr::image_kind_for(image_name); // checks the format before any work
-  if (!to_stdout)
+  if (!to_stdout && a.frames.empty())
     clr::refuse_to_overwrite_inputs(a.out, scene.source_files);
   if (!a.stats_json.empty())
     clr::refuse_to_overwrite_inputs(a.stats_json, scene.source_files);
@@ -101,6 +104,14 @@ int run_render(const RenderArgs& a) {
   options.oit_memory_cap = std::size_t(a.oit_memory_mib * 1024.0 * 1024.0);
   options.memory_limit = a.memory_limit;
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
+  if (!a.frames.empty()) {
+    clr::sequence::SequenceOptions sequence;
+    sequence.range = clr::sequence::parse_frame_range(a.frames);
+    if (!a.shard.empty())
+      sequence.shard = clr::sequence::parse_shard(a.shard);
+    sequence.resume = a.resume;
+    return clr::sequence::run_sequence(scene, options, a.out, sequence);
+  }
   clr::Renderer renderer(options);
   clr::RenderResult image = renderer.render(scene);
   for (const std::string& w : renderer.stats().compile.warnings)
@@ -252,6 +263,20 @@ std::string check_sample_count(const std::string& text) {
   return root * root == n ? std::string() : "samples must be a square (1, 4, 9, 16, ...)";
 }
 
+// A validator from a parser that throws std::invalid_argument: its message is the usage error.
+template <class F> CLI::Validator parsed_by(F parse, const std::string& name) {
+  return CLI::Validator(
+      [parse](const std::string& text) {
+        try {
+          parse(text);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      },
+      name);
+}
+
 // A SIZE option (K, M, G, T suffixes) on `cmd` into `bytes`, strictly parsed:
 // a bad value is a usage error.
 CLI::Option* add_size_option(CLI::App* cmd, const std::string& name, std::uint64_t& bytes, const std::string& help) {
@@ -318,6 +343,22 @@ int main(int argc, char** argv) {
                    "cap of the transparency node pool in MiB (default 2048); fragments beyond it are "
                    "dropped and counted in --stats")
       ->check(CLI::Range(0.001, 1048576.0));
+  CLI::Option* frames =
+      cmd_render
+          ->add_option(
+              "--frames", render.frames,
+              "render frames A to B (inclusive) of an animated scene, every STEP-th, to -o out/frame-%04d.png; "
+              "a manifest.jsonl beside them records each finished frame")
+          ->type_name("A:B[:STEP]")
+          ->check(parsed_by(clr::sequence::parse_frame_range, "A:B[:STEP]"));
+  cmd_render->add_option("--shard", render.shard, "render every N-th frame of --frames from the I-th (from 0)")
+      ->type_name("I/N")
+      ->check(parsed_by(clr::sequence::parse_shard, "I/N"))
+      ->needs(frames);
+  cmd_render
+      ->add_flag("--resume", render.resume,
+                 "skip frames the manifest records and whose files are intact; render the rest")
+      ->needs(frames);
   CLI::Option* render_limit = add_memory_limit(cmd_render, render.memory_limit);
   add_read_limits(cmd_render, render.read_limits);
   CLI::App* cmd_devices = app.add_subcommand("devices", "list OpenCL devices");
@@ -389,6 +430,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(clr::quality_preset_names()));
   add_memory_limit(cmd_bench, bench.memory_limit);
   add_read_limits(cmd_bench, bench.read_limits);
+  std::vector<std::string> merge_inputs;
+  std::string merge_out;
+  CLI::App* cmd_manifest = app.add_subcommand("manifest", "work with the manifests of sequence renders");
+  cmd_manifest->require_subcommand(1);
+  CLI::App* cmd_merge = cmd_manifest->add_subcommand("merge", "merge the manifests of shards into one");
+  cmd_merge->add_option("inputs", merge_inputs, "manifest files (manifest-I-of-N.jsonl)")->required();
+  cmd_merge->add_option("-o,--output", merge_out, "the merged manifest")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -407,8 +455,15 @@ int main(int argc, char** argv) {
                   << ": the node pool is a part of the budget (see `clraster render --help`)\n";
         return kExitUsage;
       }
+      if (*frames && (render.out == "-" || !render.stats_json.empty())) {
+        std::cerr << "clraster: --frames writes files and a manifest (with each frame's stats): -o - and "
+                     "--stats-json do not apply (see `clraster render --help`)\n";
+        return kExitUsage;
+      }
       return run_render(render);
     }
+    if (*cmd_merge)
+      return clr::sequence::merge_manifests(merge_inputs, merge_out);
     if (*cmd_devices)
       return run_devices();
     if (*cmd_bench)
