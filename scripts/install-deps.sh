@@ -13,7 +13,7 @@ pkgs=(
   libglm-dev libopenimageio-dev openimageio-tools fonts-dejavu-core
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libembree-dev assimp-testmodels libclang-rt-14-dev valgrind clang-format
+  libembree-dev assimp-testmodels libclang-rt-14-dev valgrind clang-format ffmpeg
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -7,6 +7,7 @@
 // partial output file, and no output over a file the command reads.
 #include "cl/program_cache.hpp"
 #include "cli/sequence.hpp"
+#include "cli/video.hpp"
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
 #include "image/atomic_file.hpp"
@@ -46,6 +47,7 @@ struct RenderArgs {
   std::string format;        // png | exr: the format of `-o -` (stdout)
   std::string stats_json;    // --stats-json FILE
   std::string frames, shard; // --frames A:B[:STEP], --shard I/N
+  std::string video;         // --video out.mp4
   bool resume = false;
   int width = 0, height = 0;      // 0: the scene's
   double oit_memory_mib = 2048;   // the transparency node pool's cap
@@ -71,6 +73,17 @@ void write_to_stdout(const std::string& bytes) {
                                (n < 0 ? std::strerror(errno) : "nothing written"));
     done += std::size_t(n);
   }
+}
+
+// --video encodes every frame of the range, from 8-bit PNGs: checked before the first frame.
+void check_video_request(const RenderArgs& a, const clr::sequence::SequenceOptions& sequence, clr::ImageKind kind,
+                         const clr::Scene& scene) {
+  if (sequence.range.step != 1 || sequence.shard.count != 1)
+    throw std::runtime_error("--video needs every frame of the range in one run (no STEP, no --shard); encode the "
+                             "shards' frames with ffmpeg after merging");
+  if (kind != clr::ImageKind::png8)
+    throw std::runtime_error("--video encodes PNG frames: -o out/frame-%04d.png");
+  clr::refuse_to_overwrite_inputs(a.video, scene.source_files);
 }
 
 int run_render(const RenderArgs& a) {
@@ -110,7 +123,13 @@ int run_render(const RenderArgs& a) {
     if (!a.shard.empty())
       sequence.shard = clr::sequence::parse_shard(a.shard);
     sequence.resume = a.resume;
-    return clr::sequence::run_sequence(scene, options, a.out, sequence);
+    if (!a.video.empty())
+      check_video_request(a, sequence, kind, scene);
+    clr::sequence::run_sequence(scene, options, a.out, sequence);
+    if (!a.video.empty())
+      clr::sequence::encode_video(a.out, sequence.range.first, sequence.range.last,
+                                  scene.animation ? scene.animation->fps : 24.0, a.video);
+    return 0;
   }
   clr::Renderer renderer(options);
   clr::RenderResult image = renderer.render(scene);
@@ -358,6 +377,8 @@ int main(int argc, char** argv) {
   cmd_render
       ->add_flag("--resume", render.resume,
                  "skip frames the manifest records and whose files are intact; render the rest")
+      ->needs(frames);
+  cmd_render->add_option("--video", render.video, "encode the frames into this video with ffmpeg (H.264, .mp4)")
       ->needs(frames);
   CLI::Option* render_limit = add_memory_limit(cmd_render, render.memory_limit);
   add_read_limits(cmd_render, render.read_limits);

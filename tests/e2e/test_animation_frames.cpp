@@ -3,6 +3,7 @@
 // re-renders: a still light keeps its shadow map, a moving light or a moving
 // caster rebuilds it.
 #include "clraster/clraster.hpp"
+#include "support/test_paths.hpp"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -80,6 +81,25 @@ TEST(AnimationFrames, OnlyMovedLightsAndCastersRebuildTheirMaps) {
   r.update(scene_at_frame(s, 16)); // the sphere moved: every map
   r.render_frame();
   EXPECT_EQ(map_stages(r.stats()), (std::vector<std::string>{"shadow map: light 1", "shadow map: light 2"}));
+}
+
+// examples/turntable: every frame of its range is valid, and it moves.
+TEST(AnimationFrames, ExampleTurntable) {
+  if (!test::have_model("spot.obj"))
+    GTEST_SKIP() << "needs ../shared/models/spot.obj";
+  const Scene s = load_scene_file(test::source_dir() / "examples/turntable/turntable.json",
+                                  {"image.width=64", "image.height=36", "render.samples=1"});
+  ASSERT_TRUE(s.animation);
+  EXPECT_EQ(s.animation->first_frame, 0);
+  EXPECT_EQ(s.animation->last_frame, 95);
+  for (int f = 0; f <= 95; ++f)
+    EXPECT_NO_THROW(scene_at_frame(s, f)) << "frame " << f;
+  Renderer r;
+  const RenderResult first = r.render(scene_at_frame(s, 0));
+  r.update(scene_at_frame(s, 48));
+  const RenderResult half = r.render_frame();
+  EXPECT_NE(first.rgb, half.rgb);
+  EXPECT_EQ(map_stages(r.stats()), (std::vector<std::string>{"shadow map: light 2"}));
 }
 
 } // namespace

@@ -53,15 +53,20 @@ std::string quoted(const fs::path& p) {
   return q;
 }
 
-CliRun clraster(const std::string& args) {
+// A shell command's exit status and output (stdout and stderr).
+CliRun shell(const std::string& command) {
   CliRun r;
-  FILE* p = ::popen((quoted(clraster_binary()) + " " + args + " 2>&1").c_str(), "r");
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
   char buf[4096];
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p))
     r.output.append(buf, n);
   const int w = ::pclose(p);
   r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
   return r;
+}
+
+CliRun clraster(const std::string& args) {
+  return shell(quoted(clraster_binary()) + " " + args);
 }
 
 std::string bytes_of(const fs::path& p) {
@@ -216,6 +221,28 @@ TEST_F(Sequence, BadRequestsFailWithOneLine) {
   EXPECT_NE(r.output.find("a sequence needs one frame number in the file name"), std::string::npos) << r.output;
   r = clraster(render("out/f-%04d.png", "--frames 0:1 --shard 2/2"));
   EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST_F(Sequence, VideoThroughFfmpegOrAClearMessage) {
+  CliRun r = clraster(render("out/f-%04d.png", "--frames 0:4:2 --video " + quoted(dir_ / "out/v.mp4")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--video needs every frame of the range in one run"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out/f-0000.png")); // refused before the first frame
+  r = shell("PATH=/nonexistent " + quoted(clraster_binary()) + " " +
+            render("out/f-%04d.png", "--frames 0:1 --video " + quoted(dir_ / "out/v.mp4")));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot run ffmpeg (No such file or directory); install it (Debian package ffmpeg"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out/v.mp4"));
+  if (std::system("ffprobe -version > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "ffmpeg is not installed (scripts/install-deps.sh installs it)";
+  r = clraster(render("out/f-%04d.png", "--frames 0:5 --resume --video " + quoted(dir_ / "out/v.mp4")));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const CliRun probe = shell("ffprobe -v error -count_frames -show_entries stream=nb_read_frames,width,height -of "
+                             "csv=p=0 " +
+                             quoted(dir_ / "out/v.mp4"));
+  EXPECT_EQ(probe.output, "64,48,6\n");
 }
 
 } // namespace
