@@ -115,6 +115,17 @@ TEST_F(Sequence, FramesEqualSingleRendersBitForBit) {
   EXPECT_NE(bytes_of(dir_ / "seq/f-0000.png"), bytes_of(dir_ / "seq/f-0003.png"));
 }
 
+TEST_F(Sequence, AStillSceneGivesTheSameImageAtEveryFrame) {
+  const fs::path still = source_dir() / "scenes/default.json";
+  const std::string size = " --width 48 --height 32";
+  ASSERT_EQ(clraster("render " + quoted(still) + " -o " + quoted(dir_ / "plain.png") + size).status, 0);
+  const CliRun seq =
+      clraster("render " + quoted(still) + " -o " + quoted(dir_ / "s/f-%d.png") + size + " --frames 3:5");
+  ASSERT_EQ(seq.status, 0) << seq.output;
+  for (const char* f : {"s/f-3.png", "s/f-4.png", "s/f-5.png"})
+    EXPECT_EQ(bytes_of(dir_ / f), bytes_of(dir_ / "plain.png")) << f;
+}
+
 TEST_F(Sequence, ManifestRecordsEveryFrameAndResumeIgnoresATornLine) {
   ASSERT_EQ(clraster(render("out/f-%04d.png", "--frames 10:12")).status, 0);
   const std::vector<json> m = manifest(dir_ / "out/manifest.jsonl");
