@@ -267,35 +267,40 @@ ManifestEntry SequenceRenderer::render_frame(int frame) {
   return e;
 }
 
-int run_sequence(const Scene& scene, const RenderOptions& render, const std::string& pattern,
-                 const SequenceOptions& options) {
+SequencePlan plan_sequence(const Scene& scene, const std::string& pattern, const SequenceOptions& options) {
   check_pattern(pattern);
-  const std::vector<int> frames = sequence_frames(options.range, options.shard);
-  for (int f : frames) { // every frame valid before the first is rendered
+  SequencePlan plan;
+  plan.frames = sequence_frames(options.range, options.shard);
+  for (int f : plan.frames) { // every frame valid before the first is rendered
     scene_at_frame(scene, f);
     refuse_to_overwrite_inputs(frame_path(pattern, f), scene.source_files);
   }
   const fs::path dir = fs::path(pattern).parent_path();
   if (!dir.empty())
     fs::create_directories(dir);
-  const fs::path manifest_path = dir / manifest_name(options.shard);
+  plan.manifest = dir / manifest_name(options.shard);
   std::map<int, ManifestEntry> finished; // the last line of each frame
   if (options.resume)
-    for (ManifestEntry& e : read_manifest(manifest_path))
+    for (ManifestEntry& e : read_manifest(plan.manifest))
       finished[e.frame] = std::move(e);
-  std::vector<int> todo;
-  for (int f : frames) {
+  for (int f : plan.frames) {
     const auto it = finished.find(f);
     const bool done = it != finished.end() && it->second.file == fs::path(frame_path(pattern, f)).filename() &&
                       frame_on_disk(dir, it->second, scene.image.width, scene.image.height);
     if (!done)
-      todo.push_back(f);
+      plan.todo.push_back(f);
   }
-  ManifestWriter manifest(manifest_path, !options.resume);
-  Progress progress(frames.size());
-  progress.skipped(frames.size() - todo.size());
+  return plan;
+}
+
+int run_sequence(const Scene& scene, const RenderOptions& render, const std::string& pattern,
+                 const SequenceOptions& options) {
+  const SequencePlan plan = plan_sequence(scene, pattern, options);
+  ManifestWriter manifest(plan.manifest, !options.resume);
+  Progress progress(plan.frames.size());
+  progress.skipped(plan.frames.size() - plan.todo.size());
   SequenceRenderer renderer(scene, render, pattern, manifest);
-  for (int f : todo)
+  for (int f : plan.todo)
     progress.finished(renderer.render_frame(f));
   return 0;
 }

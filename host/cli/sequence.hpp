@@ -100,8 +100,20 @@ struct SequenceOptions {
   bool resume = false;
 };
 
-// Renders the frames of `options` to `pattern`, skipping (with --resume) the
-// frames the manifest shows finished; progress on stderr. Returns 0.
+// What a run of `options` has to do: every frame of the range (or shard),
+// checked against the scene's range and the inputs before any is rendered;
+// the manifest's path; and the frames still to render (all, or with --resume
+// those whose manifest line and file do not check out). A scheduler hands
+// out `todo` to SequenceRenderer::render_frame calls.
+struct SequencePlan {
+  std::vector<int> frames, todo;
+  std::filesystem::path manifest;
+};
+SequencePlan plan_sequence(const Scene& scene, const std::string& pattern, const SequenceOptions& options);
+
+// Renders the frames of `options` to `pattern`, in order, skipping (with
+// --resume) the frames the manifest shows finished; progress on stderr.
+// Returns 0.
 int run_sequence(const Scene& scene, const RenderOptions& render, const std::string& pattern,
                  const SequenceOptions& options);
 
