@@ -39,6 +39,9 @@ target_include_directories(clraster_oiio INTERFACE ${OIIO_INCLUDE_DIR})
 target_link_libraries(clraster_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# assimp (Debian libassimp-dev): glTF 2.0 and PLY meshes and scenes (docs/formats.md
+# says why this library); a private dependency of the renderer library.
+find_package(assimp REQUIRED)
 find_package(CLI11 QUIET)
 find_package(Threads REQUIRED)
 # Intel Embree 3 (Debian libembree-dev): the reference renderer's ray queries.

@@ -40,7 +40,7 @@ set_target_properties(clraster_renderer PROPERTIES OUTPUT_NAME clraster EXPORT_N
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(clraster_renderer PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
                                                     "$<INSTALL_INTERFACE:include>")
-target_link_libraries(clraster_renderer PUBLIC glm::glm PRIVATE clraster_internal clraster_warnings)
+target_link_libraries(clraster_renderer PUBLIC glm::glm PRIVATE clraster_internal clraster_warnings assimp::assimp)
 
 file(GLOB_RECURSE reference_sources CONFIGURE_DEPENDS reference/*.cpp)
 add_library(clraster_reference STATIC ${reference_sources})
