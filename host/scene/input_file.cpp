@@ -69,8 +69,9 @@ std::string byte_count(std::uint64_t n) {
 
 class Reader {
 public:
-  Reader(const std::filesystem::path& path, const std::string& label, InputKind kind, const ReadLimits& limits)
-      : path_(path), label_(label), kind_(kind), cap_(limits.*info(kind).cap) {}
+  Reader(const std::filesystem::path& path, const std::string& label, InputKind kind, const ReadLimits& limits,
+         bool text)
+      : path_(path), label_(label), kind_(kind), cap_(limits.*info(kind).cap), text_(text) {}
 
   std::string read() const {
     struct stat st {};
@@ -125,7 +126,7 @@ private:
       if (text.size() > cap_)
         check_size(text.size());
     }
-    return without_byte_order_mark(std::move(text));
+    return text_ ? without_byte_order_mark(std::move(text)) : text;
   }
 
   std::string without_byte_order_mark(std::string text) const {
@@ -144,6 +145,7 @@ private:
   const std::string& label_;
   InputKind kind_;
   std::uint64_t cap_;
+  bool text_; // a text format: byte-order marks are checked
 };
 
 } // namespace
@@ -154,7 +156,12 @@ const char* input_kind_name(InputKind kind) {
 
 std::string read_input_file(const std::filesystem::path& path, const std::string& label, InputKind kind,
                             const ReadLimits& limits) {
-  return Reader(path, label, kind, limits).read();
+  return Reader(path, label, kind, limits, true).read();
+}
+
+std::string read_input_bytes(const std::filesystem::path& path, const std::string& label, InputKind kind,
+                             const ReadLimits& limits) {
+  return Reader(path, label, kind, limits, false).read();
 }
 
 } // namespace clr

@@ -38,4 +38,9 @@ private:
 std::string read_input_file(const std::filesystem::path& path, const std::string& label, InputKind kind,
                             const ReadLimits& limits);
 
+// The same for a binary file (a glTF buffer, a .glb, a binary PLY): the bytes
+// as they are, a byte-order mark included.
+std::string read_input_bytes(const std::filesystem::path& path, const std::string& label, InputKind kind,
+                             const ReadLimits& limits);
+
 } // namespace clr

@@ -24,6 +24,8 @@ Mesh file_normal_mesh(const MeshData& data) {
     if (added) {
       mesh.positions.push_back(data.positions[c.v]);
       mesh.normals.push_back(renormalised(data.normals[c.vn]));
+      if (!data.uvs.empty())
+        mesh.uvs.push_back(data.uvs[c.v]);
     }
     return it->second;
   };
@@ -37,6 +39,7 @@ Mesh file_normal_mesh(const MeshData& data) {
 Mesh computed_normal_mesh(const MeshData& data, NormalWeighting weighting) {
   Mesh mesh;
   mesh.positions = data.positions;
+  mesh.uvs = data.uvs;
   for (const auto& t : data.triangles)
     mesh.triangles.emplace_back(t[0].v, t[1].v, t[2].v);
   mesh.normals = compute_vertex_normals(mesh.positions, mesh.triangles, weighting);

@@ -27,13 +27,15 @@ struct MeshData {
   std::string label;                                 // the file as messages name it
   std::vector<glm::vec3> positions;                  // in file order
   std::vector<glm::vec3> normals;                    // as written (not renormalised)
+  std::vector<glm::vec2> uvs;                        // per position (glTF, PLY), or empty (OBJ: not read yet)
   std::vector<std::array<MeshCorner, 3>> triangles;  // faces split as the fan (0, i, i+1)
   std::vector<std::uint32_t> tri_material;           // per triangle: index into materials, or default_material
   std::vector<Material> materials;                   // the file's, named "<label>:<name>"
-  std::vector<std::filesystem::path> material_files; // the material files read (MTL), in order
+  std::vector<std::filesystem::path> material_files; // the other files read (MTL; glTF buffers), in order
   std::vector<std::string> unknown_materials;        // names faces use that no material file defines
   std::size_t faces = 0;                             // faces before splitting
   std::string first_corner_without_normal;           // where ("line 7"); empty: every corner has one
+  std::vector<std::string> warnings;                 // one line each, naming the file (scene warnings)
   bool all_corners_have_normals() const { return first_corner_without_normal.empty(); }
 };
 

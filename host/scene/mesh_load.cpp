@@ -1,5 +1,6 @@
 #include "scene/mesh_load.hpp"
 
+#include "scene/mesh_assimp.hpp"
 #include "scene/mesh_obj.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_text.hpp"
@@ -21,6 +22,9 @@ struct MeshFormat {
 
 const MeshFormat formats[] = {
     {".obj", "Wavefront OBJ", load_obj},
+    {".gltf", "glTF 2.0", load_model_mesh},
+    {".glb", "binary glTF 2.0", load_model_mesh},
+    {".ply", "PLY", load_model_mesh},
 };
 
 std::string lower_extension(const std::filesystem::path& file) {

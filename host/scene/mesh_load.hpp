@@ -1,8 +1,9 @@
 // The one mesh-loading interface of scene loading: a mesh file in, MeshData
-// out, the format chosen by the file's extension (case-insensitive). OBJ is
-// the only format today; another (glTF, PLY) joins by adding its loader to
-// the table in mesh_load.cpp, and the scene loader, the key checks and the
-// messages need no change.
+// out, the format chosen by the file's extension (case-insensitive): OBJ by
+// its own loader (mesh_obj.hpp), glTF 2.0 and PLY through assimp
+// (mesh_assimp.hpp, their node hierarchy flattened into one mesh). Another
+// format joins by adding its loader to the table in mesh_load.cpp, and the
+// scene loader, the key checks and the messages need no change.
 #pragma once
 
 #include "scene/mesh_data.hpp"
@@ -18,7 +19,7 @@ namespace clr {
 // reads (naming those that are read), and whatever the format's loader throws.
 MeshData load_mesh(const std::filesystem::path& file, const std::string& label, const ReadLimits& limits = {});
 
-// "'.obj' (Wavefront OBJ)": the formats load_mesh reads, for messages and docs.
+// "'.obj' (Wavefront OBJ), '.gltf' (glTF 2.0), ...": the formats load_mesh reads, for messages and docs.
 std::string supported_mesh_formats();
 
 } // namespace clr

@@ -166,6 +166,7 @@ void SceneBuilder::add_mesh_file(const jr::Node& node, const fs::path& path, con
   }
   scene_.source_files.push_back(path);
   scene_.source_files.insert(scene_.source_files.end(), g.file->material_files.begin(), g.file->material_files.end());
+  scene_.warnings.insert(scene_.warnings.end(), g.file->warnings.begin(), g.file->warnings.end());
   g.material_base = static_cast<std::uint32_t>(scene_.materials.size());
   for (const Material& m : g.file->materials)
     scene_.materials.push_back(m);

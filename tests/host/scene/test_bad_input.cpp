@@ -245,8 +245,9 @@ const Case cases[] = {
      "objects[0].transform.matrix", "must be affine"},
     {"mesh_missing", set("objects[0]={\"mesh\": \"nothing.obj\"}"), "objects[0].mesh",
      "nothing.obj: mesh file not found"},
-    {"mesh_not_obj", set("objects[0]={\"mesh\": \"model.ply\"}"), "objects[0].mesh",
-     "model.ply: unsupported mesh format '.ply' (meshes are read from '.obj' (Wavefront OBJ))"},
+    {"mesh_unknown_format", set("objects[0]={\"mesh\": \"model.stl\"}"), "objects[0].mesh",
+     "model.stl: unsupported mesh format '.stl' (meshes are read from '.obj' (Wavefront OBJ), '.gltf' (glTF 2.0), "
+     "'.glb' (binary glTF 2.0), '.ply' (PLY))"},
     {"mesh_empty", set("objects[0]={\"mesh\": \"\"}"), "objects[0].mesh", "empty mesh path"},
     {"mesh_number", set("objects[0]={\"mesh\": 5}"), "objects[0].mesh", "expected a string"},
     {"radius_on_mesh", set("objects[0]={\"mesh\": \"x.obj\", \"radius\": 1}"), "objects[0].radius",
