@@ -136,19 +136,26 @@ std::uint32_t SceneBuilder::material_reference(const jr::Node& node) const {
             (names.empty() ? " (the scene defines no materials)" : " (the scene defines " + list + ")"));
 }
 
+SceneBuilder::FileRef SceneBuilder::file_ref(const jr::Node& node, const std::string& what) const {
+  const std::string& rel = node.string();
+  if (rel.empty())
+    node.fail("empty " + what + " path");
+  FileRef f;
+  f.path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir_ / rel;
+  f.label = f.path.lexically_normal().generic_string();
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(f.path, ec);
+  f.key = ec ? f.label : canonical.generic_string();
+  return f;
+}
+
 // Loads the mesh file once per file and returns its geometry key.
 std::string SceneBuilder::mesh_geometry(const jr::Object& o, NormalSource normals) {
   const jr::Node node = o.require("mesh");
-  const std::string& rel = node.string();
-  if (rel.empty())
-    node.fail("empty mesh path");
-  const fs::path path = fs::path(rel).is_absolute() ? fs::path(rel) : base_dir_ / rel;
-  const std::string label = path.lexically_normal().generic_string();
-  std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(path, ec);
-  const std::string key = "file:" + (ec ? label : canonical.generic_string());
+  const FileRef file = file_ref(node, "mesh");
+  const std::string key = "file:" + file.key;
   if (!geometry_.count(key))
-    add_mesh_file(node, path, label, key);
+    add_mesh_file(node, file.path, file.label, key);
   const MeshData& data = *geometry_.at(key).file;
   if (normals == NormalSource::mesh && !data.all_corners_have_normals())
     o.require("normals").fail(data.label + ": " + data.first_corner_without_normal +

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "scene/json_reader.hpp"
+#include "scene/mesh_assimp.hpp"
 #include "scene/mesh_data.hpp"
 #include "scene/primitive_generator.hpp"
 #include "scene/read_limits.hpp"
@@ -29,6 +30,10 @@ public:
   Scene& scene() { return scene_; }
   void parse_materials(const json_reader::Node& node); // the `materials` object
   void parse_object(const json_reader::Node& node);    // one element of `objects`
+  // One element of `import` (scene_import.cpp): the model file's node
+  // instances become objects, its lights join the scene's; returns the
+  // file's first camera when the element asks for it.
+  std::optional<Camera> parse_import(const json_reader::Node& node);
   // Adds the default material and gives every object its final mesh; call once, last.
   void finish();
 
@@ -53,6 +58,13 @@ private:
     std::optional<Mesh> primitive; // tri_material = MeshData::default_material
   };
 
+  // A file a scene names: resolved against base_dir_, labelled for messages,
+  // and the key that is the same for every path to it.
+  struct FileRef {
+    std::filesystem::path path;
+    std::string label, key;
+  };
+  FileRef file_ref(const json_reader::Node& node, const std::string& what) const;
   std::string primitive_kind(const json_reader::Node& node) const;
   PendingObject parse_object_settings(const json_reader::Object& o) const;
   std::uint32_t material_reference(const json_reader::Node& node) const;
@@ -63,6 +75,7 @@ private:
   std::shared_ptr<const Mesh> final_mesh(const PendingObject& p);
   void warn_unknown_materials(const PendingObject& p);
   bool is_transparent(const Object& object) const;
+  std::vector<std::string> import_geometry(const FileRef& file, ModelFile& model);
 
   std::filesystem::path base_dir_;
   std::string file_;
@@ -72,6 +85,8 @@ private:
   std::map<std::string, Geometry> geometry_;
   std::map<std::string, std::vector<std::string>> unknown_materials_;
   std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
+  std::map<std::string, std::shared_ptr<const ModelFile>> models_; // imported files, meshes moved to geometry_
+  std::map<std::string, std::vector<std::string>> mesh_keys_;      // per imported file: its meshes' geometry keys
   std::set<std::string> warned_;
   std::vector<PendingObject> pending_;
   PrimitiveGenerator primitives_;

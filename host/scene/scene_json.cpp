@@ -7,6 +7,8 @@
 #include "scene/input_file.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/json_text.hpp"
+#include "scene/mesh_load.hpp"
+#include "scene/model_scene.hpp"
 #include "scene/scene_builder.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_keys.hpp"
@@ -35,6 +37,25 @@ void check_format(const jr::Node& root) {
     f.fail(quote(s) + " is not a supported format (expected \"" + std::string(format_id) + "\")");
 }
 
+// The `import` elements; the one that asks for its file's camera gives the
+// scene's, which the scene may then leave out (and may not have as well).
+void import_models(const jr::Object& o, SceneBuilder& b, bool has_camera) {
+  bool camera_imported = false;
+  if (const auto imports = o.get("import"))
+    for (const jr::Node& i : imports->elements())
+      if (const std::optional<Camera> c = b.parse_import(i)) {
+        const jr::Node at(i.json()["camera"], jr::child_path(i.path(), "camera"), i.file());
+        if (has_camera)
+          at.fail("is true, but the scene has a 'camera' too (choose one)");
+        if (camera_imported)
+          at.fail("is true for a second import (one camera per scene)");
+        b.scene().camera = *c;
+        camera_imported = true;
+      }
+  if (!has_camera && !camera_imported)
+    o.require("camera"); // fails: a scene needs a camera
+}
+
 } // namespace
 
 Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::string& file_label,
@@ -52,7 +73,9 @@ Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::stri
   if (const auto r = o.get("render"))
     scene.render = sections::parse_render(*r);
   sections::check_image_size(image, scene.image, scene.render);
-  scene.camera = sections::parse_camera(o.require("camera"));
+  const auto camera = o.get("camera");
+  if (camera)
+    scene.camera = sections::parse_camera(*camera);
   if (const auto m = o.get("materials"))
     b.parse_materials(*m);
   if (const auto lights = o.get("lights"))
@@ -61,18 +84,23 @@ Scene load_scene_json(const json& doc, const fs::path& base_dir, const std::stri
   if (const auto objects = o.get("objects"))
     for (const jr::Node& obj : objects->elements())
       b.parse_object(obj);
+  import_models(o, b, camera.has_value());
   b.finish();
   check_scene_values(scene);
   return std::move(scene);
 }
 
+// A mesh or model file (by its extension) is rendered as the scene that imports it.
 Scene load_scene_file(const fs::path& path, const std::vector<std::string>& overrides, const ReadLimits& limits) {
   const std::string label = path.generic_string();
-  json doc = parse_json_text(read_input_file(path, label, InputKind::scene, limits), label);
+  const bool model = is_mesh_file(path);
+  json doc = model ? model_scene_document(path, label, limits)
+                   : parse_json_text(read_input_file(path, label, InputKind::scene, limits), label);
   for (const std::string& o : overrides)
     apply_override(doc, o, label);
   Scene scene = load_scene_json(doc, path.parent_path(), label, limits);
-  scene.source_files.insert(scene.source_files.begin(), path);
+  if (!model) // a model file is among the sources already
+    scene.source_files.insert(scene.source_files.begin(), path);
   return scene;
 }
 

@@ -37,7 +37,7 @@ KeySpec vector3(std::string_view name, const jr::Range& range = {}) {
 
 const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object}, {"camera", K::object},
                              {"materials", K::object}, {"lights", K::array}, {"objects", K::array},
-                             {"render", K::object}};
+                             {"render", K::object},    {"import", K::array}};
 
 const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, max_side)},
                               {"height", K::integer, jr::closed(1, max_side)},
@@ -111,6 +111,11 @@ constexpr std::array<KeySpec, object_key_count> object_keys = {{{"mesh", K::text
                                                                 {"cull", K::text},
                                                                 {"casts_shadows", K::boolean}}};
 
+// An import's own keys, then the object settings it gives every object it makes.
+const KeySpec import_keys[] = {{"file", K::text},     {"lights", K::boolean},   {"camera", K::boolean},
+                               {"material", K::text}, {"transform", K::object}, {"shading", K::text},
+                               {"normals", K::text},  {"cull", K::text},        {"casts_shadows", K::boolean}};
+
 constexpr KeySpec segments(int min) {
   return {"segments", K::integer, jr::Range{double(min), double(primitive_defaults::max_segments)}};
 }
@@ -168,7 +173,7 @@ std::span<const KeySpec> find(std::span<const NamedKeys> table, std::string_view
 const std::span<const KeySpec> root = root_keys, image = image_keys, camera = camera_keys, render = render_keys,
                                transparency = transparency_keys, material = material_keys, transform = transform_keys,
                                shadow = shadow_keys, area = area_keys, any_light = light_keys,
-                               any_primitive_parameter = all_parameters;
+                               any_primitive_parameter = all_parameters, import_entry = import_keys;
 
 std::span<const KeySpec> light(std::string_view type) {
   return find(light_types, type, light_keys);
@@ -206,6 +211,7 @@ const std::vector<Section>& sections() {
     for (const NamedKeys& n : object_kinds)
       out.push_back(n.section);
     out.push_back({"objects[].transform", transform});
+    out.push_back({"import[]", import_entry});
     return out;
   }();
   return all;

@@ -23,6 +23,9 @@ struct Section {
 
 extern const std::span<const KeySpec> root, image, camera, render, transparency, material, transform, shadow, area;
 
+// The keys of an element of `import` (a model file's scene as objects).
+extern const std::span<const KeySpec> import_entry;
+
 // The keys of a light of each type, and of all types (to name a key that
 // belongs to another type).
 std::span<const KeySpec> light(std::string_view type); // "ambient", "point", "directional", "spot"

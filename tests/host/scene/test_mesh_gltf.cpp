@@ -134,12 +134,15 @@ TEST(SceneGltf, LightsAndCamerasInFileSpace) {
       {{"type", "directional"}}};
   b.doc["cameras"] = {
       {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"aspectRatio", 1.5}, {"znear", 0.25}, {"zfar", 50}}}}};
+  b.doc["cameras"].push_back(
+      {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 1.5}, {"znear", 0.5}, {"zfar", 9}}}});
   b.doc["nodes"].push_back({{"translation", {0, 5, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
   b.doc["nodes"].push_back({{"rotation", {-0.70710678, 0, 0, 0.70710678}}, // -90 degrees about x: looks down
                             {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
   b.doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}});
   b.doc["nodes"].push_back({{"translation", {0, 0, 10}}, {"camera", 0}});
-  b.doc["scenes"][0]["nodes"] = {0, 2, 3, 4, 5};
+  b.doc["nodes"].push_back({{"camera", 1}});
+  b.doc["scenes"][0]["nodes"] = {0, 2, 3, 4, 5, 6};
   const ModelFile f = read_model_file(write_gltf(test::test_scratch(), b), "m.gltf", {});
   ASSERT_EQ(f.lights.size(), 3u);
   EXPECT_EQ(f.lights[0].type, LightType::point);
@@ -150,13 +153,27 @@ TEST(SceneGltf, LightsAndCamerasInFileSpace) {
   EXPECT_NEAR(f.lights[1].cutoff_deg, 0.5 * 180 / 3.14159265358979323846, 1e-4);
   EXPECT_EQ(f.lights[2].type, LightType::directional);
   EXPECT_NEAR(f.lights[2].direction.z, -1, 1e-9);
-  ASSERT_EQ(f.cameras.size(), 1u);
+  ASSERT_EQ(f.cameras.size(), 2u);
+  EXPECT_EQ(f.cameras[1].camera.projection, Projection::orthographic);
+  EXPECT_NEAR(f.cameras[1].camera.ortho_height, 3, 1e-6); // 2 * ymag
   const Camera& c = f.cameras[0].camera;
   EXPECT_NEAR(c.eye.z, 10, 1e-9);
   EXPECT_NEAR(c.target.z, 9, 1e-9);
   EXPECT_NEAR(c.fov_y_deg, 0.5 * 180 / 3.14159265358979323846, 1e-4);
   EXPECT_NEAR(c.near, 0.25, 1e-9);
   EXPECT_NEAR(c.far, 50, 1e-9);
+}
+
+TEST(SceneGltf, CamerasOfTheSampleFile) {
+  const fs::path file = "/usr/share/assimp/models/glTF2/cameras/Cameras.gltf";
+  if (!fs::exists(file))
+    GTEST_SKIP() << "assimp-testmodels is not installed (scripts/install-deps.sh installs it)";
+  const ModelFile f = read_model_file(file, "Cameras.gltf", {});
+  ASSERT_EQ(f.cameras.size(), 2u);
+  EXPECT_NEAR(f.cameras[0].camera.fov_y_deg, 0.7 * 180 / 3.14159265358979323846, 1e-4); // yfov 0.7
+  EXPECT_EQ(f.cameras[1].camera.projection, Projection::orthographic);
+  EXPECT_NEAR(f.cameras[1].camera.ortho_height, 2, 1e-6); // 2 * ymag
+  EXPECT_NEAR(f.cameras[1].camera.eye.z, 3, 1e-6);
 }
 
 TEST(SceneGltf, TextureMapsGiveOneWarningNamingTheFile) {
