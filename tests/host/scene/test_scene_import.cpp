@@ -129,6 +129,25 @@ TEST_F(ImportTest, TheSameFileImportedTwiceIsReadOnce) {
   EXPECT_EQ(std::count(s.source_files.begin(), s.source_files.end(), dir / "m.glb"), 1);
 }
 
+TEST_F(ImportTest, BlendMaterialsMakeTransparentObjectsAndMaskedOnesStayOpaque) {
+  GltfBuilder b = two_instances();
+  b.doc["materials"] = {{{"alphaMode", "BLEND"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.25}}}}},
+                        {{"alphaMode", "MASK"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.75}}}}}};
+  b.doc["meshes"].push_back(b.doc["meshes"][0]);
+  b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  b.doc["meshes"][1]["primitives"][0]["material"] = 1;
+  b.doc["nodes"][1]["mesh"] = 1;
+  write_file(dir / "alpha.glb", b.glb());
+  scene["import"] = {{{"file", "alpha.glb"}}};
+  const Scene s = load();
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_TRUE(s.objects[0].transparent); // blended by render.transparency.method
+  EXPECT_EQ(s.objects[0].cull, Cull::none);
+  EXPECT_FALSE(s.objects[0].casts_shadows);
+  EXPECT_FALSE(s.objects[1].transparent); // 0.75 >= the default cutoff 0.5
+  EXPECT_EQ(s.materials[s.objects[0].material_of(0)].alpha, 0.25f);
+}
+
 TEST(ModelScene, FramesTheBoundsAndAddsTheDefaultRigWhenTheFileHasNone) {
   const fs::path dir = test::test_scratch();
   GltfBuilder b = two_instances();
