@@ -35,9 +35,9 @@ KeySpec vector3(std::string_view name, const jr::Range& range = {}) {
   return {name, K::numbers, range, 3};
 }
 
-const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object},    {"camera", K::object},
-                             {"materials", K::object}, {"lights", K::array},    {"objects", K::array},
-                             {"render", K::object},    {"animation", K::object}};
+const KeySpec root_keys[] = {{"format", K::text},      {"image", K::object},     {"camera", K::object},
+                             {"materials", K::object}, {"lights", K::array},     {"objects", K::array},
+                             {"render", K::object},    {"animation", K::object}, {"import", K::array}};
 
 const KeySpec image_keys[] = {{"width", K::integer, jr::closed(1, kMaxSide)},
                               {"height", K::integer, jr::closed(1, kMaxSide)},
@@ -133,6 +133,11 @@ constexpr std::array<KeySpec, kObjectKeyCount> kObjectKeys = {{{"mesh", K::text}
                                                                {"cull", K::text},
                                                                {"casts_shadows", K::boolean}}};
 
+// An import's own keys, then the object settings it gives every object it makes.
+const KeySpec import_keys[] = {{"file", K::text},     {"lights", K::boolean},   {"camera", K::boolean},
+                               {"material", K::text}, {"transform", K::object}, {"shading", K::text},
+                               {"normals", K::text},  {"cull", K::text},        {"casts_shadows", K::boolean}};
+
 constexpr KeySpec segments(int min) {
   return {"segments", K::integer, jr::Range{double(min), double(primitive_defaults::kMaxSegments)}};
 }
@@ -192,7 +197,7 @@ const std::span<const KeySpec> root = root_keys, image = image_keys, camera = ca
                                shadow = shadow_keys, area = area_keys, any_light = light_keys,
                                animation = animation_keys, camera_key = camera_key_keys, orbit = orbit_keys,
                                light_key = light_key_keys, transform_key = transform_key_keys,
-                               any_primitive_parameter = all_parameters;
+                               any_primitive_parameter = all_parameters, import_entry = import_keys;
 
 std::span<const KeySpec> light(std::string_view type) {
   return find(light_types, type, light_keys);
@@ -234,7 +239,8 @@ const std::vector<Section>& sections() {
                            {"camera.keys[]", camera_key},
                            {"camera.orbit", orbit},
                            {"lights[].keys[]", light_key},
-                           {"objects[].transform.keys[]", transform_key}});
+                           {"objects[].transform.keys[]", transform_key},
+                           {"import[]", import_entry}});
     return out;
   }();
   return all;

@@ -26,6 +26,9 @@ extern const std::span<const KeySpec> root, image, camera, render, transparency,
 // object's transform; the camera's orbit.
 extern const std::span<const KeySpec> animation, camera_key, orbit, light_key, transform_key;
 
+// The keys of an element of `import` (a model file's scene as objects).
+extern const std::span<const KeySpec> import_entry;
+
 // The keys of a light of each type, and of all types (to name a key that
 // belongs to another type).
 std::span<const KeySpec> light(std::string_view type); // "ambient", "point", "directional", "spot"
