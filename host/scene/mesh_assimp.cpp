@@ -8,12 +8,11 @@
 #include "scene/mesh_assimp.hpp"
 
 #include "scene/input_file.hpp"
+#include "scene/mesh_assimp_io.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_text.hpp"
 
 #include <assimp/GltfMaterial.h>
-#include <assimp/IOStream.hpp>
-#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -34,87 +33,7 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxColourMaterials = 4096;
 // Instances multiply triangles: a flattened model larger than this is refused
 // before it is built.
-constexpr std::size_t max_flattened_triangles = std::size_t(1) << 28;
-
-// An assimp stream over bytes read by read_input_bytes.
-class ByteStream : public Assimp::IOStream {
-public:
-  explicit ByteStream(std::string bytes) : bytes_(std::move(bytes)) {}
-  size_t Read(void* out, size_t size, size_t count) override {
-    if (size == 0)
-      return 0;
-    const size_t n = std::min(count, (bytes_.size() - pos_) / size);
-    std::memcpy(out, bytes_.data() + pos_, n * size);
-    pos_ += n * size;
-    return n;
-  }
-  size_t Write(const void*, size_t, size_t) override { return 0; }
-  aiReturn Seek(size_t offset, aiOrigin origin) override {
-    const size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? pos_ : bytes_.size();
-    if (offset > bytes_.size() - base)
-      return aiReturn_FAILURE;
-    pos_ = base + offset;
-    return aiReturn_SUCCESS;
-  }
-  size_t Tell() const override { return pos_; }
-  size_t FileSize() const override { return bytes_.size(); }
-  void Flush() override {}
-
-private:
-  std::string bytes_;
-  size_t pos_ = 0;
-};
-
-// The files assimp opens, each read by read_input_bytes (regular files only,
-// the mesh size cap, the OS's reason); the first failure is kept for the
-// message, since assimp's own says only "could not open".
-class CheckedFiles : public Assimp::IOSystem {
-public:
-  CheckedFiles(const fs::path& model, const std::string& label, const ReadLimits& limits)
-      : model_(model), label_(label), limits_(limits) {}
-
-  // The model itself "exists" whatever it is, so that Open() gives the reason it cannot be read.
-  bool Exists(const char* file) const override {
-    std::error_code ec;
-    return fs::path(file) == model_ || fs::exists(file, ec);
-  }
-  char getOsSeparator() const override { return '/'; }
-  Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (std::strchr(mode, 'w') || std::strchr(mode, 'a'))
-      return nullptr; // loading never writes
-    const fs::path path(file);
-    const std::string label = label_of(path);
-    try {
-      std::string bytes = read_input_bytes(path, label, InputKind::mesh, limits_);
-      if (path != model_)
-        read.push_back(path);
-      return new ByteStream(std::move(bytes));
-    } catch (const InputFileError& e) {
-      if (failure.empty())
-        failure = path == model_ ? e.reason() : "names " + quote(label) + ", which cannot be read: " + e.reason();
-      return nullptr;
-    }
-  }
-  void Close(Assimp::IOStream* stream) override { delete stream; }
-
-  std::vector<fs::path> read; // files the model names, in order
-  std::string failure;        // why the first file that could not be read was not
-
-private:
-  // A file beside the model is named relative to the model's label.
-  std::string label_of(const fs::path& path) const {
-    const fs::path rel = path.lexically_normal().lexically_relative(model_.parent_path().lexically_normal());
-    if (path == model_)
-      return label_;
-    if (rel.empty() || *rel.begin() == "..")
-      return path.generic_string();
-    return (fs::path(label_).parent_path() / rel).lexically_normal().generic_string();
-  }
-
-  fs::path model_;
-  std::string label_;
-  ReadLimits limits_;
-};
+constexpr std::size_t kMaxFlattenedTriangles = std::size_t(1) << 28;
 
 glm::dmat4 to_glm(const aiMatrix4x4& m) {
   glm::dmat4 g(1.0);
@@ -465,10 +384,10 @@ MeshData flatten_model(const ModelFile& model) {
   std::size_t total = 0;
   for (const ModelInstance& inst : model.instances)
     total += model.meshes[inst.mesh].triangles.size();
-  if (total > max_flattened_triangles)
+  if (total > kMaxFlattenedTriangles)
     throw SceneError(model.label, "",
                      "its node instances add up to " + std::to_string(total) + " triangles, over the limit of " +
-                         std::to_string(max_flattened_triangles));
+                         std::to_string(kMaxFlattenedTriangles));
   const bool any_uvs =
       std::any_of(model.meshes.begin(), model.meshes.end(), [](const MeshData& m) { return !m.uvs.empty(); });
   std::map<std::string, std::uint32_t> material_index;

@@ -223,7 +223,8 @@ void parse_animation(const jr::Object& root, Scene& scene) {
   const auto timing = root.get("animation");
   if (timing)
     parse_timing(*timing, a);
-  a.camera = parse_camera_motion(root.require("camera"), bool(timing));
+  if (const auto camera = root.get("camera")) // absent when an import brings the file's camera: it stays still
+    a.camera = parse_camera_motion(*camera, bool(timing));
   if (const auto lights = root.get("lights")) {
     const std::vector<jr::Node> nodes = lights->elements();
     for (std::size_t i = 0; i < nodes.size() && i < scene.lights.size(); ++i)
