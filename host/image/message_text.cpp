@@ -2,6 +2,8 @@
 // line of bounded length for an error message.
 #include "image/message_text.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <sys/stat.h>
 #include <utility>
 
@@ -52,6 +54,12 @@ std::string file_kind_for_message(mode_t mode) {
     if ((mode & S_IFMT) == type)
       return name;
   return "not a regular file";
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
 }
 
 } // namespace clr

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <sys/types.h>
@@ -27,5 +28,9 @@ std::string path_for_message(const std::string& path);
 // not a regular file ("a directory", "a FIFO (named pipe)", ...); "" for a
 // regular file. Used for inputs and outputs alike.
 std::string file_kind_for_message(mode_t mode);
+
+// A file's extension in lower case (".png", ".glb"): how inputs and outputs
+// choose their format, and how messages list the ones accepted.
+std::string lower_extension(const std::filesystem::path& path);
 
 } // namespace clr

@@ -11,15 +11,7 @@
 #include <stdexcept>
 
 namespace clr {
-namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-} // namespace
+namespace {} // namespace
 
 ImageKind image_kind_for(const std::filesystem::path& path) {
   std::string ext = lower_extension(path);

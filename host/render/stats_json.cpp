@@ -8,19 +8,19 @@
 namespace clr {
 namespace {
 
-using json = nlohmann::ordered_json; // keys in the order written: schema first
+using OrderedJson = nlohmann::ordered_json; // keys in the order written: schema first
 
-json stage_json(const StageTime& s) {
-  json out = {{"stage", s.stage}, {"ms", s.ms}, {"launches", s.launches}};
+OrderedJson stage_json(const StageTime& s) {
+  OrderedJson out = {{"stage", s.stage}, {"ms", s.ms}, {"launches", s.launches}};
   if (!s.parts.empty()) {
-    out["parts"] = json::array();
+    out["parts"] = OrderedJson::array();
     for (const StageTime& p : s.parts)
       out["parts"].push_back(stage_json(p));
   }
   return out;
 }
 
-json counters_json(const FrameCounters& c) {
+OrderedJson counters_json(const FrameCounters& c) {
   return {{"triangles_in", c.triangles_in},
           {"culled", c.culled},
           {"outside", c.outside},
@@ -38,25 +38,25 @@ json counters_json(const FrameCounters& c) {
 } // namespace
 
 std::string RenderStats::to_json() const {
-  json stage_list = json::array();
+  OrderedJson stage_list = OrderedJson::array();
   for (const StageTime& s : stages)
     stage_list.push_back(stage_json(s));
-  json out = {{"schema", kStatsSchema},
-              {"device", device},
-              {"plan", plan},
-              {"compile",
-               {{"ms", compile.compile_ms},
-                {"built_from_source", compile.built_from_source},
-                {"loaded_from_disk", compile.loaded_from_disk},
-                {"reused_in_memory", compile.reused_in_memory},
-                {"programs", compile.programs},
-                {"warnings", compile.warnings}}},
-              {"prepare_ms", prepare_ms},
-              {"frame", {{"device_ms", frame_device_ms}, {"wall_ms", frame_wall_ms}, {"retries", retries}}},
-              {"stages", stage_list},
-              {"counters", counters_json(counters)}};
+  OrderedJson out = {{"schema", kStatsSchema},
+                     {"device", device},
+                     {"plan", plan},
+                     {"compile",
+                      {{"ms", compile.compile_ms},
+                       {"built_from_source", compile.built_from_source},
+                       {"loaded_from_disk", compile.loaded_from_disk},
+                       {"reused_in_memory", compile.reused_in_memory},
+                       {"programs", compile.programs},
+                       {"warnings", compile.warnings}}},
+                     {"prepare_ms", prepare_ms},
+                     {"frame", {{"device_ms", frame_device_ms}, {"wall_ms", frame_wall_ms}, {"retries", retries}}},
+                     {"stages", stage_list},
+                     {"counters", counters_json(counters)}};
   // Invalid UTF-8 in a device or program name is replaced, never an exception.
-  return out.dump(2, ' ', false, json::error_handler_t::replace);
+  return out.dump(2, ' ', false, OrderedJson::error_handler_t::replace);
 }
 
 } // namespace clr

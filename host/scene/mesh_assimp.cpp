@@ -6,6 +6,7 @@
 // lights and cameras onto the contract's (docs/scene-format-extensions.md,
 // "Model files"). Every file assimp opens goes through read_input_bytes.
 #include "scene/mesh_assimp.hpp"
+#include "image/message_text.hpp"
 
 #include "scene/input_file.hpp"
 #include "scene/mesh_assimp_io.hpp"
@@ -343,12 +344,6 @@ private:
   std::map<std::string, glm::dmat4> world_;
   std::set<std::string> textures_; // the texture maps materials name
 };
-
-std::string lower_extension(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 std::string first_line(std::string s) {
   s = s.substr(0, s.find('\n'));

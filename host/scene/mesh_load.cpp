@@ -1,4 +1,5 @@
 #include "scene/mesh_load.hpp"
+#include "image/message_text.hpp"
 
 #include "scene/mesh_assimp.hpp"
 #include "scene/mesh_obj.hpp"
@@ -27,12 +28,6 @@ const MeshFormat formats[] = {
     {".glb", "binary glTF 2.0", load_model_mesh, true},
     {".ply", "PLY", load_model_mesh, true},
 };
-
-std::string lower_extension(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 } // namespace
 

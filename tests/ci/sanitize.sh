@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # ctest entry sanitize_host_kernels: configures a separate build with
 # -DCLRASTER_SANITIZE=ON (AddressSanitizer + UBSan on all host code, -O1),
-# builds only the given gtest targets and runs them.
+# builds only the given gtest targets and runs them. A unity build (16 sources
+# per translation unit): measured 14.5 min against ~40 min for the separate
+# files on the loaded 2-core host, as the headers (nlohmann-json, OpenCL C++,
+# OIIO, GoogleTest) are parsed once per batch. It needs the names in
+# anonymous namespaces to differ between the files of one target.
 #   sanitize.sh SOURCE_DIR WORK_DIR TARGET...   (e.g. test_host test_kernels)
 # Runtime options: ASan with leak detection for every binary. PoCL 3.1 runs
 # under ASan as it is (no protect_shadow_gap=0 needed); its JIT-compiled
@@ -16,7 +20,8 @@ gen=()
 command -v ninja > /dev/null && gen=(-G Ninja)
 if [ ! -f "$work/CMakeCache.txt" ]; then
   cmake -S "$src" -B "$work" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" \
-    -DCMAKE_C_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCLRASTER_SANITIZE=ON -DCLRASTER_BUILD_BENCH=OFF > "$work.configure.log" 2>&1 ||
+    -DCMAKE_C_FLAGS_RELEASE="-O1 -g1 -DNDEBUG" -DCLRASTER_SANITIZE=ON -DCLRASTER_BUILD_BENCH=OFF \
+    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 > "$work.configure.log" 2>&1 ||
     { cat "$work.configure.log"; exit 1; }
 fi
 cmake --build "$work" --target "$@" -j 2

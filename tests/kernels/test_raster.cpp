@@ -11,7 +11,7 @@
 namespace clr::test {
 namespace {
 
-constexpr int kW = 64, kH = 48;
+constexpr int kRasterW = 64, kRasterH = 48;
 
 HarnessTri tri2d(double x0, double y0, double x1, double y1, double x2, double y2, double d = 1.0) {
   return {{screen_vertex(x0, y0, d), screen_vertex(x1, y1, d), screen_vertex(x2, y2, d)}};
@@ -59,14 +59,14 @@ double grid_coord(std::mt19937& rng, int extent) {
 TEST(Raster, RandomTrianglesMatchExactTopLeftCoverage) {
   std::mt19937 rng(1234);
   HarnessOptions o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kRasterW;
+  o.height = kRasterH;
   for (int batch = 0; batch < 40; ++batch) {
     std::vector<HarnessTri> tris;
     for (int i = 0; i < 50; ++i) {
-      double x0 = grid_coord(rng, kW), y0 = grid_coord(rng, kH);
-      double x1 = grid_coord(rng, kW), y1 = grid_coord(rng, kH);
-      double x2 = grid_coord(rng, kW), y2 = grid_coord(rng, kH);
+      double x0 = grid_coord(rng, kRasterW), y0 = grid_coord(rng, kRasterH);
+      double x1 = grid_coord(rng, kRasterW), y1 = grid_coord(rng, kRasterH);
+      double x2 = grid_coord(rng, kRasterW), y2 = grid_coord(rng, kRasterH);
       switch (rng() % 4) { // axis-aligned edges are where fill rules go wrong
       case 0:
         y1 = y0;
@@ -80,7 +80,7 @@ TEST(Raster, RandomTrianglesMatchExactTopLeftCoverage) {
       tris.push_back(tri2d(x0, y0, x1, y1, x2, y2));
     }
     HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
-    ASSERT_EQ(count_mismatches(r, ref_counts(tris, kW, kH), kW, kH), 0) << "batch " << batch;
+    ASSERT_EQ(count_mismatches(r, ref_counts(tris, kRasterW, kRasterH), kRasterW, kRasterH), 0) << "batch " << batch;
   }
 }
 
@@ -131,7 +131,7 @@ TEST(Raster, SliverFanAroundSampleCentreCoversOnce) {
     auto [x2, y2] = ring(i + 1);
     tris.push_back(tri2d(cx, cy, x1, y1, x2, y2));
   }
-  expect_exactly_once(tris, kW, kH);
+  expect_exactly_once(tris, kRasterW, kRasterH);
 }
 
 TEST(Raster, JitteredGridMeshCoversOnce) {
@@ -161,7 +161,7 @@ TEST(Raster, JitteredGridMeshCoversOnce) {
         tris.push_back(tri2d(b.first, b.second, c.first, c.second, d.first, d.second));
       }
     }
-  expect_exactly_once(tris, kW, kH);
+  expect_exactly_once(tris, kRasterW, kRasterH);
 }
 
 TEST(Raster, NearestDepthWinsAndTiesGoToLowerTriangleId) {
@@ -214,10 +214,11 @@ TEST(Raster, DepthInterpolationIsExactAtVerticesAndOrdered) {
 // state). Tiles the earlier build covered must come out CLEAR all the same.
 TEST(Raster, DepthOnlyRebuildLeavesNothingOfTheEarlierMap) {
   HarnessOptions o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kRasterW;
+  o.height = kRasterH;
   // The earlier build: the whole view covered, at two depths.
-  o.earlier = {tri2d(-4, -4, kW + 60, -4, -4, kH + 60, 0.5), tri2d(kW + 4, kH + 4, -60, kH + 4, kW + 4, -60, 0.7)};
+  o.earlier = {tri2d(-4, -4, kRasterW + 60, -4, -4, kRasterH + 60, 0.5),
+               tri2d(kRasterW + 4, kRasterH + 4, -60, kRasterH + 4, kRasterW + 4, -60, 0.7)};
   // Now: one small triangle in the lower right (most tiles empty).
   std::vector<HarnessTri> now = {tri2d(40.3, 30.2, 60.7, 33.9, 47.1, 45.6, 0.25)};
   HarnessResult rebuilt = run_raster(now, RasterMode::depth_only, o);
@@ -225,18 +226,18 @@ TEST(Raster, DepthOnlyRebuildLeavesNothingOfTheEarlierMap) {
   fresh_options.earlier.clear();
   HarnessResult fresh = run_raster(now, RasterMode::depth_only, fresh_options);
   int drawn = 0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 0; y < kRasterH; ++y)
+    for (int x = 0; x < kRasterW; ++x) {
       std::size_t i = std::size_t(y) * rebuilt.pitch + x;
       ASSERT_EQ(rebuilt.depth[i], fresh.depth[i]) << "sample " << x << "," << y;
       drawn += fresh.depth[i] != CLR_DEPTH_CLEAR;
     }
-  EXPECT_GT(drawn, 50);          // the small triangle is there
-  EXPECT_LT(drawn, kW * kH / 4); // and most of the map is empty
+  EXPECT_GT(drawn, 50);                      // the small triangle is there
+  EXPECT_LT(drawn, kRasterW * kRasterH / 4); // and most of the map is empty
   // And the earlier build itself came out whole (every tile stored).
   HarnessResult earlier = run_raster(o.earlier, RasterMode::depth_only, fresh_options);
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
+  for (int y = 0; y < kRasterH; ++y)
+    for (int x = 0; x < kRasterW; ++x)
       ASSERT_NE(earlier.depth[std::size_t(y) * earlier.pitch + x], CLR_DEPTH_CLEAR) << x << "," << y;
 }
 

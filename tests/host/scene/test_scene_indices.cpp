@@ -33,7 +33,7 @@ Mesh triangle() {
   return m;
 }
 
-std::string error_of(const Scene& s) {
+std::string indices_error_of(const Scene& s) {
   try {
     validate_scene_indices(s);
   } catch (const SceneError& e) {
@@ -51,14 +51,15 @@ TEST(SceneIndices, InRangeIndicesPass) {
 }
 
 TEST(SceneIndices, MaterialOverridePastTheMaterials) {
-  EXPECT_EQ(error_of(one_triangle_scene(triangle(), 2)),
+  EXPECT_EQ(indices_error_of(one_triangle_scene(triangle(), 2)),
             "mem.json: objects[0] (test:tri): material 2 out of range (2 materials)");
 }
 
 TEST(SceneIndices, PerTriangleMaterialPastTheMaterials) {
   Mesh m = triangle();
   m.tri_material = {7};
-  EXPECT_EQ(error_of(one_triangle_scene(m)), "mem.json: objects[0] (test:tri): material 7 out of range (2 materials)");
+  EXPECT_EQ(indices_error_of(one_triangle_scene(m)),
+            "mem.json: objects[0] (test:tri): material 7 out of range (2 materials)");
   // An override replaces the mesh's materials, so theirs are not used.
   EXPECT_NO_THROW(validate_scene_indices(one_triangle_scene(m, 0)));
 }
@@ -66,22 +67,22 @@ TEST(SceneIndices, PerTriangleMaterialPastTheMaterials) {
 TEST(SceneIndices, VertexIndexPastThePositions) {
   Mesh m = triangle();
   m.triangles = {{0, 1, 3}};
-  EXPECT_THAT(error_of(one_triangle_scene(m)), HasSubstr("objects[0] (test:tri): vertex index out of range"));
+  EXPECT_THAT(indices_error_of(one_triangle_scene(m)), HasSubstr("objects[0] (test:tri): vertex index out of range"));
 }
 
 TEST(SceneIndices, ArraysOfDifferentLengths) {
   Mesh m = triangle();
   m.normals.assign(2, glm::vec3(0, 0, 1));
-  EXPECT_THAT(error_of(one_triangle_scene(m)), HasSubstr("normals and positions differ in count"));
+  EXPECT_THAT(indices_error_of(one_triangle_scene(m)), HasSubstr("normals and positions differ in count"));
   m = triangle();
   m.tri_material = {0, 0};
-  EXPECT_THAT(error_of(one_triangle_scene(m)), HasSubstr("tri_material and triangles differ in count"));
+  EXPECT_THAT(indices_error_of(one_triangle_scene(m)), HasSubstr("tri_material and triangles differ in count"));
 }
 
 TEST(SceneIndices, TrianglesWithoutMaterials) {
   Scene s = one_triangle_scene(triangle());
   s.materials.clear();
-  EXPECT_THAT(error_of(s), HasSubstr("the scene has no materials"));
+  EXPECT_THAT(indices_error_of(s), HasSubstr("the scene has no materials"));
 }
 
 } // namespace
