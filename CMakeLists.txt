@@ -18,13 +18,6 @@ option(CLRASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # scene without them costs the same as a renderer that cannot do them.
 option(CLRASTER_WITH_SHADOWS "Build shadow maps, planar shadows and shadow volumes" ON)
 option(CLRASTER_WITH_TRANSPARENCY "Build the transparency methods" ON)
-# Tile height (log2 pixels) of host and kernels alike; 16 x 16 tiles by
-# measurement (docs/performance.md). Another value builds a renderer whose
-# images must be bit-identical (tests/ci/tile_size.sh checks 16 x 8).
-set(CLRASTER_TILE_H_LOG2 4 CACHE STRING "Tile height, log2 pixels (3 or 4: the values tested)")
-if(NOT CLRASTER_TILE_H_LOG2 MATCHES "^[34]$")
-  message(FATAL_ERROR "CLRASTER_TILE_H_LOG2 must be 3 or 4 (got '${CLRASTER_TILE_H_LOG2}')")
-endif()
 
 find_package(OpenCL REQUIRED)
 find_package(glm REQUIRED)

@@ -13,8 +13,7 @@ target_include_directories(clraster_internal INTERFACE "${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(clraster_internal INTERFACE CL_HPP_TARGET_OPENCL_VERSION=300
                            CL_HPP_MINIMUM_OPENCL_VERSION=200 CL_HPP_ENABLE_EXCEPTIONS
                            CLR_WITH_SHADOWS=$<BOOL:${CLRASTER_WITH_SHADOWS}>
-                           CLR_WITH_TRANSPARENCY=$<BOOL:${CLRASTER_WITH_TRANSPARENCY}>
-                           CLR_TILE_H_LOG2=${CLRASTER_TILE_H_LOG2})
+                           CLR_WITH_TRANSPARENCY=$<BOOL:${CLRASTER_WITH_TRANSPARENCY}>)
 target_link_libraries(clraster_internal INTERFACE OpenCL::OpenCL glm::glm clraster_oiio nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader Threads::Threads)
 

@@ -82,8 +82,11 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 #define CLR_TILE_W_LOG2 CLR_LANES_LOG2 /* tile width in pixels = lanes of one raster work-item */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
 #define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
+/* Tile height: rows of one raster work-item, work-items of one transparency
+ * work-group. A render option (RenderOptions::tile_height, 16 or 8): the plan
+ * passes -DCLR_TILE_H_LOG2=3 for 8; the image does not depend on it. */
 #ifndef CLR_TILE_H_LOG2
-#define CLR_TILE_H_LOG2 4 /* tile height in pixels = work-items of one raster work-group */
+#define CLR_TILE_H_LOG2 4
 #endif
 #define CLR_TILE_H (1 << CLR_TILE_H_LOG2)
 #define CLR_SETUP_GROUP 8  /* work-items (CLR_LANES triangles each) per setup work-group */
@@ -203,7 +206,8 @@ typedef struct clr_ViewParams {
   clr_u32 raster_capacity;  /* setup_tris holds raster_capacity clr_RasterTri */
   clr_u32 bin_capacity;     /* bin_tri_ids holds bin_capacity clr_u32 */
   clr_u32 mask_bit;         /* CLR_RASTER_MASK: the bit set in the target where covered */
-  clr_u32 pad_[2];
+  clr_u32 tile_h_log2;      /* CLR_TILE_H_LOG2 of the programs drawing this view (for the host's sizes) */
+  clr_u32 pad_;
 } clr_ViewParams; /* 64 bytes */
 
 /* ---- a triangle after setup, as the rasterizer consumes it ------------ */

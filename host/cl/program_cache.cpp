@@ -186,11 +186,6 @@ std::filesystem::path ProgramCache::default_disk_dir() {
 
 std::string ProgramCache::build_options(const std::vector<std::string>& defines) {
   std::string options = "-cl-std=CL1.2";
-#if CLR_TILE_H_LOG2 != 4
-  // A build with another tile height (CMake CLRASTER_TILE_H_LOG2) passes it
-  // on: the kernels' clr_shared.h defaults to 4 like the host's.
-  options += " -DCLR_TILE_H_LOG2=" + std::to_string(CLR_TILE_H_LOG2);
-#endif
   for (const std::string& d : defines)
     options += " -D" + d;
   return options;

@@ -16,6 +16,7 @@ static_assert(sizeof(clr_ViewParams) == 64);
 static_assert(offsetof(clr_ViewParams, width) == 16);
 static_assert(offsetof(clr_ViewParams, orthographic) == 32);
 static_assert(offsetof(clr_ViewParams, bin_capacity) == 48);
+static_assert(offsetof(clr_ViewParams, tile_h_log2) == 56);
 static_assert(sizeof(clr_RasterTri) == 96);
 static_assert(offsetof(clr_RasterTri, c_lo) == 24);
 static_assert(offsetof(clr_RasterTri, z) == 48);

@@ -56,6 +56,7 @@ struct RenderArgs {
   std::uint64_t memory_limit = 0; // --memory-limit; 0: none
   clr::ReadLimits read_limits;    // --max-scene-size, --max-mesh-size, --max-material-size
   bool stats = false, srgb = false, no_cache = false;
+  std::uint32_t tile_height = 16; // RenderOptions::tile_height
   std::vector<std::string> overrides;
 };
 
@@ -118,6 +119,7 @@ int run_render(const RenderArgs& a) {
   options.disk_cache = !a.no_cache;
   options.oit_memory_cap = std::size_t(a.oit_memory_mib * 1024.0 * 1024.0);
   options.memory_limit = a.memory_limit;
+  options.tile_height = a.tile_height;
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
   if (!a.frames.empty()) {
     clr::sequence::SequenceOptions sequence;
@@ -265,6 +267,8 @@ int main(int argc, char** argv) {
   cmd_render->add_flag("--stats", render.stats, "print the feature plan, per-stage device times and counters");
   cmd_render->add_flag("--srgb", render.srgb, "sRGB-encode an 8-bit output");
   cmd_render->add_flag("--no-cache", render.no_cache, "do not use the on-disk program cache");
+  cmd_render->add_option("--tile-height", render.tile_height, "rows of a screen tile, 16 or 8 (same image; speed)")
+      ->check(CLI::IsMember({8, 16}));
   cmd_render
       ->add_option("--oit-memory", render.oit_memory_mib,
                    "cap of the transparency node pool in MiB (default 2048); fragments beyond it are "

@@ -20,10 +20,11 @@ kargs::shade_inputs inputs(const OitFrame& f) {
   return shade_inputs(f.scene, f.view, f.shade, f.shadows, f.sp, f.grid);
 }
 
-// The per-tile kernels: one work-group per tile, one work-item per row.
+// The per-tile kernels: one work-group per tile, one work-item per row (they
+// read their local id: the group is never resized).
 void launch_tile_rows(Launcher& l, const std::string& stage, cl::Kernel& k, const OitFrame& f) {
-  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
-  l.launch_fixed_group(stage, k, cl::NDRange(tiles * launch::kTileRowsGroup), cl::NDRange(launch::kTileRowsGroup));
+  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y, rows = std::size_t(1) << f.params.tile_h_log2;
+  l.launch_fixed_group(stage, k, cl::NDRange(tiles * rows), cl::NDRange(rows));
 }
 
 // The per-sample kernels: one work-item per sample of the padded grid.

@@ -25,8 +25,8 @@ FrameBufferSizes frame_buffer_sizes(const FeaturePlan& plan, const GeometryLayou
                                     const FrameCapacities& caps) {
   FrameBufferSizes s;
   std::size_t tiles_x = tiles_across(plan.sample_width, CLR_TILE_W),
-              tiles_y = tiles_across(plan.sample_height, CLR_TILE_H);
-  s.samples = tiles_x * CLR_TILE_W * tiles_y * CLR_TILE_H;
+              tiles_y = tiles_across(plan.sample_height, 1u << plan.tile_h_log2);
+  s.samples = (tiles_x * CLR_TILE_W * tiles_y) << plan.tile_h_log2;
   s.camera_tiles = tiles_x * tiles_y;
   s.max_view_tiles = s.camera_tiles;
   for (const ShadowSlot& slot : plan.shadows.slots)

@@ -36,9 +36,6 @@ constexpr std::size_t kOutputRowGroupY = 8;      // output, no filter: rows of C
 constexpr std::size_t kPixelGroupX = 64;         // one item per pixel or sample: output, resolve, composite
 constexpr std::size_t kShadowGeometryGroup = 64; // planar projection, volume extrusion: a triangle per item
 constexpr std::size_t kTileSortGroup = 16;       // transparency `sorted`: a tile per item
-// The per-tile transparency kernels: a group is one tile, an item one of its
-// rows (they read their local id; never resized).
-constexpr std::size_t kTileRowsGroup = CLR_TILE_H;
 
 } // namespace launch
 

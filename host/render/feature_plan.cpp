@@ -64,7 +64,7 @@ void analyse_transparency(const Scene& scene, FeaturePlan& p) {
 void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   if (!p.lit)
     return; // a geometric AOV: no shadow pass, map or stencil is needed
-  p.shadows = plan_shadows(scene, scene_emitters(scene));
+  p.shadows = plan_shadows(scene, scene_emitters(scene), p.tile_h_log2);
   p.shadow_slots = int(p.shadows.slots.size());
   for (const ShadowSlot& s : p.shadows.slots) {
     p.shadow_maps |= s.method == ShadowMethod::map;
@@ -151,6 +151,9 @@ void plan_programs(FeaturePlan& p) {
                           {"CLR_MAX_LAYERS=" + std::to_string(p.max_layers)},
                           "sort the nearest max_layers per sample and blend"});
   }
+  if (p.tile_h_log2 != 4) // clr_shared.h's default
+    for (PlannedProgram& program : p.programs)
+      program.defines.push_back("CLR_TILE_H_LOG2=" + std::to_string(p.tile_h_log2));
 }
 
 void plan_passes(const Scene& scene, FeaturePlan& p) {
@@ -297,6 +300,14 @@ int aov_code(const std::string& aov) {
   throw std::runtime_error("--aov: unknown AOV '" + aov + "' (" + aov_name_list() + "; see docs/aov.md)");
 }
 
+namespace {
+std::uint32_t tile_height_log2(std::uint32_t tile_height) {
+  if (tile_height != 8 && tile_height != 16)
+    throw std::runtime_error("tile height must be 8 or 16 (got " + std::to_string(tile_height) + ")");
+  return tile_height == 8 ? 3 : 4;
+}
+} // namespace
+
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout) {
   FeaturePlan p;
   p.aov = options.aov;
@@ -311,6 +322,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   p.height = std::uint32_t(scene.image.height);
   p.sample_width = p.width << p.samples_log2;
   p.sample_height = p.height << p.samples_log2;
+  p.tile_h_log2 = tile_height_log2(options.tile_height);
   p.lit = p.aov_code != CLR_AOV_NORMAL && p.aov_code != CLR_AOV_DEPTH && p.aov_code != CLR_AOV_ALBEDO &&
           p.aov_code != CLR_AOV_TRIANGLE_ID;
   if (p.lit)

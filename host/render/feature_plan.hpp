@@ -33,6 +33,7 @@ inline constexpr const char* kPlannedOutputImage = "output image";
 struct PlanOptions {
   std::string aov;                                             // "" = colour
   std::size_t oit_memory_cap = RenderOptions{}.oit_memory_cap; // bytes the transparency node pool may take
+  std::uint32_t tile_height = RenderOptions{}.tile_height;     // 16 or 8
 };
 
 struct FeaturePlan {
@@ -45,6 +46,7 @@ struct FeaturePlan {
   // light, shadow or per-vertex/per-face lighting is planned for them.
   bool lit = true;
   int samples = 1, samples_log2 = 0;                 // per pixel; per axis log2
+  std::uint32_t tile_h_log2 = 4;                     // screen tiles of 16 x 2^tile_h_log2 samples
   std::uint32_t width = 0, height = 0;               // output pixels
   std::uint32_t sample_width = 0, sample_height = 0; // sample grid
   int color_sets = 1;                                // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)

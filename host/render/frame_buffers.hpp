@@ -130,9 +130,9 @@ struct SampleGrid {
   std::size_t count() const { return std::size_t(pitch) * rows; }
 };
 
-// The views' tiles_x, tiles_y are tiles_across(width, CLR_TILE_W), tiles_across(height, CLR_TILE_H).
+// The views' tiles_x, tiles_y are tiles_across(width, CLR_TILE_W), tiles_across(height, 2^tile_h_log2).
 inline SampleGrid sample_grid(const clr_ViewParams& v) {
-  return {v.tiles_x * CLR_TILE_W, v.tiles_y * CLR_TILE_H};
+  return {v.tiles_x * CLR_TILE_W, v.tiles_y << v.tile_h_log2};
 }
 
 } // namespace clr

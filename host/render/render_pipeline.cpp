@@ -55,7 +55,8 @@ void RenderPipeline::prepare(const Scene& s) {
   validate_scene_indices(s); // the plan and the geometry index materials and vertices with them
   scene_ = s;
   geometry_ = build_scene_geometry(s);
-  plan_ = make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap}, geometry_layout(geometry_));
+  plan_ = make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap, options_.tile_height},
+                            geometry_layout(geometry_));
   memory_caps_ = current_memory_caps();
   check_memory_budget("render", plan_.buffers, memory_caps_); // before the first allocation
   views_ = ViewLayout(plan_);
@@ -86,8 +87,8 @@ void RenderPipeline::prepare(const Scene& s) {
 void RenderPipeline::update(const Scene& s) {
   if (!scene_ || !differs_only_in_motion(*scene_, s))
     return prepare(s);
-  FeaturePlan next =
-      make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap}, geometry_layout(geometry_));
+  FeaturePlan next = make_feature_plan(s, PlanOptions{options_.aov, options_.oit_memory_cap, options_.tile_height},
+                                       geometry_layout(geometry_));
   if (!same_plan_structure(plan_, next))
     return prepare(s);
   const std::vector<bool> unchanged = unchanged_shadow_maps(*scene_, plan_, s, next);
@@ -103,7 +104,7 @@ void RenderPipeline::update(const Scene& s) {
 }
 
 clr_ViewParams RenderPipeline::camera_params(const Camera& camera) const {
-  clr_ViewParams p = camera_view_params(camera, plan_.sample_width, plan_.sample_height);
+  clr_ViewParams p = camera_view_params(camera, plan_.sample_width, plan_.sample_height, plan_.tile_h_log2);
   p.samples_log2 = std::uint32_t(plan_.samples_log2);
   return with_capacities(p, scene_buffers_.tri_count, capacities_);
 }

@@ -135,7 +135,7 @@ void ShadowPasses::enqueue_maps(const ShadowFrame& f, const FrameCapacities& cap
     for (const ShadowFace& face : plan_.shadows.slots[slot].faces) {
       f.views.select_view(f.layout.shadow_face(face_index), f.objects);
       clr_ViewParams params = with_capacities(face.params, f.scene.tri_count, caps);
-      std::size_t texels = std::size_t(face.params.width) * face.params.tiles_y * CLR_TILE_H;
+      std::size_t texels = (std::size_t(face.params.width) * face.params.tiles_y) << face.params.tile_h_log2;
       cl::Buffer target = buffers_.maps.sub(face.map_offset, texels);
       cl::Buffer tile_state = buffers_.map_tile_state.sub(buffers_.map_tile_offsets[face_index],
                                                           std::size_t(face.params.tiles_x) * face.params.tiles_y);

@@ -1,6 +1,8 @@
 // Fitting of shadow-map views to lights and scene bounds.
 #include "render/shadow_setup.hpp"
 
+#include "render/buffer_sizes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -103,7 +105,7 @@ std::size_t ShadowPlan::face_count() const {
   return n;
 }
 
-ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters) {
+ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters, std::uint32_t tile_h_log2) {
   ShadowPlan plan;
   Bounds bounds = scene_bounds(scene, false);
   int slot_count = 0, planar_bits = 0, volume_planes = 0;
@@ -142,9 +144,10 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
     for (ShadowFace& f : s.faces) {
       f.params.width = f.params.height = std::uint32_t(s.resolution);
       f.params.tiles_x = f.params.width / CLR_TILE_W;
-      f.params.tiles_y = (f.params.height + CLR_TILE_H - 1) / CLR_TILE_H;
+      f.params.tiles_y = tiles_across(f.params.height, 1u << tile_h_log2);
+      f.params.tile_h_log2 = tile_h_log2;
       f.map_offset = std::uint32_t(plan.map_texels);
-      plan.map_texels += std::uint64_t(s.resolution) * std::uint64_t(f.params.tiles_y * CLR_TILE_H);
+      plan.map_texels += std::uint64_t(s.resolution) * (std::uint64_t(f.params.tiles_y) << tile_h_log2);
     }
   }
   return plan;

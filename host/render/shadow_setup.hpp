@@ -42,7 +42,8 @@ struct ShadowPlan {
   std::size_t face_count() const;
 };
 
-ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters);
+// Shadow-map faces are padded to whole tiles of 16 x 2^tile_h_log2 texels.
+ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters, std::uint32_t tile_h_log2);
 
 // Objects all of whose vertices lie within 1e-5 scene diagonals of `plane`.
 std::vector<int> objects_in_plane(const Scene& scene, const glm::dvec4& plane);

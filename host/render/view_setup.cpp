@@ -25,7 +25,8 @@ glm::dmat4 look_at(const glm::dvec3& eye, const glm::dvec3& target, const glm::d
   return m;
 }
 
-clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std::uint32_t height) {
+clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std::uint32_t height,
+                                  std::uint32_t tile_h_log2) {
   clr_ViewParams v{};
   double aspect = double(width) / double(height);
   if (camera.projection == Projection::orthographic) {
@@ -42,7 +43,8 @@ clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std
   v.width = width;
   v.height = height;
   v.tiles_x = tiles_across(width, CLR_TILE_W);
-  v.tiles_y = tiles_across(height, CLR_TILE_H);
+  v.tiles_y = tiles_across(height, 1u << tile_h_log2);
+  v.tile_h_log2 = tile_h_log2;
   return v;
 }
 

@@ -16,8 +16,10 @@ namespace clr {
 
 glm::dmat4 look_at(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
 
-// View parameters for a camera rendering `width` x `height` samples.
-clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std::uint32_t height);
+// View parameters for a camera rendering `width` x `height` samples in tiles
+// 2^tile_h_log2 rows high.
+clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std::uint32_t height,
+                                  std::uint32_t tile_h_log2 = 4);
 
 // One clr_ObjectXform per object for the view `view` (world -> view).
 std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry, const glm::dmat4& view,

@@ -93,6 +93,9 @@ struct RenderOptions {
   std::uint64_t memory_limit = 0;
   std::filesystem::path cache_dir;                       // overrides the default cache directory
   WorkGroupSizes work_groups = WorkGroupSizes::standard; // for determinism tests
+  // Rows of a screen tile, 16 or 8 (columns are the 16 lanes): a speed knob
+  // whose images are bit-identical (tests/ci/tile_size.sh checks it).
+  std::uint32_t tile_height = 16;
 };
 
 struct RenderResult {

@@ -1,28 +1,19 @@
 #!/usr/bin/env bash
 # ctest entry ci.tile_size_16x8: the image does not depend on the tile size.
-# Configures a build of its own with 16 x 8 tiles (-DCLRASTER_TILE_H_LOG2=3:
-# host buffers, binning, raster work-groups and the transparency passes all
-# change shape), builds only the clraster CLI, renders scenes at 160 x 90 to
-# float EXR with both builds, and requires `clraster compare` to report max
-# abs 0 for each pair.
+# Renders scenes at 160 x 90 to float EXR with 16 x 16 tiles (the default) and
+# with 16 x 8 (`--tile-height 8`: host buffers, binning, raster work-items and
+# the transparency work-groups all change shape, and every program is built
+# with -DCLR_TILE_H_LOG2=3), and requires `clraster compare` to report max abs
+# 0 for each pair.
 #   tile_size.sh SOURCE_DIR SHARED_DIR CLRASTER WORK_DIR [all]
 # With `all`: every project scene (scenes/, scenes/lecture/) and every
 # benchmark scene whose models are present. Without it (the ctest entry, to
 # keep the suite's time: every scene costs a cold compile of the 16 x 8
-# build's programs) the scenes of tests/covering-scenes.txt, which between
-# them run every kernel whose work depends on the tile shape.
+# programs) the scenes of tests/covering-scenes.txt, which between them run
+# every kernel whose work depends on the tile shape.
 set -euo pipefail
 src=$1 shared=$2 clraster=$3 work=$4
-gen=()
-command -v ninja > /dev/null && gen=(-G Ninja)
-if [ ! -f "$work/build/CMakeCache.txt" ]; then
-  mkdir -p "$work"
-  cmake -S "$src" -B "$work/build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCLRASTER_TILE_H_LOG2=3 \
-    -DCLRASTER_BUILD_TESTS=OFF -DCLRASTER_BUILD_BENCH=OFF > "$work/configure.log" 2>&1 ||
-    { cat "$work/configure.log"; exit 1; }
-fi
-cmake --build "$work/build" --target clraster -j 2
-tile8="$work/build/clraster"
+mkdir -p "$work"
 status=0 compared=0
 if [ "${5:-}" = all ]; then
   scenes=("$src"/scenes/*.json "$src"/scenes/lecture/*.json "$shared"/bench-scenes/*.json)
@@ -41,10 +32,10 @@ for scene in "${scenes[@]}"; do
       echo "tile_size: $name: skipped, $(tail -1 "$work/$name.log")"
       continue
     fi
-    echo "tile_size: $name: the 16 x 16 build failed:"; cat "$work/$name.log"; status=1; continue
+    echo "tile_size: $name: the 16 x 16 render failed:"; cat "$work/$name.log"; status=1; continue
   fi
-  "$tile8" render "$scene" -o "$b" --width 160 --height 90 > "$work/$name.log" 2>&1 ||
-    { echo "tile_size: $name: the 16 x 8 build failed:"; cat "$work/$name.log"; status=1; continue; }
+  "$clraster" render "$scene" -o "$b" --width 160 --height 90 --tile-height 8 > "$work/$name.log" 2>&1 ||
+    { echo "tile_size: $name: the 16 x 8 render failed:"; cat "$work/$name.log"; status=1; continue; }
   result=$("$clraster" compare "$a" "$b" --no-flip | grep "max abs")
   compared=$((compared + 1))
   if [ "$result" != "max abs: 0" ]; then

@@ -44,7 +44,7 @@ SceneCoverage scene_coverage(const Scene& s) {
   ViewBuffers view;
   glm::dmat4 world_to_view = look_at(s.camera.eye, s.camera.target, s.camera.up);
   view.xforms.upload(ctx, q, object_xforms(s, g, world_to_view, true));
-  clr_ViewParams params = camera_view_params(s.camera, plan.sample_width, plan.sample_height);
+  clr_ViewParams params = camera_view_params(s.camera, plan.sample_width, plan.sample_height, plan.tile_h_log2);
   params.samples_log2 = std::uint32_t(plan.samples_log2);
   // Room for every triangle clipped to the most pieces, so the loop below
   // rarely grows them (as the renderer does).

@@ -15,9 +15,9 @@
 // 1080p benchmark scenes fast. A scene that does not load (missing models) or
 // uses a feature this build rejects ("not implemented") is skipped with the
 // reason.
-// The tile height is a build option of host and kernels alike (CMake
-// CLRASTER_TILE_H_LOG2): ci.tile_size_16x8 (tests/ci/tile_size.sh) renders the
-// scenes with a 16 x 8 build and compares them with this build's images.
+// The tile height is a render option (RenderOptions::tile_height, 16 or 8):
+// ci.tile_size_16x8 (tests/ci/tile_size.sh) renders the covering scenes with
+// both and compares the images.
 #include "image/image_write.hpp"
 #include "scene/scene_error.hpp"
 #include "stability_support.hpp"
