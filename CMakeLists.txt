@@ -12,6 +12,9 @@ endif()
 option(CLRASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CLRASTER_INSTALL "Install rules for the library, headers, CLI, CMake package and pkg-config file" ON)
 option(CLRASTER_BUILD_BENCH "Build the Google Benchmark suite" ON)
+# Sequence renders over the ranks of an MPI job (OpenMPI: Debian libopenmpi-dev,
+# openmpi-bin); without it clraster builds and runs alone, and says so under mpirun.
+option(CLRASTER_MPI "Spread render --frames over the ranks of an MPI job (mpirun)" ON)
 option(CLRASTER_SANITIZE "Build host code with AddressSanitizer and UBSan" OFF)
 option(CLRASTER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # Compile whole features out (host passes and their kernels), to show that a
@@ -46,6 +49,9 @@ find_package(CLI11 QUIET)
 find_package(Threads REQUIRED)
 # Intel Embree 3 (Debian libembree-dev): the reference renderer's ray queries.
 find_package(embree 3 REQUIRED)
+if(CLRASTER_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # Warnings for our own code only.
 add_library(clraster_warnings INTERFACE)

@@ -14,6 +14,7 @@ pkgs=(
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev assimp-testmodels libclang-rt-14-dev valgrind clang-format ffmpeg
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${pkgs[@]}"; do

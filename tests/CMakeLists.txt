@@ -45,6 +45,18 @@ add_dependencies(test_faults clraster clraster_fault_preload)
 gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300 LABELS faults
                      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 
+# Sequence renders under mpirun -np 2 on this machine (tests/mpi/), a target
+# of its own for its own limits: four tests of a few seconds each; they skip
+# in a build with CLRASTER_MPI=OFF.
+add_executable(test_mpi mpi/test_sequence_mpi.cpp)
+target_link_libraries(test_mpi PRIVATE clraster_test_support GTest::gtest_main clraster_warnings)
+if(CLRASTER_MPI)
+  target_compile_definitions(test_mpi PRIVATE CLRASTER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+add_dependencies(test_mpi clraster)
+gtest_discover_tests(test_mpi DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120 COST 20 LABELS mpi
+                     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+
 # Checks that need builds of their own (tests/ci/*.sh), each in a tree under
 # this build directory that later runs reuse: the scene-loader libFuzzer
 # target for 60 s (skipped without clang++/libFuzzer), and test_host plus

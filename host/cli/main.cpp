@@ -8,6 +8,7 @@
 #include "cl/program_cache.hpp"
 #include "cli/bench_command.hpp"
 #include "cli/sequence.hpp"
+#include "cli/sequence_mpi.hpp"
 #include "cli/video.hpp"
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
@@ -51,6 +52,7 @@ struct RenderArgs {
   std::string frames, shard; // --frames A:B[:STEP], --shard I/N
   std::string video;         // --video out.mp4
   bool resume = false;
+  int threads = 0;                // --threads: PoCL workers (per rank under mpirun); 0: PoCL's or the rank's share
   int width = 0, height = 0;      // 0: the scene's
   double oit_memory_mib = 2048;   // the transparency node pool's cap
   std::uint64_t memory_limit = 0; // --memory-limit; 0: none
@@ -111,6 +113,8 @@ int run_render(const RenderArgs& a) {
   if (!a.stats_json.empty())
     clr::refuse_to_overwrite_inputs(a.stats_json, scene.source_files);
   clr::configure_runtime_cache(a.no_cache ? std::filesystem::path() : clr::ProgramCache::default_disk_dir());
+  if (a.threads > 0) // read by PoCL when the first OpenCL call loads it, which is later
+    setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(a.threads).c_str(), 1);
   clr::RenderOptions options;
   options.device = a.device;
   options.aov = a.aov;
@@ -127,8 +131,10 @@ int run_render(const RenderArgs& a) {
     sequence.resume = a.resume;
     if (!a.video.empty())
       check_video_request(a, sequence, kind, scene);
-    clr::sequence::run_sequence(scene, options, a.out, sequence);
-    if (!a.video.empty())
+    const bool lead = clr::sequence::launcher_world_size() > 1
+                          ? clr::sequence::run_sequence_mpi(scene, options, a.out, sequence, a.threads)
+                          : clr::sequence::run_sequence(scene, options, a.out, sequence) == 0;
+    if (lead && !a.video.empty())
       clr::sequence::encode_video(a.out, sequence.range.first, sequence.range.last,
                                   scene.animation ? scene.animation->fps : 24.0, a.video);
     return 0;
@@ -286,6 +292,11 @@ int main(int argc, char** argv) {
       ->add_flag("--resume", render.resume,
                  "skip frames the manifest records and whose files are intact; render the rest")
       ->needs(frames);
+  cmd_render
+      ->add_option("--threads", render.threads,
+                   "PoCL worker threads (POCL_MAX_PTHREAD_COUNT); under mpirun per rank, by default the "
+                   "machine's CPUs shared among its ranks")
+      ->check(CLI::Range(1, 4096));
   cmd_render->add_option("--video", render.video, "encode the frames into this video with ffmpeg (H.264, .mp4)")
       ->needs(frames);
   CLI::Option* render_limit = add_memory_limit(cmd_render, render.memory_limit);
@@ -370,6 +381,19 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage; // --help and --version are not errors
+  }
+  if (const int ranks = clr::sequence::launcher_world_size(); ranks > 1) {
+    const char* refusal = !clr::sequence::built_with_mpi()
+                              ? "this clraster was built without MPI (cmake -DCLRASTER_MPI=ON, with libopenmpi-dev): "
+                                "run it without mpirun, or split the frames with --shard I/N"
+                          : !(*cmd_render && *frames) ? "under mpirun only `render --frames` is spread over the ranks: "
+                                                        "run other commands without mpirun"
+                                                      : nullptr;
+    if (refusal) {
+      if (clr::sequence::launcher_rank_zero()) // one line for the job, not one a rank
+        std::cerr << "clraster: " << refusal << "\n";
+      return kExitUsage;
+    }
   }
   try {
     if (*cmd_render) {

@@ -59,7 +59,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   throw std::runtime_error(path_for_message(path.string()) + ": line " + std::to_string(line) + ": " + reason);
 }
 
-ManifestEntry parse_entry(const std::string& text, const fs::path& path, std::size_t line) {
+} // namespace
+
+ManifestEntry parse_manifest_line(const std::string& text, const fs::path& path, std::size_t line) {
   try {
     const json j = json::parse(text);
     ManifestEntry e;
@@ -74,38 +76,6 @@ ManifestEntry parse_entry(const std::string& text, const fs::path& path, std::si
     fail_manifest(path, line, std::string("not a manifest line: ") + ex.what());
   }
 }
-
-// The progress of a run: one rewritten line on a terminal, log lines otherwise.
-class Progress {
-public:
-  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1) {}
-  void skipped(std::size_t n) {
-    if (n)
-      std::cerr << "clraster: resume: " << n << " of " << total_ << " frames already finished\n";
-    done_ = n;
-  }
-  void finished(const ManifestEntry& e) {
-    ++done_;
-    ++rendered_;
-    const double elapsed = seconds_since(start_);
-    const double fps = elapsed > 0 ? rendered_ / elapsed : 0;
-    const double left = fps > 0 ? double(total_ - done_) / fps : 0;
-    char line[200];
-    std::snprintf(line, sizeof line, "frame %d: %zu/%zu done, %.2f frames/s, %.0f s left", e.frame, done_, total_, fps,
-                  left);
-    if (tty_)
-      std::cerr << "\r\033[K" << line << (done_ == total_ ? "\n" : "") << std::flush;
-    else
-      std::cerr << "clraster: " << line << " (" << e.file << ", " << e.seconds << " s)\n";
-  }
-
-private:
-  std::size_t total_, done_ = 0, rendered_ = 0;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-} // namespace
 
 FrameRange parse_frame_range(const std::string& text) {
   const std::vector<std::string> p = split(text, ':');
@@ -184,7 +154,7 @@ std::vector<ManifestEntry> read_manifest(const fs::path& path) {
   std::vector<ManifestEntry> out;
   std::size_t start = 0, line = 1;
   for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1, ++line)
-    out.push_back(parse_entry(text.substr(start, end - start), path, line));
+    out.push_back(parse_manifest_line(text.substr(start, end - start), path, line));
   return out; // text after the last newline: a line torn by a kill, ignored
 }
 
@@ -234,16 +204,15 @@ ManifestWriter::~ManifestWriter() {
     ::close(fd_);
 }
 
-void ManifestWriter::append(const ManifestEntry& entry) {
-  const std::string line = entry.line() + "\n";
+void ManifestWriter::append_line(const std::string& text) {
+  const std::string line = text + "\n";
   const ssize_t n = ::write(fd_, line.data(), line.size()); // O_APPEND: one write, one line
   if (n != ssize_t(line.size()) || ::fsync(fd_) != 0)
     throw FileWriteError(path_, n < 0 || n == ssize_t(line.size()) ? std::strerror(errno) : "short write");
 }
 
-SequenceRenderer::SequenceRenderer(const Scene& scene, const RenderOptions& options, std::string pattern,
-                                   ManifestWriter& manifest)
-    : scene_(scene), renderer_(options), pattern_(std::move(pattern)), manifest_(manifest) {}
+SequenceRenderer::SequenceRenderer(const Scene& scene, const RenderOptions& options, std::string pattern)
+    : scene_(scene), renderer_(options), pattern_(std::move(pattern)) {}
 
 ManifestEntry SequenceRenderer::render_frame(int frame) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -263,8 +232,30 @@ ManifestEntry SequenceRenderer::render_frame(int frame) {
   e.hash = file_hash(path);
   e.seconds = seconds_since(t0);
   e.stats_json = json::parse(renderer_.stats().to_json()).dump();
-  manifest_.append(e);
   return e;
+}
+
+SequenceProgress::SequenceProgress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+void SequenceProgress::skipped(std::size_t n) {
+  if (n)
+    std::cerr << "clraster: resume: " << n << " of " << total_ << " frames already finished\n";
+  done_ = n;
+}
+
+void SequenceProgress::finished(const ManifestEntry& e) {
+  ++done_;
+  ++rendered_;
+  const double elapsed = seconds_since(start_);
+  const double fps = elapsed > 0 ? rendered_ / elapsed : 0;
+  const double left = fps > 0 ? double(total_ - done_) / fps : 0;
+  char line[200];
+  std::snprintf(line, sizeof line, "frame %d: %zu/%zu done, %.2f frames/s, %.0f s left", e.frame, done_, total_, fps,
+                left);
+  if (tty_)
+    std::cerr << "\r\033[K" << line << (done_ == total_ ? "\n" : "") << std::flush;
+  else
+    std::cerr << "clraster: " << line << " (" << e.file << ", " << e.seconds << " s)\n";
 }
 
 SequencePlan plan_sequence(const Scene& scene, const std::string& pattern, const SequenceOptions& options) {
@@ -297,11 +288,14 @@ int run_sequence(const Scene& scene, const RenderOptions& render, const std::str
                  const SequenceOptions& options) {
   const SequencePlan plan = plan_sequence(scene, pattern, options);
   ManifestWriter manifest(plan.manifest, !options.resume);
-  Progress progress(plan.frames.size());
+  SequenceProgress progress(plan.frames.size());
   progress.skipped(plan.frames.size() - plan.todo.size());
-  SequenceRenderer renderer(scene, render, pattern, manifest);
-  for (int f : plan.todo)
-    progress.finished(renderer.render_frame(f));
+  SequenceRenderer renderer(scene, render, pattern);
+  for (int f : plan.todo) {
+    const ManifestEntry e = renderer.render_frame(f);
+    manifest.append(e);
+    progress.finished(e);
+  }
   return 0;
 }
 

@@ -3,12 +3,13 @@
 // the frames: one JSON line per finished frame, appended and flushed line by
 // line), the --resume check of a finished frame, and the one unit of work a
 // scheduler hands out: SequenceRenderer::render_frame (render frame f to its
-// file, append its manifest line). The loop here runs them in order; a
-// distributed driver (MPI ranks) can call the same function per claimed frame.
+// file, return its manifest line). The loop here runs them in order; the MPI
+// driver (cli/sequence_mpi.hpp) calls the same function per claimed frame.
 #pragma once
 
 #include "clraster/clraster.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -51,6 +52,9 @@ struct ManifestEntry {
   std::string line() const; // one JSON line, without the newline
 };
 
+// One manifest line (without its newline); an error names `origin` and `line`.
+ManifestEntry parse_manifest_line(const std::string& text, const std::filesystem::path& origin, std::size_t line);
+
 // The complete lines of a manifest in file order; a last line without its
 // newline (torn by a kill) is ignored; a missing file is empty. A malformed
 // complete line is an error naming the file and line.
@@ -63,7 +67,8 @@ std::string file_hash(const std::filesystem::path& path);
 // hash, and it decodes as a width x height image.
 bool frame_on_disk(const std::filesystem::path& dir, const ManifestEntry& entry, int width, int height);
 
-// Appends ManifestEntry lines, each written with one write() and fsync'd.
+// Appends ManifestEntry lines (or the claim log's), each written with one
+// write() and fsync'd, so a kill leaves at most a torn last line.
 class ManifestWriter {
 public:
   // `fresh`: the manifest starts empty (replaced atomically); else appended to.
@@ -71,7 +76,8 @@ public:
   ~ManifestWriter();
   ManifestWriter(const ManifestWriter&) = delete;
   ManifestWriter& operator=(const ManifestWriter&) = delete;
-  void append(const ManifestEntry& entry);
+  void append(const ManifestEntry& entry) { append_line(entry.line()); }
+  void append_line(const std::string& line); // without its newline
 
 private:
   std::filesystem::path path_;
@@ -80,9 +86,9 @@ private:
 
 class SequenceRenderer {
 public:
-  SequenceRenderer(const Scene& scene, const RenderOptions& options, std::string pattern, ManifestWriter& manifest);
+  SequenceRenderer(const Scene& scene, const RenderOptions& options, std::string pattern);
   // Frame `frame` of the scene rendered (the renderer moved, not prepared
-  // again), written atomically to its file, and its manifest line appended.
+  // again) and written atomically to its file; its manifest line returned.
   ManifestEntry render_frame(int frame);
   const RenderStats& stats() const { return renderer_.stats(); }
 
@@ -90,8 +96,21 @@ private:
   const Scene& scene_;
   Renderer renderer_;
   std::string pattern_;
-  ManifestWriter& manifest_;
   bool prepared_ = false;
+};
+
+// The progress of a run on stderr: one rewritten line on a terminal (frames
+// done of total, frames per second, time left), log lines otherwise.
+class SequenceProgress {
+public:
+  explicit SequenceProgress(std::size_t total);
+  void skipped(std::size_t n); // frames --resume found finished
+  void finished(const ManifestEntry& e);
+
+private:
+  std::size_t total_, done_ = 0, rendered_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 struct SequenceOptions {

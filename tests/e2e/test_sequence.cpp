@@ -2,6 +2,8 @@
 // bit, the manifest (a torn last line ignored), --resume after a SIGKILL
 // (every frame complete, none rendered twice) and after a damaged frame,
 // --shard and `manifest merge`. Small images, few frames: a few seconds each.
+#include "support/animated_scene.hpp"
+#include "support/cli_run.hpp"
 #include "support/test_paths.hpp"
 
 #include <chrono>
@@ -24,62 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const char* animated_scene = R"({
-  "format": "clraster-scene/1",
-  "image": { "width": 64, "height": 48 },
-  "animation": { "fps": 8, "frames": [0, 199] },
-  "camera": { "orbit": { "radius": 5, "height": 2, "turns": 1 } },
-  "lights": [
-    { "type": "ambient", "intensity": 0.1 },
-    { "type": "point", "position": [2, 4, 2], "shadow": { "method": "map", "resolution": 64 },
-      "keys": [ { "time": 0, "position": [2, 4, 2] }, { "time": 1, "position": [-2, 4, 2], "intensity": 2 } ] }
-  ],
-  "objects": [
-    { "primitive": "sphere", "radius": 0.6, "segments": 16, "rings": 8, "transform": {
-      "keys": [ { "time": 0, "translate": [0, 0, 0] }, { "time": 1, "translate": [0.5, 0.5, 0] } ] } },
-    { "primitive": "plane", "size": [8, 8], "transform": { "translate": [0, -0.6, 0] } }
-  ]
-})";
-
-struct CliRun {
-  int status = -1;
-  std::string output; // stdout and stderr
-};
-
-std::string quoted(const fs::path& p) {
-  std::string q(1, '\'');
-  q += p.string();
-  q += '\'';
-  return q;
-}
-
-// A shell command's exit status and output (stdout and stderr).
-CliRun shell(const std::string& command) {
-  CliRun r;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p))
-    r.output.append(buf, n);
-  const int w = ::pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
-
-CliRun clraster(const std::string& args) {
-  return shell(quoted(clraster_binary()) + " " + args);
-}
-
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 std::vector<json> manifest(const fs::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  for (std::string line; std::getline(in, line);)
-    out.push_back(json::parse(line));
-  return out;
+  return json_lines(p);
 }
 
 class Sequence : public ::testing::Test {
@@ -88,7 +36,7 @@ protected:
     const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = scratch_dir(std::string("sequence/") + info->name());
     scene_ = dir_ / "anim.json";
-    std::ofstream(scene_) << animated_scene;
+    std::ofstream(scene_) << kAnimatedScene;
   }
   std::string render(const std::string& out, const std::string& more) const {
     return "render " + quoted(scene_) + " -o " + quoted(dir_ / out) + " " + more;
