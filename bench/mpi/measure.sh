@@ -17,9 +17,10 @@
 #   --out DIR  where the frames, manifests and the raw table go (default: a temporary directory)
 #
 # Prints one line per run: configuration, frames/s over the run's wall time
-# (mpirun start to end), steady frames/s (ranks / the median seconds of a
-# frame after each rank's first), that median, and each rank's first-frame
-# seconds; then the medians per
+# (mpirun start to end), steady frames/s (alone: 1 / the median seconds of
+# a frame after the first; over MPI: the rate at which rank 0 hands out
+# frames once every rank has had one), that median, and each rank's
+# first-frame seconds; then the medians per
 # configuration. The load average of the shared machine is printed with them.
 set -eu
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -68,6 +69,7 @@ range="0:$((frames - 1))"
 summarise() {
   python3 - "$1" "$2" "$3" <<'EOF'
 import json, os, statistics, sys
+from datetime import datetime
 d, wall, label = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 m = [json.loads(l) for l in open(os.path.join(d, "manifest.jsonl"))]
 claims = os.path.join(d, "claims.jsonl")
@@ -80,7 +82,13 @@ for e in m:  # manifest order is finishing order: a rank's first line is its fir
     else:
         first[r] = e["time"]
 firsts = " ".join(f"r{r}={t:.2f}" for r, t in sorted(first.items()))
-steady = len(first) / statistics.median(rest)  # every rank busy, start-up over
+# Steady frames/s: alone, 1 / the median frame after the first; over MPI,
+# the rate of hand-outs once every rank has had its first frame.
+steady = 1 / statistics.median(rest)
+if rank:
+    t = sorted(datetime.fromisoformat(c["time"].replace("Z", "+00:00")).timestamp()
+               for c in map(json.loads, open(claims)))[len(first):]
+    steady = (len(t) - 1) / (t[-1] - t[0]) if len(t) > 2 and t[-1] > t[0] else float("nan")
 print(f"{label:<24} {len(m)/wall:6.2f} frames/s  steady {steady:5.2f} frames/s  wall {wall:6.1f} s  "
       f"frame {statistics.median(rest):.3f} s  first {firsts}")
 EOF
@@ -142,7 +150,7 @@ for line in open(sys.argv[1]):
     fps = float(re.search(r"([\d.]+) frames/s", line).group(1))
     frame = float(re.search(r"frame ([\d.]+) s", line).group(1))
     firsts = [float(x) for x in re.findall(r"r\d=([\d.]+)", line)]
-    steady = float(re.search(r"steady ([\d.]+) frames/s", line).group(1))
+    steady = float(re.search(r"steady +([\d.]+) frames/s", line).group(1))
     rows.setdefault(label, []).append((fps, steady, frame, max(firsts)))
 for label, runs in rows.items():
     med = [statistics.median(r[i] for r in runs) for i in range(4)]
