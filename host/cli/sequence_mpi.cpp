@@ -149,21 +149,23 @@ std::vector<int> allowed_cpus() {
   return cpus;
 }
 
-// Where this rank's PoCL workers run. PoCL's own pinning (POCL_AFFINITY=1,
-// which the renderer asks for alone) puts worker i on CPU i in every
-// process, so two ranks would share CPU 0. A launcher that bound the rank
-// (mpirun --bind-to, srun --cpu-bind) keeps its binding; an unbound rank
-// gets `threads` CPUs of its own, offset by its local rank. A POCL_AFFINITY
-// in the environment is the user's choice and left alone. Returns the
-// worker count: `threads`, or the CPUs this rank has (its share of them).
-int place_workers(const MpiSession& mpi, int threads) {
+// Where this rank's PoCL workers run and how many. PoCL's own pinning
+// (POCL_AFFINITY=1, which the renderer asks for alone) puts worker i on CPU
+// i in every process, so two ranks would share CPU 0. A launcher that bound
+// the rank (mpirun --bind-to, srun --cpu-bind) keeps its binding; an unbound
+// rank gets its workers' CPUs to itself, offset by its local rank
+// (docs/performance.md, section 5, measured the choices). A POCL_AFFINITY
+// or POCL_MAX_PTHREAD_COUNT in the environment is the user's and kept.
+// Workers: `threads`, else the CPUs of a bound rank, else its share of them.
+void place_workers(const MpiSession& mpi, int threads) {
   const std::vector<int> cpus = allowed_cpus();
   const bool bound = long(cpus.size()) < sysconf(_SC_NPROCESSORS_ONLN);
   if (threads <= 0)
-    threads = std::max<int>(1, bound ? int(cpus.size()) : int(cpus.size()) / mpi.local_size());
+    threads = env_int("POCL_MAX_PTHREAD_COUNT",
+                      std::max<int>(1, bound ? int(cpus.size()) : int(cpus.size()) / mpi.local_size()));
   setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(threads).c_str(), 1);
   if (std::getenv("POCL_AFFINITY") || cpus.empty())
-    return threads;
+    return;
   setenv("POCL_AFFINITY", "0", 1); // workers inherit the mask set here
   if (!bound) {
     cpu_set_t set;
@@ -172,7 +174,6 @@ int place_workers(const MpiSession& mpi, int threads) {
       CPU_SET(cpus[std::size_t(mpi.local_rank() * threads + i) % cpus.size()], &set);
     sched_setaffinity(0, sizeof set, &set);
   }
-  return threads;
 }
 
 // One rank's failure ends the job: the others would wait for it forever.
