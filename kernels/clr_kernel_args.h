@@ -122,7 +122,12 @@
   BUF(const uint, planar_mask)                                                                                         \
   BUF(const uint, object_receivers)                                                                                    \
   BUF(const int, volume_stencil)                                                                                       \
-  VAL(clr_u32, plane_stride) /* samples of the padded grid: planes of color, stencil */
+  VAL(clr_u32, plane_stride) /* samples of the padded grid: planes of color, stencil */                                \
+  BUF(const float, vtx_uvs)  /* u, v: 2 arrays of vtx_stride (textured scenes) */                                      \
+  BUF(const clr_MaterialMaps, mat_maps)                                                                                \
+  BUF(const clr_Texture, textures)                                                                                     \
+  BUF(const clr_TexLevel, tex_levels)                                                                                  \
+  BUF(const float, tex_texels)
 
 #define CLR_ARGS_shade_samples(BUF, VAL, GROUP)                                                                        \
   BUF(const ulong, vis)                                                                                                \

@@ -300,6 +300,48 @@ typedef struct clr_OitNode {
   clr_u32 pad_;
 } clr_OitNode; /* 32 bytes */
 
+/* ---- textures (docs/scene-format-extensions.md, "Textures") ------------ */
+/* Texels are linear RGBA floats in square tiles of CLR_LANES texels (4 x 4
+ * for 16 lanes), row-major inside a tile and tiles row-major in a level, so
+ * the footprint of a block of neighbouring samples touches few cache lines.
+ * Levels are padded to whole tiles. */
+#define CLR_TEX_TILE_LOG2 (CLR_LANES_LOG2 / 2)
+#define CLR_TEX_TILE (1 << CLR_TEX_TILE_LOG2)
+#define CLR_TEX_MAX_LEVELS 14 /* 8192 texels per side at most */
+#define CLR_TEX_MAX_PROBES 16 /* anisotropic filtering */
+#define CLR_NO_TEXTURE 0xFFFFFFFFu
+#define CLR_MAP_KD 0 /* clr_MaterialMaps.tex[] */
+#define CLR_MAP_KS 1
+#define CLR_MAP_KE 2
+#define CLR_MAP_D 3
+#define CLR_FILTER_NEAREST 0u     /* level 0, nearest texel */
+#define CLR_FILTER_BILINEAR 1u    /* level 0, 2 x 2 texels */
+#define CLR_FILTER_TRILINEAR 2u   /* two levels around the footprint's, bilinear in each */
+#define CLR_FILTER_ANISOTROPIC 3u /* up to `anisotropy` trilinear probes along the major axis */
+#define CLR_WRAP_REPEAT 0u
+#define CLR_WRAP_CLAMP 1u
+#define CLR_WRAP_MIRROR 2u
+
+typedef struct clr_TexLevel {
+  clr_u32 offset;        /* first texel (4 floats each) in tex_texels */
+  clr_u32 width, height; /* texels */
+  clr_u32 tiles_x;       /* tiles per row */
+} clr_TexLevel;          /* 16 bytes */
+
+typedef struct clr_Texture {
+  clr_u32 first_level; /* its levels: tex_levels[first_level .. + level_count) */
+  clr_u32 level_count;
+  clr_f32 width, height; /* of level 0 */
+} clr_Texture;           /* 16 bytes */
+
+typedef struct clr_MaterialMaps {
+  clr_u32 tex[4];     /* kd, ks, ke, d (CLR_MAP_*): index into textures, or CLR_NO_TEXTURE */
+  clr_u32 wrap;       /* CLR_WRAP_* */
+  clr_u32 filter;     /* CLR_FILTER_* */
+  clr_u32 anisotropy; /* most probes (2..16) */
+  clr_u32 pad_;
+} clr_MaterialMaps; /* 32 bytes, one per material */
+
 /* ---- counters, cleared by clear_counters, read back once per frame ----- */
 typedef struct clr_Counters {
   clr_u32 raster_tris;  /* 0: triangles emitted by setup (may exceed capacity) */

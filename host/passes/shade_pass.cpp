@@ -24,7 +24,12 @@ kargs::shade_inputs shade_inputs(const SceneBuffers& scene, const ViewBuffers& v
           .planar_mask = shadows.planar_mask,
           .object_receivers = shadows.object_receivers,
           .volume_stencil = shadows.volume_stencil,
-          .plane_stride = cl_uint(grid.count())};
+          .plane_stride = cl_uint(grid.count()),
+          .vtx_uvs = scene.vtx_uvs,
+          .mat_maps = scene.mat_maps,
+          .textures = scene.textures,
+          .tex_levels = scene.tex_levels,
+          .tex_texels = scene.tex_texels};
 }
 
 ShadePass::ShadePass(ProgramCache& cache, const FeaturePlan& plan)

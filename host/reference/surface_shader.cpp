@@ -4,6 +4,8 @@
 // Shadowed lights are always multiplied by this sample's own visibility.
 #include "reference/surface_shader.hpp"
 
+#include "reference/texture_lookup.hpp"
+
 #include <cmath>
 
 namespace clr::ref {
@@ -130,17 +132,32 @@ double SurfaceShader::visibility(const Emitter& e, const SurfaceHit& hit) const 
   return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri) ? 0.0 : 1.0;
 }
 
+// The material's maps at the hit's texture coordinates (the interpolation
+// weights of the shading, so screen-linear mode matches too), in Phong
+// shading only, as the renderer samples them.
+MapValues SurfaceShader::map_values(const SurfaceHit& hit, const Material& m, Shading model,
+                                    const glm::dvec3& w) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
+  if (!m.maps.any() || model != Shading::phong || wo.mesh->uvs.empty())
+    return {};
+  glm::dvec2 uv(0.0);
+  for (int k = 0; k < 3; ++k)
+    uv += w[k] * glm::dvec2(wo.mesh->uvs[wo.mesh->triangles[hit.tri.prim][k]]);
+  return material_map_values(m.maps, uv);
+}
+
 Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov) const {
   const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   const Material& m = ctx_.scene.materials[wo.object->material_of(hit.tri.prim)];
-  const glm::dvec3 kd(m.kd), ks(m.ks);
   const Shading model = model_of(hit);
   const glm::dvec3 w = weights(hit);
+  const MapValues maps = map_values(hit, m, model, w);
+  const glm::dvec3 kd = glm::dvec3(m.kd) * maps.kd, ks = glm::dvec3(m.ks) * maps.ks;
   Shaded out;
-  out.emission = glm::dvec3(m.ke);
-  out.ambient = glm::dvec3(m.ka) * ctx_.lights.ambient;
-  out.albedo = kd;
-  out.alpha = m.alpha;
+  out.emission = glm::dvec3(m.ke) * maps.ke;
+  out.ambient = glm::dvec3(m.ka) * maps.kd * ctx_.lights.ambient;
+  out.albedo = glm::dvec3(m.kd); // the AOV shows the factor (the renderer's albedo AOV has no maps)
+  out.alpha = m.alpha * maps.d;
   const EvalPoints at = eval_points(hit, model, w);
   // gouraud has no single evaluation normal; its AOV normal is the interpolated one.
   out.normal = model == Shading::gouraud ? phong_point(hit, w).n : at.corner[0].n;

@@ -8,6 +8,7 @@
 #include "reference/lighting.hpp"
 #include "reference/reference_renderer.hpp"
 #include "reference/surface_hits.hpp"
+#include "reference/texture_lookup.hpp"
 #include "reference/world_geometry.hpp"
 
 #include <glm/glm.hpp>
@@ -49,6 +50,7 @@ private:
   };
   Shading model_of(const SurfaceHit& hit) const;
   glm::dvec3 weights(const SurfaceHit& hit) const;
+  MapValues map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w) const;
   glm::dvec3 vertex_normal(const SurfaceHit& hit, int corner) const;
   glm::dvec3 oriented_face_normal(const SurfaceHit& hit) const;
   // Where the equation is evaluated: the centroid (flat), the hit (phong) or

@@ -6,6 +6,7 @@
 #include "render/buffer_sizes.hpp"
 #include "render/capacity_policy.hpp"
 #include "render/scene_geometry.hpp"
+#include "render/texture_upload.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -98,6 +99,8 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_HAS_GOURAUD");
   if (p.flat)
     d.push_back("CLR_HAS_FLAT");
+  if (p.textures)
+    d.push_back("CLR_HAS_TEXTURES");
   // Colour sets are stored only by vertex_light / face_light.
   if (p.color_sets != 1 && (p.gouraud || p.flat))
     d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
@@ -244,6 +247,10 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   add_buffer<clr_RasterTri>(p, "setup_tris", n.setup_tris, "raster triangles (grown on overflow)", kMeshKnob);
   add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)",
                             kMeshKnob);
+  if (p.textures)
+    add_buffer<float>(p, "tex_texels", std::size_t(p.texture_texels) * 4,
+                      "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles",
+                      "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
   if (n.vtx_colors)
     add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)",
                       std::string(kMeshKnob) + " x shadowed lights");
@@ -259,6 +266,18 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   const std::uint64_t geometry = std::max<std::uint64_t>(padded_verts, layout.vertex_stride) * (6 * 4 + 4) +
                                  std::uint64_t(layout.tri_stride) * (sizeof(cl_uint4) + 4 + sizeof(cl_float4));
   const std::uint64_t image = std::uint64_t(n.output) * sizeof(float);
+  if (p.textures) {
+    // The pyramids stay with the scene on the host; the texel array is built
+    // beside them once, for the upload.
+    std::uint64_t pyramids = 0;
+    for (const TextureImage* t : scene_textures(scene))
+      for (const TextureImage::Level& l : t->levels)
+        pyramids += std::uint64_t(l.width) * std::uint64_t(l.height) * sizeof(glm::vec4);
+    add_buffer<float>(p, "vtx_uvs", std::size_t(layout.vertex_stride) * 2, "texture coordinates, 2 float arrays",
+                      kMeshKnob);
+    p.buffers.push_back(
+        {"texture pyramids", pyramids, "the loaded textures and their mip levels", "the texture files' sizes", true});
+  }
   p.buffers.push_back({kPlannedSceneGeometry, geometry, "positions, normals, indices, materials", kMeshKnob});
   p.buffers.push_back({kPlannedOutputImage, image, "the image in its pixel format (float RGB at most)", kPixelKnob});
   p.buffers.push_back(
@@ -303,6 +322,8 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   p.aov_code = aov_code(options.aov);
   p.blinn = scene.render.reflection == Reflection::blinn_phong;
   p.perspective_correct = scene.render.perspective_correct;
+  p.textures = scene_has_textures(scene) && p.aov_code == CLR_AOV_COLOR;
+  p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
   if (p.aov_code == CLR_AOV_TRIANGLE_ID)

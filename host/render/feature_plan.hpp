@@ -41,6 +41,9 @@ struct FeaturePlan {
   bool specular = false, attenuation = false, blinn = false;
   bool phong = false, gouraud = false, flat = false;
   bool perspective_correct = true;
+  // Some material has a texture map (CLR_HAS_TEXTURES; untextured scenes compile no texture code).
+  bool textures = false;
+  std::uint64_t texture_texels = 0; // the tiled pyramids' texels (render/texture_upload.hpp)
   // False for the geometric AOVs (normal, depth, albedo, triangle-id): no
   // light, shadow or per-vertex/per-face lighting is planned for them.
   bool lit = true;

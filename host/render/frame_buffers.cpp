@@ -1,6 +1,7 @@
 #include "render/frame_buffers.hpp"
 
 #include "render/scene_geometry.hpp"
+#include "render/texture_upload.hpp"
 
 #include <cstring>
 
@@ -37,10 +38,20 @@ void upload_scene_buffers(cl::Context& ctx, cl::CommandQueue& q, const SceneGeom
   std::memcpy(normals.data(), g.tri_normal.data(), normals.size() * sizeof(cl_float4));
   b.tri_normal.upload(ctx, q, normals);
   b.materials.upload(ctx, q, g.materials);
+  b.vtx_uvs.upload(ctx, q, g.uvs);
+}
+
+void upload_texture_buffers(cl::Context& ctx, cl::CommandQueue& q, const Scene& scene, bool textured, SceneBuffers& b) {
+  TextureArrays a = textured ? build_texture_arrays(scene) : TextureArrays{};
+  b.mat_maps.upload(ctx, q, a.mat_maps);
+  b.textures.upload(ctx, q, a.textures);
+  b.tex_levels.upload(ctx, q, a.levels);
+  b.tex_texels.upload(ctx, q, a.texels);
 }
 
 void SceneBuffers::report(std::vector<AllocatedBuffer>& out) const {
-  report_all(out, mesh_pos, mesh_nrm, block_object, vertex_material, tris, tri_material, tri_normal, materials, lights);
+  report_all(out, mesh_pos, mesh_nrm, block_object, vertex_material, tris, tri_material, tri_normal, materials, lights,
+             vtx_uvs, mat_maps, textures, tex_levels, tex_texels);
 }
 
 void ViewBuffers::reserve(cl::Context& ctx, const FrameBufferSizes& sizes, std::size_t view_count) {

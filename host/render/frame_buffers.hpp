@@ -8,6 +8,7 @@
 #include "cl/device_buffer.hpp"
 #include "clr_shared.h"
 #include "render/buffer_sizes.hpp"
+#include "scene/scene.hpp"
 
 #include <CL/opencl.hpp>
 #include <cstdint>
@@ -25,6 +26,12 @@ struct SceneBuffers {
   DeviceBuffer<cl_float4> tri_normal{"tri_normal"}; // object-space face normals
   DeviceBuffer<clr_Material> materials{"materials"};
   DeviceBuffer<clr_Light> lights{"lights"};
+  // Textures (render/texture_upload.hpp); the minimum allocation in untextured scenes.
+  DeviceBuffer<float> vtx_uvs{"vtx_uvs"};
+  DeviceBuffer<clr_MaterialMaps> mat_maps{"mat_maps"};
+  DeviceBuffer<clr_Texture> textures{"textures"};
+  DeviceBuffer<clr_TexLevel> tex_levels{"tex_levels"};
+  DeviceBuffer<float> tex_texels{"tex_texels"};
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
   void report(std::vector<AllocatedBuffer>& out) const;
 };
@@ -32,6 +39,9 @@ struct SceneBuffers {
 struct SceneGeometry;
 // Uploads the flattened scene (everything but the lights, which are per frame).
 void upload_scene_buffers(cl::Context& ctx, cl::CommandQueue& q, const SceneGeometry& geometry, SceneBuffers& b);
+// Uploads the scene's textures (render/texture_upload.hpp); the host arrays are
+// freed when it returns (the pyramids stay with the scene).
+void upload_texture_buffers(cl::Context& ctx, cl::CommandQueue& q, const Scene& scene, bool textured, SceneBuffers& b);
 
 // Per-view counters sit kCounterStride elements apart so each view's slot is
 // a sub-buffer at a 128-byte-aligned offset.

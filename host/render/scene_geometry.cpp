@@ -5,6 +5,7 @@
 #include "render/scene_geometry.hpp"
 
 #include "render/buffer_sizes.hpp"
+#include "render/texture_upload.hpp"
 
 #include <map>
 #include <tuple>
@@ -76,7 +77,7 @@ ObjectVertices object_vertices(const Object& obj) {
 }
 
 void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry& g, std::vector<glm::vec3>& pos,
-                   std::vector<glm::vec3>& nrm) {
+                   std::vector<glm::vec3>& nrm, std::vector<glm::vec2>* uvs) {
   ObjectVertices ov = object_vertices(obj);
   ObjectRange range;
   range.first_vertex = std::uint32_t(pos.size());
@@ -98,7 +99,11 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     }
     nrm.push_back(n);
     g.vertex_material.push_back(mat);
+    if (uvs)
+      uvs->push_back(v < mesh.uvs.size() ? mesh.uvs[v] : glm::vec2(0.0f));
   }
+  if (uvs)
+    uvs->resize(range.first_vertex + range.vertex_count, glm::vec2(0.0f));
   pos.resize(range.first_vertex + range.vertex_count, glm::vec3(0.0f));
   nrm.resize(pos.size(), glm::vec3(0.0f));
   g.vertex_material.resize(pos.size(), 0);
@@ -137,8 +142,10 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
 SceneGeometry build_scene_geometry(const Scene& scene) {
   SceneGeometry g;
   std::vector<glm::vec3> pos, nrm;
+  std::vector<glm::vec2> uvs;
+  const bool textured = scene_has_textures(scene);
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    append_object(scene.objects[i], std::uint32_t(i), g, pos, nrm);
+    append_object(scene.objects[i], std::uint32_t(i), g, pos, nrm, textured ? &uvs : nullptr);
   g.vertex_stride = std::uint32_t(pos.size());
   g.positions.resize(3 * pos.size());
   g.normals.resize(3 * pos.size());
@@ -147,6 +154,13 @@ SceneGeometry build_scene_geometry(const Scene& scene) {
       g.positions[k * pos.size() + v] = pos[v][k];
       g.normals[k * pos.size() + v] = nrm[v][k];
     }
+  if (textured) {
+    g.uvs.resize(2 * uvs.size());
+    for (std::size_t v = 0; v < uvs.size(); ++v) {
+      g.uvs[v] = uvs[v].x;
+      g.uvs[uvs.size() + v] = uvs[v].y;
+    }
+  }
   for (const Material& m : scene.materials)
     g.materials.push_back(device_material(m));
   g.tri_stride = pad_to_block(g.tris.size());

@@ -24,6 +24,7 @@ struct SceneGeometry {
   std::uint32_t vertex_stride = 0;                // padded vertex count: component k of vertex v at k*stride+v
   std::vector<float> positions;                   // 3 * vertex_stride, object space
   std::vector<float> normals;                     // 3 * vertex_stride, object space (0 where none)
+  std::vector<float> uvs;                         // textured scenes: 2 * vertex_stride (u, v; 0 where none), else empty
   std::vector<std::uint32_t> block_object;        // per CLR_VERTEX_BLOCK vertices
   std::vector<std::uint32_t> vertex_material;     // per vertex (Gouraud lighting)
   std::vector<std::array<std::uint32_t, 4>> tris; // v0, v1, v2, object

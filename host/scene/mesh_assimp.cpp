@@ -11,6 +11,7 @@
 #include "scene/mesh_assimp_io.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_text.hpp"
+#include "scene/texture_load.hpp"
 
 #include <assimp/GltfMaterial.h>
 #include <assimp/Importer.hpp>
@@ -53,7 +54,10 @@ bool finite(const aiVector3D& v) {
 
 class ModelReader {
 public:
-  ModelReader(const aiScene& scene, const std::string& label, bool ply) : s_(scene), ply_(ply) { out_.label = label; }
+  ModelReader(const aiScene& scene, const std::string& label, fs::path dir, bool ply)
+      : s_(scene), ply_(ply), dir_(std::move(dir)) {
+    out_.label = label;
+  }
 
   ModelFile read() {
     for (unsigned i = 0; i < s_.mNumMaterials; ++i)
@@ -65,10 +69,13 @@ public:
       light(*s_.mLights[i]);
     for (unsigned i = 0; i < s_.mNumCameras; ++i)
       camera(*s_.mCameras[i], i);
+    for (const std::string& used : used_textures_)
+      textures_.erase(used);
     if (!textures_.empty())
       out_.warnings.push_back(out_.label + ": its materials name " + std::to_string(textures_.size()) +
-                              " texture map(s); clraster renders their colour factors only (texture maps are a "
-                              "later step)");
+                              " texture map(s) clraster does not sample (embedded, or not a base colour or "
+                              "emissive map); their factors apply alone");
+    out_.files.insert(out_.files.end(), texture_files_.begin(), texture_files_.end());
     if (out_.instances.empty())
       fail("", "its scene has no node with a mesh (nothing to render)");
     return std::move(out_);
@@ -187,6 +194,7 @@ private:
     if (n.empty() || !names_.insert(n).second) // unnamed or named twice: the index makes it unique
       n += (n.empty() ? "" : " ") + std::string("(material ") + std::to_string(index) + ")";
     m.name = out_.label + ":" + n;
+    texture_maps(a, n, m.maps);
     float metallic = 1, roughness = 1;
     aiColor4D base(1, 1, 1, 1);
     if (a.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS) {
@@ -207,6 +215,37 @@ private:
     m.ks = glm::clamp(m.ks, 0.0f, 1.0f);
     m.ke = glm::clamp(m.ke, 0.0f, 1.0f);
     return m;
+  }
+
+  // The base colour (glTF; diffuse otherwise) and emissive maps of texture
+  // coordinate set 0, from files beside the model; the other maps, and
+  // textures embedded in the file, stay in textures_ (the warning names them).
+  void texture_maps(const aiMaterial& a, const std::string& name, MaterialMaps& maps) {
+    std::set<std::string> tried; // glTF's base colour map is listed as BASE_COLOR and DIFFUSE
+    auto take = [&](aiTextureType type, const char* what, std::shared_ptr<const TextureImage>& out) {
+      aiString path;
+      aiTextureMapMode mode[2] = {aiTextureMapMode_Wrap, aiTextureMapMode_Wrap};
+      if (out || a.GetTexture(type, 0, &path, nullptr, nullptr, nullptr, nullptr, mode) != AI_SUCCESS ||
+          path.C_Str()[0] == '*' || path.length == 0)
+        return;
+      if (!tried.insert(path.C_Str()).second)
+        return;
+      const fs::path file = dir_ / texture_path(path.C_Str());
+      used_textures_.insert(path.C_Str());
+      try {
+        out = load_texture(file, TextureRole::colour, out_.label, "material " + quote(name) + " " + what + " map");
+      } catch (const SceneError& e) { // a model's broken texture reference: its factors still render
+        out_.warnings.push_back(std::string(e.what()) + "; the material renders without it");
+        return;
+      }
+      texture_files_.push_back(file);
+      maps.wrap = mode[0] == aiTextureMapMode_Clamp    ? TextureWrap::clamp
+                  : mode[0] == aiTextureMapMode_Mirror ? TextureWrap::mirror
+                                                       : TextureWrap::repeat;
+    };
+    take(aiTextureType_BASE_COLOR, "base colour", maps.kd);
+    take(aiTextureType_DIFFUSE, "diffuse", maps.kd);
+    take(aiTextureType_EMISSIVE, "emissive", maps.ke);
   }
 
   // docs/scene-format-extensions.md, "Model files": metals have no diffuse
@@ -341,7 +380,10 @@ private:
   std::vector<Material> materials_;
   std::set<std::string> names_;
   std::map<std::string, glm::dmat4> world_;
-  std::set<std::string> textures_; // the texture maps materials name
+  std::set<std::string> textures_;      // the texture maps materials name
+  std::set<std::string> used_textures_; // those sampled
+  std::vector<fs::path> texture_files_;
+  fs::path dir_;
 };
 
 std::string lower_extension(const fs::path& file) {
@@ -371,8 +413,8 @@ ModelFile read_model_file(const fs::path& file, const std::string& label, const 
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
     throw SceneError(label, "", "has no scene to render (no nodes or no meshes)");
-  ModelFile out = ModelReader(*scene, label, lower_extension(file) == ".ply").read();
-  out.files = std::move(files->read);
+  ModelFile out = ModelReader(*scene, label, file.parent_path(), lower_extension(file) == ".ply").read();
+  out.files.insert(out.files.begin(), files->read.begin(), files->read.end());
   return out;
 }
 

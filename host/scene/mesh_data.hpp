@@ -16,8 +16,9 @@
 namespace clr {
 
 struct MeshCorner {
-  std::uint32_t v = 0;  // position index (0-based)
-  std::uint32_t vn = 0; // normal index (0-based), or MeshData::kNoNormal
+  std::uint32_t v = 0;           // position index (0-based)
+  std::uint32_t vn = 0;          // normal index (0-based), or MeshData::kNoNormal
+  std::uint32_t vt = UINT32_MAX; // texture coordinate index into MeshData::texcoords (OBJ), or none
 };
 
 struct MeshData {
@@ -27,7 +28,8 @@ struct MeshData {
   std::string label;                                 // the file as messages name it
   std::vector<glm::vec3> positions;                  // in file order
   std::vector<glm::vec3> normals;                    // as written (not renormalised)
-  std::vector<glm::vec2> uvs;                        // per position (glTF, PLY), or empty (OBJ: not read yet)
+  std::vector<glm::vec2> uvs;                        // per position (glTF, PLY), or empty
+  std::vector<glm::vec2> texcoords;                  // OBJ: the vt list, indexed by corners' vt
   std::vector<std::array<MeshCorner, 3>> triangles;  // faces split as the fan (0, i, i+1)
   std::vector<std::uint32_t> tri_material;           // per triangle: index into materials, or kDefaultMaterial
   std::vector<Material> materials;                   // the file's, named "<label>:<name>"
@@ -46,6 +48,9 @@ struct MeshData {
 //    one vertex per position, in file order, normals from compute_vertex_normals.
 // tri_material is copied from `data` (local indices; the scene remaps them).
 // Throws SceneError for mode `mesh` when a face corner lacks a normal.
-Mesh build_mesh(const MeshData& data, NormalSource normals);
+// with_uvs: OBJ texture coordinates (vt) are kept, splitting vertices at UV
+// seams (scenes with texture maps ask for them; others keep one vertex per
+// position or (position, normal) pair).
+Mesh build_mesh(const MeshData& data, NormalSource normals, bool with_uvs = false);
 
 } // namespace clr

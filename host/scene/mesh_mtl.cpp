@@ -7,6 +7,7 @@
 #include "scene/scene_error.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/scene_text.hpp"
+#include "scene/texture_load.hpp"
 
 #include <cmath>
 #include <optional>
@@ -38,7 +39,8 @@ struct MtlState {
 
 class MtlParser {
 public:
-  explicit MtlParser(std::string label) : label_(std::move(label)) {}
+  MtlParser(std::string label, std::filesystem::path dir, std::vector<std::string>* warnings)
+      : label_(std::move(label)), dir_(std::move(dir)), warnings_(warnings) {}
 
   std::vector<Material> parse(std::string_view text) {
     lt::for_each_line(text, [&](std::size_t n, std::string_view line) {
@@ -62,12 +64,15 @@ private:
     const std::string_view key = tok_[0];
     if (key == "newmtl")
       return begin_material(lt::rest_after_keyword(line, key));
+    const bool map = key == "map_Kd" || key == "map_Ks" || key == "map_Ke" || key == "map_d";
     const bool known =
-        key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Ns" || key == "d" || key == "Tr";
+        map || key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Ns" || key == "d" || key == "Tr";
     if (!known)
-      return; // illum, Ni, Tf, map_*, ...: not part of the contract, ignored
+      return; // illum, Ni, Tf, map_Bump, ...: not part of the contract, ignored
     if (!cur_)
       fail(quote(key) + " before any 'newmtl'");
+    if (map)
+      return texture_map(key);
     if (key == "Ns")
       cur_->m.ns = number(key, 1);
     else if (key == "d")
@@ -141,12 +146,46 @@ private:
     cur_->has_d = true; // d wins over Tr whatever their order
   }
 
+  // `map_Kd [-clamp on|off] file`: the file relative to the MTL file; -clamp on
+  // makes the material's wrap mode clamp (the other options are refused).
+  void texture_map(std::string_view key) {
+    std::size_t i = 1;
+    while (i < tok_.size() && tok_[i].front() == '-') {
+      if (tok_[i] != "-clamp" || i + 1 >= tok_.size() || (tok_[i + 1] != "on" && tok_[i + 1] != "off"))
+        fail_value(key, "option " + quote(tok_[i]) + " is not supported (only -clamp on|off)");
+      if (tok_[i + 1] == "on")
+        cur_->m.maps.wrap = TextureWrap::clamp;
+      i += 2;
+    }
+    if (i >= tok_.size())
+      fail_value(key, "needs a file name");
+    std::string name(tok_[i]);
+    for (std::size_t k = i + 1; k < tok_.size(); ++k)
+      name += " " + std::string(tok_[k]); // a file name with blanks
+    const std::filesystem::path written = texture_path(name);
+    const std::filesystem::path path = written.is_absolute() ? written : dir_ / written;
+    const TextureRole role = key == "map_d" ? TextureRole::coverage : TextureRole::colour;
+    std::shared_ptr<const TextureImage> image;
+    try {
+      image = load_texture(path, role, label_, lt::line_at(line_));
+    } catch (const SceneError& e) {
+      if (!warnings_)
+        throw;
+      warnings_->push_back(std::string(e.what()) + "; material " + quote(cur_->m.name) + " renders without it");
+      return;
+    }
+    MaterialMaps& maps = cur_->m.maps;
+    (key == "map_Kd" ? maps.kd : key == "map_Ks" ? maps.ks : key == "map_Ke" ? maps.ke : maps.d) = std::move(image);
+  }
+
   void set_tr() {
     cur_->tr = number("Tr", 1);
     cur_->has_tr = true;
   }
 
   std::string label_;
+  std::filesystem::path dir_;
+  std::vector<std::string>* warnings_; // a texture that fails to load: a warning here, or (null) an error
   std::size_t line_ = 0;
   lt::Words tok_;
   std::optional<MtlState> cur_;
@@ -156,12 +195,14 @@ private:
 
 } // namespace
 
-std::vector<Material> parse_mtl(std::string_view text, const std::string& label) {
-  return MtlParser(label).parse(text);
+std::vector<Material> parse_mtl(std::string_view text, const std::string& label, const std::filesystem::path& dir,
+                                std::vector<std::string>* warnings) {
+  return MtlParser(label, dir, warnings).parse(text);
 }
 
-std::vector<Material> load_mtl(const std::filesystem::path& file, const std::string& label, const ReadLimits& limits) {
-  return parse_mtl(read_input_file(file, label, InputKind::material, limits), label);
+std::vector<Material> load_mtl(const std::filesystem::path& file, const std::string& label, const ReadLimits& limits,
+                               std::vector<std::string>* warnings) {
+  return parse_mtl(read_input_file(file, label, InputKind::material, limits), label, file.parent_path(), warnings);
 }
 
 } // namespace clr

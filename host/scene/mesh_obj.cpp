@@ -62,7 +62,7 @@ private:
     else if (key == "vn")
       out_.normals.push_back(coordinates("vn", 3, 3, vn_));
     else if (key == "vt")
-      ++vt_.count; // texture coordinates are not used yet; only their count matters
+      out_.texcoords.push_back(glm::vec2(coordinates("vt", 1, 3, vt_))); // u, v; w ignored
     else if (key == "f")
       face();
     else if (key == "usemtl")
@@ -79,7 +79,7 @@ private:
       fail(quote(key) + " needs " +
            (min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max)) + " numbers, got " +
            std::to_string(n));
-    glm::vec3 xyz;
+    glm::vec3 xyz(0.0f);
     for (std::size_t i = 1; i <= n; ++i) {
       const auto v = lt::parse_real(tok_[i]);
       if (!v)
@@ -121,7 +121,7 @@ private:
       return note_missing_normal(c);
     const std::string_view vt = tok.substr(s1 + 1, slashes == 2 ? s2 - s1 - 1 : std::string_view::npos);
     if (!vt.empty())
-      reference(vt, vt_, tok);
+      c.vt = reference(vt, vt_, tok);
     if (slashes == 1)
       return note_missing_normal(c);
     c.vn = reference(tok.substr(s2 + 1), vn_, tok);
@@ -184,10 +184,10 @@ std::vector<std::string> mtllib_names(const fs::path& dir, const std::string& re
   return {words.begin(), words.end()};
 }
 
-std::vector<Material> read_mtllib(const fs::path& path, const std::string& label, const MeshData& obj, std::size_t line,
+std::vector<Material> read_mtllib(const fs::path& path, const std::string& label, MeshData& obj, std::size_t line,
                                   const ReadLimits& limits) {
   try {
-    return load_mtl(path, label, limits);
+    return load_mtl(path, label, limits, &obj.warnings);
   } catch (const InputFileError& e) { // named where the OBJ names it
     throw SceneError(obj.label, lt::line_at(line), "mtllib " + quote(label) + ": " + e.reason());
   }
@@ -211,6 +211,9 @@ void load_materials(const ObjScanner& scan, const fs::path& dir, MeshData& obj, 
                            "material " + quote(m.name) + " is defined in both " + quote(it->second) + " and " +
                                quote(label));
         m.name = obj.label + ":" + m.name;
+        for (const auto* map : {&m.maps.kd, &m.maps.ks, &m.maps.ke, &m.maps.d})
+          if (*map)
+            obj.material_files.push_back((*map)->source);
         obj.materials.push_back(std::move(m));
       }
     }

@@ -47,6 +47,8 @@ Mesh make_plane(double sx, double sz) {
   const auto v0 = b.vertex({-hx, 0, -hz}, up), v1 = b.vertex({-hx, 0, hz}, up);
   const auto v2 = b.vertex({hx, 0, hz}, up), v3 = b.vertex({hx, 0, -hz}, up);
   b.quad(v0, v1, v2, v3);
+  // Texture coordinates span [0, 1] over the plane: u along +x, v along -z.
+  b.mesh.uvs = {{0.0f, 1.0f}, {0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}};
   return b.finish("plane");
 }
 
@@ -154,6 +156,7 @@ void weld_and_recompute_normals(Mesh& mesh, NormalWeighting weighting) {
   for (glm::uvec3& t : mesh.triangles)
     t = glm::uvec3(remap[t[0]], remap[t[1]], remap[t[2]]);
   mesh.positions = std::move(welded);
+  mesh.uvs.clear(); // a welded vertex has no one texture coordinate
   mesh.normals = compute_vertex_normals(mesh.positions, mesh.triangles, weighting);
 }
 

@@ -56,7 +56,7 @@ void SceneBuilder::parse_materials(const jr::Node& node) {
     if (name.empty())
       m.fail("a material needs a non-empty name");
     material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
-    scene_.materials.push_back(scene_sections::parse_material(m, name));
+    scene_.materials.push_back(scene_sections::parse_material(m, name, base_dir_, textures_));
   }
 }
 
@@ -89,10 +89,12 @@ void SceneBuilder::finish() {
     else
       warn_unknown_materials(p);
     p.object.transparent = is_transparent(p.object);
+    warn_unsampled_maps(p);
     p.object.cull = p.cull.value_or(p.object.transparent ? Cull::none : Cull::back);
     p.object.casts_shadows = p.casts_shadows.value_or(!p.object.transparent);
     scene_.objects.push_back(std::move(p.object));
   }
+  scene_.source_files.insert(scene_.source_files.end(), textures_.files().begin(), textures_.files().end());
 }
 
 std::string SceneBuilder::primitive_kind(const jr::Node& node) const {
@@ -208,12 +210,34 @@ std::shared_ptr<const Mesh> SceneBuilder::final_mesh(const PendingObject& p) {
   if (const auto it = meshes_.find(key); it != meshes_.end())
     return it->second;
   const Geometry& g = geometry_.at(p.geometry);
-  Mesh mesh = g.file ? build_mesh(*g.file, p.normals) : *g.primitive;
+  const bool textured =
+      std::any_of(scene_.materials.begin(), scene_.materials.end(), [](const Material& m) { return m.maps.any(); });
+  Mesh mesh = g.file ? build_mesh(*g.file, p.normals, textured) : *g.primitive;
   for (std::uint32_t& m : mesh.tri_material)
     m = m == MeshData::kDefaultMaterial ? default_material_ : g.material_base + m;
   auto shared = std::make_shared<const Mesh>(std::move(mesh));
   meshes_.emplace(key, shared);
   return shared;
+}
+
+// Texture maps that will not show: on a mesh without texture coordinates, or
+// on a Gouraud or flat object (lit per vertex or face: maps are sampled in
+// Phong shading only).
+void SceneBuilder::warn_unsampled_maps(const PendingObject& p) {
+  const Object& o = p.object;
+  bool maps = false;
+  for (std::size_t t = 0; t < o.mesh->triangles.size() && !maps; ++t)
+    maps = scene_.materials[o.material_of(t)].maps.any();
+  if (!maps)
+    return;
+  if (o.mesh->uvs.empty())
+    scene_.warnings.push_back(file_ + ": " + p.path +
+                              ": its material has texture maps but its mesh has no texture coordinates (the maps "
+                              "are sampled at u = v = 0)");
+  else if (o.shading != Shading::phong)
+    scene_.warnings.push_back(file_ + ": " + p.path +
+                              ": texture maps are sampled in Phong shading only; this Gouraud or flat object shows "
+                              "its material's factors");
 }
 
 void SceneBuilder::warn_unknown_materials(const PendingObject& p) {
@@ -228,13 +252,15 @@ void SceneBuilder::warn_unknown_materials(const PendingObject& p) {
   }
 }
 
-// The contract: an object is transparent when any of its materials has alpha < 1.
+// The contract: an object is transparent when any of its materials has alpha
+// < 1; a map_d (coverage map) makes it transparent too (its texels scale alpha).
 bool SceneBuilder::is_transparent(const Object& object) const {
+  auto see_through = [&](std::size_t m) { return scene_.materials[m].alpha < 1.0f || scene_.materials[m].maps.d; };
   if (object.material_override >= 0)
-    return scene_.materials[static_cast<std::size_t>(object.material_override)].alpha < 1.0f;
+    return see_through(static_cast<std::size_t>(object.material_override));
   const std::vector<std::uint32_t>& tri = object.mesh->tri_material;
   std::set<std::uint32_t> used(tri.begin(), tri.end());
-  return std::any_of(used.begin(), used.end(), [&](std::uint32_t m) { return scene_.materials[m].alpha < 1.0f; });
+  return std::any_of(used.begin(), used.end(), [&](std::uint32_t m) { return see_through(m); });
 }
 
 } // namespace clr

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "scene/json_reader.hpp"
+#include "scene/material_maps.hpp"
 #include "scene/mesh_assimp.hpp"
 #include "scene/mesh_data.hpp"
 #include "scene/primitive_generator.hpp"
@@ -74,6 +75,7 @@ private:
   std::string primitive_geometry(const json_reader::Object& o, const std::string& kind, NormalSource normals);
   std::shared_ptr<const Mesh> final_mesh(const PendingObject& p);
   void warn_unknown_materials(const PendingObject& p);
+  void warn_unsampled_maps(const PendingObject& p);
   bool is_transparent(const Object& object) const;
   std::vector<std::string> import_geometry(const FileRef& file, ModelFile& model);
 
@@ -91,6 +93,7 @@ private:
   std::vector<PendingObject> pending_;
   PrimitiveGenerator primitives_;
   std::uint32_t default_material_ = 0;
+  TextureCache textures_;
 };
 
 } // namespace clr

@@ -57,12 +57,25 @@ const KeySpec camera_keys[] = {vector3("eye", coordinate),
 const KeySpec render_keys[] = {{"reflection", K::text},
                                {"transparency", K::object},
                                {"samples", K::integer, jr::closed(INT_MIN, INT_MAX)}, // one of 1, 4, 16
-                               {"perspective_correct", K::boolean}};
+                               {"perspective_correct", K::boolean},
+                               {"texture_filter", K::text},
+                               {"anisotropy", K::integer, jr::closed(INT_MIN, INT_MAX)}}; // one of 2, 4, 8, 16
 
 const KeySpec transparency_keys[] = {{"method", K::text}, {"max_layers", K::integer, jr::closed(1, 256)}};
 
-const KeySpec material_keys[] = {{"ka", K::colour, unit}, {"kd", K::colour, unit},         {"ks", K::colour, unit},
-                                 {"ke", K::colour, unit}, {"ns", K::number, non_negative}, {"alpha", K::number, unit}};
+const KeySpec material_keys[] = {{"ka", K::colour, unit},
+                                 {"kd", K::colour, unit},
+                                 {"ks", K::colour, unit},
+                                 {"ke", K::colour, unit},
+                                 {"ns", K::number, non_negative},
+                                 {"alpha", K::number, unit},
+                                 {"map_kd", K::text},
+                                 {"map_ks", K::text},
+                                 {"map_ke", K::text},
+                                 {"map_d", K::text},
+                                 {"wrap", K::text},
+                                 {"texture_filter", K::text},
+                                 {"anisotropy", K::integer, jr::closed(INT_MIN, INT_MAX)}};
 
 // Lights: one entry per key, and the keys of each type by name.
 const KeySpec light_keys[] = {{"type", K::text},

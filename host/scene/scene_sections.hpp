@@ -9,8 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <glm/glm.hpp>
 #include <string>
+
+namespace clr {
+class TextureCache;
+}
 
 namespace clr::scene_sections {
 
@@ -21,7 +26,9 @@ Image parse_image(const jr::Node& node);
 void check_image_size(const jr::Node& node, const Image& image, const Render& render);
 Camera parse_camera(const jr::Node& node);
 Render parse_render(const jr::Node& node);
-Material parse_material(const jr::Node& node, const std::string& name);
+// Texture files resolve against base_dir and are read once through `textures`.
+Material parse_material(const jr::Node& node, const std::string& name, const std::filesystem::path& base_dir,
+                        TextureCache& textures);
 Light parse_light(const jr::Node& node);
 glm::dmat4 parse_transform(const jr::Node& node);
 glm::dvec3 parse_scale(const jr::Node& node); // a transform's `scale`: a number or 3, none zero

@@ -1,5 +1,6 @@
 // The sections that describe a surface: a named material, and an object's
 // transform.
+#include "scene/material_maps.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/scene_sections.hpp"
 #include "scene/scene_values.hpp"
@@ -54,7 +55,8 @@ glm::dvec3 parse_scale(const jr::Node& node) {
   return s;
 }
 
-Material parse_material(const jr::Node& node, const std::string& name) {
+Material parse_material(const jr::Node& node, const std::string& name, const std::filesystem::path& base_dir,
+                        TextureCache& textures) {
   const jr::Object o(node, keys::material);
   Material m;
   m.name = name;
@@ -71,6 +73,7 @@ Material parse_material(const jr::Node& node, const std::string& name) {
     m.ns = static_cast<float>(ns->number());
   if (const auto alpha = o.get("alpha"))
     m.alpha = static_cast<float>(alpha->number());
+  m.maps = parse_material_maps(o, base_dir, textures);
   return m;
 }
 

@@ -1,4 +1,5 @@
 // The sections that set up the view: image, camera and render.
+#include "scene/material_maps.hpp"
 #include "scene/scene_keys.hpp"
 #include "scene/scene_sections.hpp"
 #include "scene/scene_text.hpp"
@@ -123,6 +124,10 @@ Render parse_render(const jr::Node& node) {
   }
   if (const auto pc = o.get("perspective_correct"))
     r.perspective_correct = pc->boolean();
+  if (const auto f = o.get("texture_filter"))
+    r.texture_filter = parse_texture_filter(*f);
+  if (const auto a = o.get("anisotropy"))
+    r.anisotropy = parse_anisotropy(*a);
   return r;
 }
 

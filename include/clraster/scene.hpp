@@ -34,11 +34,37 @@ struct Camera {
   double near = 0.1, far = 100;
 };
 
+enum class TextureFilter { nearest, bilinear, trilinear, anisotropic };
+enum class TextureWrap { repeat, clamp, mirror };
+
+// A texture as loaded: its mip pyramid in linear RGBA float (level 0 the
+// file's image, each next level a 2x2 box filter of the one before, sizes
+// halved and rounded down, at least 1), rows top to bottom as in the file.
+struct TextureImage {
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<glm::vec4> texels; // width * height, row-major
+  };
+  std::string source; // the file, for messages
+  std::vector<Level> levels;
+};
+
+// The texture maps of a material; each multiplies its coefficient per sample
+// (map_d multiplies alpha with the image's first channel).
+struct MaterialMaps {
+  std::shared_ptr<const TextureImage> kd, ks, ke, d;
+  TextureWrap wrap = TextureWrap::repeat;
+  std::optional<TextureFilter> filter; // unset: render.texture_filter
+  int anisotropy = 0;                  // probes of anisotropic filtering; 0: render.anisotropy
+  bool any() const { return kd || ks || ke || d; }
+};
+
 struct Material {
   std::string name;
   glm::vec3 ka{0.8f}, kd{0.8f}, ks{0.0f}, ke{0.0f};
   float ns = 32.0f;
   float alpha = 1.0f;
+  MaterialMaps maps;
 };
 
 enum class LightType { ambient, point, directional, spot };
@@ -88,8 +114,8 @@ struct Mesh {
   std::vector<glm::vec3> normals;          // per vertex, unit length or zero (zero: use face normal)
   std::vector<glm::uvec3> triangles;       // vertex indices, counter-clockwise = front
   std::vector<std::uint32_t> tri_material; // per triangle: index into Scene::materials
-  // Per vertex texture coordinates, or empty. Carried with the mesh (the
-  // Python module and the loaders fill them); no kernel samples a texture yet.
+  // Per vertex texture coordinates (u right, v up: v = 0 is the image's
+  // bottom row, as OBJ and the contract have it), or empty.
   std::vector<glm::vec2> uvs;
 };
 
@@ -119,6 +145,8 @@ struct Render {
   int max_layers = 16;
   int samples = 1; // 1, 4 or 16
   bool perspective_correct = true;
+  TextureFilter texture_filter = TextureFilter::trilinear;
+  int anisotropy = 16; // probes of anisotropic filtering: 2, 4, 8 or 16
 };
 
 struct Scene {

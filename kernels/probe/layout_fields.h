@@ -107,6 +107,18 @@
   F(clr_Counters, bin_entries)                                                                                         \
   F(clr_Counters, fragments)                                                                                           \
   F(clr_Counters, oit_nodes)                                                                                           \
-  F(clr_Counters, oit_max_list)
+  F(clr_Counters, oit_max_list)                                                                                        \
+  S(clr_TexLevel)                                                                                                      \
+  F(clr_TexLevel, offset)                                                                                              \
+  F(clr_TexLevel, tiles_x)                                                                                             \
+  S(clr_Texture)                                                                                                       \
+  F(clr_Texture, level_count)                                                                                          \
+  F(clr_Texture, width)                                                                                                \
+  F(clr_Texture, height)                                                                                               \
+  S(clr_MaterialMaps)                                                                                                  \
+  F(clr_MaterialMaps, tex)                                                                                             \
+  F(clr_MaterialMaps, wrap)                                                                                            \
+  F(clr_MaterialMaps, filter)                                                                                          \
+  F(clr_MaterialMaps, anisotropy)
 
 #endif

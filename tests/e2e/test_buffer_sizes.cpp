@@ -27,6 +27,7 @@ std::vector<fs::path> bench_scenes() {
       if (e.is_regular_file() && e.path().extension() == ".json")
         out.push_back(e.path());
   std::sort(out.begin(), out.end());
+  out.push_back(source_dir() / "scenes" / "checker-floor.json"); // textures: tex_texels, vtx_uvs
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "scene_test_util.hpp"
 #include "support/model_files.hpp"
 
+#include <OpenImageIO/imageio.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -176,15 +177,32 @@ TEST(SceneGltf, CamerasOfTheSampleFile) {
   EXPECT_NEAR(f.cameras[1].camera.eye.z, 3, 1e-6);
 }
 
-TEST(SceneGltf, TextureMapsGiveOneWarningNamingTheFile) {
+// The base colour map becomes map_kd (a file beside the model); a missing
+// one is one warning naming the model, the material and the texture, and the
+// material renders with its factors.
+TEST(SceneGltf, BaseColourMapIsReadAndAMissingOneIsAWarning) {
   GltfBuilder b = two_primitives();
   b.doc["images"] = {{{"uri", "tex.png"}}};
   b.doc["textures"] = {{{"source", 0}}};
   b.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
-  const MeshData m = load(write_gltf(test::test_scratch(), b));
-  ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_THAT(m.warnings[0], StartsWith("m.gltf: its materials name 1 texture map(s)"));
-  EXPECT_THAT(m.warnings[0], HasSubstr("later step"));
+  const MeshData missing = load(write_gltf(test::test_scratch("missing"), b));
+  ASSERT_EQ(missing.warnings.size(), 1u);
+  EXPECT_THAT(missing.warnings[0], StartsWith("m.gltf: material 'red' base colour map: texture '"));
+  EXPECT_THAT(missing.warnings[0], HasSubstr("tex.png': no such file; the material renders without it"));
+  EXPECT_FALSE(missing.materials.at(0).maps.kd);
+  const fs::path dir = test::test_scratch("present");
+  const fs::path gltf = write_gltf(dir, b);
+  {
+    auto out = OIIO::ImageOutput::create((dir / "tex.png").string());
+    const unsigned char grey = 255; // 1 x 1, 8-bit
+    ASSERT_TRUE(out && out->open((dir / "tex.png").string(), OIIO::ImageSpec(1, 1, 1, OIIO::TypeDesc::UINT8)) &&
+                out->write_image(OIIO::TypeDesc::UINT8, &grey));
+    out->close();
+  }
+  const MeshData present = load(gltf);
+  EXPECT_TRUE(present.warnings.empty()) << present.warnings.at(0);
+  ASSERT_TRUE(present.materials.at(0).maps.kd);
+  EXPECT_FLOAT_EQ(present.materials.at(0).maps.kd->levels[0].texels[0].x, 1.0f);
   EXPECT_TRUE(load(write_gltf(test::test_scratch("plain"), two_primitives())).warnings.empty());
 }
 

@@ -1,0 +1,48 @@
+// The device form of a scene's textures (kernels/clr_shared.h, "textures"):
+// per material its maps (clr_MaterialMaps), per texture its level range, per
+// level its place in one texel array of 4x4-texel tiles (CLR_TEX_TILE, so a
+// block of CLR_LANES neighbouring samples reads few cache lines). Built once
+// per scene on the host from the pyramids loading made; the plan sizes the
+// texel buffer with texture_texel_count, the same layout.
+#pragma once
+
+#include "clr_shared.h"
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace clr {
+
+struct TextureArrays {
+  std::vector<clr_MaterialMaps> mat_maps; // one per Scene::materials entry
+  std::vector<clr_Texture> textures;      // each distinct image once
+  std::vector<clr_TexLevel> levels;
+  std::vector<float> texels; // 4 per texel, levels padded to whole tiles
+};
+
+// True when a material some object uses has a texture map (the plan's CLR_HAS_TEXTURES).
+bool scene_has_textures(const Scene& scene);
+
+// The distinct images the materials objects use name, in first-use order.
+std::vector<const TextureImage*> scene_textures(const Scene& scene);
+
+// Texels (4 floats each) the layout takes for the scene's textures, padding included.
+std::uint64_t texture_texel_count(const Scene& scene);
+
+// Throws std::runtime_error when the texel array would pass the 32-bit texel
+// offsets of clr_TexLevel.
+TextureArrays build_texture_arrays(const Scene& scene);
+
+// The filter, wrap and probe count a material's maps use (its own, else the scene's).
+clr_MaterialMaps device_material_maps(const MaterialMaps& maps, const Render& render,
+                                      const std::vector<const TextureImage*>& textures);
+
+// Index of texel (x, y) of a level in the tiled layout, from the level's first texel.
+inline std::uint64_t tiled_texel_index(std::uint32_t x, std::uint32_t y, std::uint32_t tiles_x) {
+  const std::uint32_t mask = CLR_TEX_TILE - 1;
+  const std::uint64_t tile = std::uint64_t(y >> CLR_TEX_TILE_LOG2) * tiles_x + (x >> CLR_TEX_TILE_LOG2);
+  return tile * CLR_LANES + ((y & mask) << CLR_TEX_TILE_LOG2) + (x & mask);
+}
+
+} // namespace clr

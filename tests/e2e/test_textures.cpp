@@ -1,0 +1,116 @@
+// Textured surfaces end to end against the reference renderer, whose texture
+// lookups are bilinear in level 0 (host/reference/texture_lookup.cpp) and
+// whose many samples per pixel integrate the texture over the pixel:
+//  - a magnified texture on an oblique plane matches the reference at the
+//    pixel centres (the renderer's trilinear is level 0 bilinear there), so
+//    texture coordinates, their orientation and the filter agree exactly;
+//  - a checkerboard floor at a grazing angle against the 64-sample reference:
+//    anisotropic filtering is closest to it, then trilinear (blurred), and
+//    nearest and bilinear (aliased) are furthest (the accuracy knob's order).
+#include "render/feature_plan.hpp"
+#include "scene/primitives.hpp"
+#include "scene/texture_load.hpp"
+#include "support/reference_compare.hpp"
+#include "support/scene_builder.hpp"
+
+#include <gtest/gtest.h>
+#include <random>
+
+namespace clr::test {
+namespace {
+
+std::shared_ptr<TextureImage> texture_of(TextureImage::Level base) {
+  auto t = std::make_shared<TextureImage>();
+  t->source = "<procedural>";
+  t->levels = build_mip_pyramid(std::move(base));
+  return t;
+}
+
+std::shared_ptr<TextureImage> random_colours(int side, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.2f, 1.0f);
+  TextureImage::Level base{side, side, {}};
+  for (int i = 0; i < side * side; ++i)
+    base.texels.emplace_back(unit(rng), unit(rng), unit(rng), 1.0f);
+  return texture_of(std::move(base));
+}
+
+std::shared_ptr<TextureImage> checkerboard(int side, int checks) {
+  TextureImage::Level base{side, side, {}};
+  const int cell = side / checks;
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      base.texels.emplace_back(glm::vec3((x / cell + y / cell) % 2 ? 0.05f : 0.9f), 1.0f);
+  return texture_of(std::move(base));
+}
+
+TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0.3, 1.6, 2.2};
+  s.camera.target = {0, 0, 0};
+  Material m;
+  m.kd = glm::vec3(0.9f, 0.8f, 0.7f);
+  m.ka = m.kd;
+  m.maps.kd = random_colours(8, 3);
+  m.maps.wrap = TextureWrap::mirror;
+  add_object(s, make_plane(2.6, 2.2), add_material(s, m));
+  s.lights.push_back(ambient_light(0.3f));
+  s.lights.push_back(directional_light({-0.3, -1, -0.5}, 0.7f));
+  ASSERT_TRUE(make_feature_plan(s).textures);
+  const Image img = render(s);
+  ref::ReferenceOptions o;
+  o.samples = 1;
+  const ref::FloatImage want = ref::render_reference(s, o);
+  const MaskedError e = masked_error(img, want, interior_pixels(s));
+  EXPECT_GT(e.pixels, 8000);
+  // Float texture coordinates and weights against double: well under 1e-3
+  // of a texel difference of up to 0.8 (measured 9e-7).
+  std::printf("magnified: max %.2g over %d pixels\n", e.max_abs, e.pixels);
+  EXPECT_LT(e.max_abs, 2e-4f) << "PSNR " << e.psnr;
+}
+
+// A 200 x 200 floor whose coordinates run 0..16 over it, under a camera 1
+// unit above it looking at the horizon.
+Scene checker_floor(TextureFilter filter) {
+  Scene s = empty_scene(160, 90);
+  s.camera.eye = {0, 1, 0};
+  s.camera.target = {0, 0.75, -10};
+  s.camera.fov_y_deg = 50;
+  s.camera.far = 400;
+  s.render.texture_filter = filter;
+  s.render.anisotropy = 16;
+  Material m;
+  m.kd = m.ka = glm::vec3(1.0f);
+  m.maps.kd = checkerboard(256, 16);
+  Mesh floor = make_plane(200, 200);
+  for (glm::vec2& uv : floor.uvs)
+    uv *= 16.0f;
+  add_object(s, floor, add_material(s, m));
+  s.lights.push_back(ambient_light(1.0f));
+  return s;
+}
+
+TEST(Textures, GrazingCheckerboardOrdersTheFiltersAgainstTheIntegratedReference) {
+  ref::ReferenceOptions o;
+  o.samples = 64; // 8 x 8 bilinear lookups of level 0 per pixel
+  const Scene base = checker_floor(TextureFilter::trilinear);
+  const ref::FloatImage want = ref::render_reference(base, o);
+  const std::vector<std::uint8_t> mask = interior_pixels(base);
+  std::map<TextureFilter, MaskedError> err;
+  for (TextureFilter f :
+       {TextureFilter::nearest, TextureFilter::bilinear, TextureFilter::trilinear, TextureFilter::anisotropic})
+    err[f] = masked_error(render(checker_floor(f)), want, mask);
+  for (const auto& [f, e] : err)
+    std::printf("filter %d: PSNR %.2f dB, max %.3f over %d pixels\n", int(f), e.psnr, e.max_abs, e.pixels);
+  const double aniso = err[TextureFilter::anisotropic].psnr, tri = err[TextureFilter::trilinear].psnr;
+  EXPECT_GT(err[TextureFilter::anisotropic].pixels, 5000);
+  // Measured (PSNR against the 64-sample reference, 13588 floor pixels):
+  // nearest 16.7 dB, bilinear 17.5, trilinear 24.6, anisotropic 16 33.9.
+  EXPECT_GT(aniso, tri + 5.0);
+  EXPECT_GT(tri, err[TextureFilter::nearest].psnr + 3.0);
+  EXPECT_GT(tri, err[TextureFilter::bilinear].psnr + 3.0);
+  EXPECT_GT(aniso, 30.0);
+}
+
+} // namespace
+} // namespace clr::test
