@@ -83,8 +83,9 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
 #define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
 /* Tile height: rows of one raster work-item, work-items of one transparency
- * work-group. A render option (RenderOptions::tile_height, 16 or 8): the plan
- * passes -DCLR_TILE_H_LOG2=3 for 8; the image does not depend on it. */
+ * work-group. A render option (RenderOptions::tile_height, 16 or 8): the
+ * renderer's ProgramCache passes -DCLR_TILE_H_LOG2=3 to every program for 8;
+ * the image does not depend on it. */
 #ifndef CLR_TILE_H_LOG2
 #define CLR_TILE_H_LOG2 4
 #endif

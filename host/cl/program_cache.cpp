@@ -154,8 +154,8 @@ const RuntimeCacheCheck& runtime_cache_check() {
   return runtime_cache_state();
 }
 
-ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir)
-    : device_(device), disk_dir_(std::move(disk_dir)) {
+ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines)
+    : device_(device), disk_dir_(std::move(disk_dir)), common_defines_(std::move(common_defines)) {
   if (disk_dir_.empty() || !cache_dir_verdicts().problem(disk_dir_))
     return;
   if (std::optional<std::string> warning = cache_dir_verdicts().take_warning(disk_dir_))
@@ -191,7 +191,9 @@ std::string ProgramCache::build_options(const std::vector<std::string>& defines)
   return options;
 }
 
-cl::Program& ProgramCache::program(const std::string& file, const std::vector<std::string>& defines) {
+cl::Program& ProgramCache::program(const std::string& file, const std::vector<std::string>& own_defines) {
+  std::vector<std::string> defines = own_defines;
+  defines.insert(defines.end(), common_defines_.begin(), common_defines_.end());
   std::string options = build_options(defines);
   std::string source = expand_kernel_source(file);
   std::string key = hex(fnv1a(device_.info().describe(), fnv1a(options, fnv1a(source))));

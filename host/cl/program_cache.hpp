@@ -41,7 +41,9 @@ public:
   // XDG_CACHE_HOME, HOME ("off" in CLRASTER_CACHE_DIR disables it). A
   // directory that cannot be created or written gives one warning (in
   // stats().warnings, once per directory and process) and no disk cache.
-  ProgramCache(ClDevice& device, std::filesystem::path disk_dir);
+  // `common_defines` are added to every program's (the renderer's tile height:
+  // every pass's programs must agree on it).
+  ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines = {});
   // Seals what the runtime added to its (owned) cache while this one was in
   // use, so the next process checks those files by content, not only by form.
   ~ProgramCache();
@@ -65,6 +67,7 @@ private:
 
   ClDevice& device_;
   std::filesystem::path disk_dir_;
+  std::vector<std::string> common_defines_;
   std::map<std::string, cl::Program> programs_;
   CompileStats stats_;
 };

@@ -154,9 +154,6 @@ void plan_programs(FeaturePlan& p) {
                           {"CLR_MAX_LAYERS=" + std::to_string(p.max_layers)},
                           "sort the nearest max_layers per sample and blend"});
   }
-  if (p.tile_h_log2 != 4) // clr_shared.h's default
-    for (PlannedProgram& program : p.programs)
-      program.defines.push_back("CLR_TILE_H_LOG2=" + std::to_string(p.tile_h_log2));
 }
 
 void plan_passes(const Scene& scene, FeaturePlan& p) {
@@ -319,13 +316,18 @@ int aov_code(const std::string& aov) {
   throw std::runtime_error("--aov: unknown AOV '" + aov + "' (" + aov_name_list() + "; see docs/aov.md)");
 }
 
-namespace {
 std::uint32_t tile_height_log2(std::uint32_t tile_height) {
   if (tile_height != 8 && tile_height != 16)
     throw std::runtime_error("tile height must be 8 or 16 (got " + std::to_string(tile_height) + ")");
   return tile_height == 8 ? 3 : 4;
 }
-} // namespace
+
+std::vector<std::string> tile_height_defines(std::uint32_t tile_height) {
+  std::uint32_t log2 = tile_height_log2(tile_height);
+  if (log2 == 4) // clr_shared.h's default
+    return {};
+  return {"CLR_TILE_H_LOG2=" + std::to_string(log2)};
+}
 
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout) {
   FeaturePlan p;

@@ -84,6 +84,12 @@ inline std::vector<std::string> depth_only_defines() {
 }
 
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options = {});
+
+// RenderOptions::tile_height (8 or 16, else an error) as log2, and the defines
+// every program of a renderer with that tile height is built with (the
+// ProgramCache adds them: the passes' own defines leave them out).
+std::uint32_t tile_height_log2(std::uint32_t tile_height);
+std::vector<std::string> tile_height_defines(std::uint32_t tile_height);
 // The same for a scene whose flattened geometry is already built (the
 // renderer): its layout sizes the buffers.
 struct GeometryLayout;

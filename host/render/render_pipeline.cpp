@@ -46,7 +46,8 @@ std::filesystem::path cache_dir(const RenderOptions& o) {
 } // namespace
 
 RenderPipeline::RenderPipeline(const RenderOptions& options)
-    : options_(options), device_(options.device), cache_(device_, cache_dir(options)) {}
+    : options_(options), device_(options.device),
+      cache_(device_, cache_dir(options), tile_height_defines(options.tile_height)) {}
 
 RenderPipeline::~RenderPipeline() = default;
 

@@ -50,6 +50,7 @@ clr_ViewParams harness_view(const HarnessOptions& o, std::uint32_t tri_count) {
   p.height = std::uint32_t(o.height);
   p.tiles_x = tiles_across(p.width, CLR_TILE_W);
   p.tiles_y = tiles_across(p.height, CLR_TILE_H);
+  p.tile_h_log2 = CLR_TILE_H_LOG2;
   p.orthographic = o.orthographic ? 1 : 0;
   p.near = o.near;
   p.far = o.far;
