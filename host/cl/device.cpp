@@ -6,6 +6,7 @@
 #include "cl/program_cache.hpp"
 #include "image/message_text.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <dlfcn.h>
 #include <fstream>
@@ -24,11 +25,20 @@ DeviceInfo describe_device(const cl::Platform& p, const cl::Device& d, int pi, i
   info.driver_version = d.getInfo<CL_DRIVER_VERSION>();
   info.is_cpu = (d.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
   std::string ext = d.getInfo<CL_DEVICE_EXTENSIONS>();
-  info.has_int64_atomics = ext.find("cl_khr_int64_extended_atomics") != std::string::npos;
+  info.has_int64_atomics = ext.find("cl_khr_int64_base_atomics") != std::string::npos &&
+                           ext.find("cl_khr_int64_extended_atomics") != std::string::npos;
   info.has_fp64 = ext.find("cl_khr_fp64") != std::string::npos;
   info.max_alloc_bytes = d.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
   info.global_mem_bytes = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
   return info;
+}
+
+// CL_DEVICE_VERSION is "OpenCL <major>.<minor> <vendor text>".
+bool opencl_at_least_2_0(const std::string& device_version) {
+  int major = 0, minor = 0;
+  if (std::sscanf(device_version.c_str(), "OpenCL %d.%d", &major, &minor) != 2)
+    return false;
+  return major >= 2;
 }
 
 struct Candidate {
@@ -171,10 +181,15 @@ ClDevice::ClDevice(const std::string& spec) {
   Candidate c = pick(chosen);
   info_ = c.info;
   device_ = c.device;
+  // What the host and kernels need (README, "Devices"): OpenCL 2.0 entry
+  // points (CL_HPP_MINIMUM_OPENCL_VERSION=200) and 64-bit atomics;
+  // cl_khr_fp64 is optional (lib/precise.clh falls back to float).
+  if (!opencl_at_least_2_0(info_.device_version))
+    throw DeviceError("device " + info_.describe() + " is older than OpenCL 2.0, which clraster's host needs");
   if (!info_.has_int64_atomics)
     throw DeviceError("device " + info_.describe() +
-                      " lacks cl_khr_int64_extended_atomics, which the 64-bit depth|id "
-                      "visibility keys need");
+                      " lacks cl_khr_int64_base_atomics or cl_khr_int64_extended_atomics, which the 64-bit "
+                      "depth|id visibility keys need");
   cl_call("clCreateContext", [&] { context_ = cl::Context(device_); });
   cl_call("clCreateCommandQueue", [&] { queue_ = cl::CommandQueue(context_, device_, CL_QUEUE_PROFILING_ENABLE); });
 }
