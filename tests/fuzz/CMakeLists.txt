@@ -14,4 +14,4 @@ target_include_directories(fuzz_scene PRIVATE "${PROJECT_SOURCE_DIR}/include" "$
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_compile_options(fuzz_scene PRIVATE ${fuzz_flags} -g)
 target_link_options(fuzz_scene PRIVATE ${fuzz_flags})
-target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json assimp::assimp)
+target_link_libraries(fuzz_scene PRIVATE glm::glm nlohmann_json::nlohmann_json assimp::assimp clraster_oiio)

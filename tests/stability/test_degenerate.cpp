@@ -85,6 +85,8 @@ Scene lit_scene(Shading shading, bool with_degenerate) {
       std::uint32_t base = std::uint32_t(target->positions.size());
       target->positions.insert(target->positions.end(), d.positions.begin(), d.positions.end());
       target->normals.insert(target->normals.end(), d.normals.begin(), d.normals.end());
+      if (!target->uvs.empty()) // the plane has UVs: one per position
+        target->uvs.resize(target->positions.size(), glm::vec2(0.0f));
       for (const glm::uvec3& t : d.triangles)
         target->triangles.push_back(t + glm::uvec3(base));
       for (std::uint32_t i = 0; i + 2 < base; i += 7) { // degenerate ones on the mesh's own vertices
