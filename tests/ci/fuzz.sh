@@ -3,6 +3,7 @@
 # in its own build tree (clang++, -DCLRASTER_FUZZ=ON, only that target: the
 # scene-loading sources, ~30 s on 2 cores) and runs it for SECONDS seconds on
 # the seed corpus (tests/fuzz/make_corpus.py) plus tests/fuzz/regressions.
+# A unity build (16 sources per unit, as tests/ci/sanitize.sh) to keep its time.
 # Exit 77 (ctest SKIP_RETURN_CODE) when clang++ or libFuzzer is missing.
 # A crash, hang (> 30 s per input: a maximal primitive alone takes ~6 s under
 # ASan, more on a loaded machine), leak or sanitizer report fails the test;
@@ -28,7 +29,8 @@ gen=()
 command -v ninja > /dev/null && gen=(-G Ninja)
 if [ ! -f "$work/build/CMakeCache.txt" ]; then
   cmake -S "$src" -B "$work/build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
-    -DCMAKE_C_COMPILER="$cc" -DCLRASTER_FUZZ=ON -DCLRASTER_BUILD_TESTS=OFF -DCLRASTER_BUILD_BENCH=OFF > "$work.configure.log" 2>&1 ||
+    -DCMAKE_C_COMPILER="$cc" -DCLRASTER_FUZZ=ON -DCLRASTER_BUILD_TESTS=OFF -DCLRASTER_BUILD_BENCH=OFF \
+    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 > "$work.configure.log" 2>&1 ||
     { cat "$work.configure.log"; exit 1; }
 fi
 cmake --build "$work/build" --target fuzz_scene -j 2
