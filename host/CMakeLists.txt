@@ -53,7 +53,7 @@ set_target_properties(clraster_compare PROPERTIES EXPORT_NAME compare VERSION ${
                                                   SOVERSION ${PROJECT_VERSION_MAJOR})
 target_link_libraries(clraster_compare PUBLIC clraster_renderer PRIVATE clraster_internal clraster_warnings)
 
-add_executable(clraster cli/main.cpp cli/bench_command.cpp cli/sequence.cpp cli/sequence_mpi.cpp cli/video.cpp)
+add_executable(clraster cli/main.cpp cli/bench_command.cpp cli/sequence.cpp cli/sequence_mpi.cpp cli/video.cpp cli/warm_command.cpp)
 # Installed beside the library: bin/clraster finds lib/libclraster.so.* relative to itself.
 set_target_properties(clraster PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(clraster PRIVATE clraster_renderer clraster_reference clraster_compare clraster_internal

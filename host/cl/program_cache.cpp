@@ -154,8 +154,12 @@ const RuntimeCacheCheck& runtime_cache_check() {
   return runtime_cache_state();
 }
 
-ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines)
-    : device_(device), disk_dir_(std::move(disk_dir)), common_defines_(std::move(common_defines)) {
+ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines,
+                           std::filesystem::path shared_dir)
+    : device_(device), disk_dir_(std::move(disk_dir)), shared_dir_(std::move(shared_dir)),
+      common_defines_(std::move(common_defines)) {
+  if (shared_dir_ == disk_dir_)
+    shared_dir_.clear();
   if (disk_dir_.empty() || !cache_dir_verdicts().problem(disk_dir_))
     return;
   if (std::optional<std::string> warning = cache_dir_verdicts().take_warning(disk_dir_))
@@ -164,6 +168,11 @@ ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std
 }
 
 ProgramCache::~ProgramCache() {
+  try {
+    save_pending_binaries(); // programs no frame has run (a caller that only builds, or a failed render)
+  } catch (const std::exception&) {
+    // The cache is an optimisation; save_binary reports its own failures.
+  }
   const fs::path& pocl = runtime_cache_state().dir;
   if (pocl.empty())
     return;
@@ -182,6 +191,12 @@ std::filesystem::path ProgramCache::default_disk_dir() {
   if (const char* home = std::getenv("HOME"))
     return std::filesystem::path(home) / ".cache" / "clraster";
   return {};
+}
+
+std::filesystem::path ProgramCache::default_shared_dir() {
+  if (const char* dir = std::getenv("CLRASTER_SHARED_CACHE_DIR"))
+    return std::string(dir) == "off" ? std::filesystem::path() : std::filesystem::path(dir);
+  return "/var/cache/clraster";
 }
 
 std::string ProgramCache::build_options(const std::vector<std::string>& defines) {
@@ -221,12 +236,15 @@ cl::Program ProgramCache::build(const std::string& label, const std::string& sou
   if (!path.empty() && try_load_binary(path, key, options, program)) {
     ++stats_.loaded_from_disk;
     how = "disk-hit";
+  } else if (!shared_dir_.empty() && try_load_binary(shared_dir_ / (key + ".bin"), key, options, program)) {
+    ++stats_.loaded_from_shared;
+    how = "shared-hit";
   } else {
     program = build_from_source(label, source, options);
     ++stats_.built_from_source;
     how = "built";
     if (!path.empty())
-      save_binary(program, key, path);
+      pending_saves_.push_back({key, path});
   }
   double ms = ms_since(t0);
   stats_.compile_ms += ms;
@@ -284,6 +302,17 @@ bool ProgramCache::try_load_binary(const std::filesystem::path& path, const std:
   } catch (const cl::Error&) {
     return false; // stale or foreign binary: rebuild from source and overwrite it
   }
+}
+
+void ProgramCache::save_pending_binaries() {
+  if (pending_saves_.empty())
+    return;
+  auto t0 = std::chrono::steady_clock::now();
+  for (const PendingSave& p : pending_saves_)
+    save_binary(programs_.at(p.key), p.key, p.path);
+  pending_saves_.clear();
+  // The runtime compiles a work-group-size-generic kernel for each binary.
+  stats_.compile_ms += ms_since(t0);
 }
 
 void ProgramCache::save_binary(const cl::Program& program, const std::string& key, const std::filesystem::path& path) {

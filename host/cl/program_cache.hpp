@@ -42,14 +42,28 @@ public:
   // directory that cannot be created or written gives one warning (in
   // stats().warnings, once per directory and process) and no disk cache.
   // `common_defines` are added to every program's (the renderer's tile height:
-  // every pass's programs must agree on it).
-  ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines = {});
-  // Seals what the runtime added to its (owned) cache while this one was in
-  // use, so the next process checks those files by content, not only by form.
+  // every pass's programs must agree on it). `shared_dir`, when not empty, is
+  // a read-only cache consulted after `disk_dir` misses: one that
+  // `clraster warm` filled for every user of the machine (default_shared_dir()).
+  ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines = {},
+               std::filesystem::path shared_dir = {});
+  // Saves the binaries still pending (save_pending_binaries), then seals what
+  // the runtime added to its (owned) cache while this one was in use, so the
+  // next process checks those files by content, not only by form.
   ~ProgramCache();
   ProgramCache(const ProgramCache&) = delete;
   ProgramCache& operator=(const ProgramCache&) = delete;
   static std::filesystem::path default_disk_dir();
+  // CLRASTER_SHARED_CACHE_DIR ("off": none), else /var/cache/clraster.
+  static std::filesystem::path default_shared_dir();
+
+  // Writes the binaries of the programs built from source since the last call
+  // to the disk cache. The renderer calls it after a frame, not at build time:
+  // by then the runtime has compiled each launched kernel for its work-group
+  // size (PoCL: 0.5-1 s per kernel, inside the first frame), and PoCL's
+  // binary carries those compiled kernels, so a process that loads the binary
+  // into an empty runtime cache compiles nothing at all.
+  void save_pending_binaries();
 
   cl::Program& program(const std::string& file, const std::vector<std::string>& defines);
   cl::Kernel kernel(const std::string& file, const std::vector<std::string>& defines, const std::string& name);
@@ -67,7 +81,13 @@ private:
 
   ClDevice& device_;
   std::filesystem::path disk_dir_;
+  std::filesystem::path shared_dir_;
   std::vector<std::string> common_defines_;
+  struct PendingSave {
+    std::string key;
+    std::filesystem::path path;
+  };
+  std::vector<PendingSave> pending_saves_;
   std::map<std::string, cl::Program> programs_;
   CompileStats stats_;
 };

@@ -10,6 +10,7 @@
 #include "cli/sequence.hpp"
 #include "cli/sequence_mpi.hpp"
 #include "cli/video.hpp"
+#include "cli/warm_command.hpp"
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
 #include "image/atomic_file.hpp"
@@ -374,6 +375,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(clr::quality_preset_names()));
   add_memory_limit(cmd_bench, bench.memory_limit);
   add_read_limits(cmd_bench, bench.read_limits);
+  clr::cli::WarmArgs warm;
+  CLI::App* cmd_warm = app.add_subcommand(
+      "warm", "fill a program cache ahead of time (default: the shared one every user reads) from scenes");
+  cmd_warm->add_option("scenes", warm.scenes, "scene files whose programs to build")->required();
+  cmd_warm->add_option("--cache-dir", warm.cache_dir,
+                       "the cache to fill (default: CLRASTER_SHARED_CACHE_DIR or /var/cache/clraster)");
+  cmd_warm->add_option("--device", warm.device, "OpenCL device");
+  add_read_limits(cmd_warm, warm.read_limits);
   std::vector<std::string> merge_inputs;
   std::string merge_out;
   CLI::App* cmd_manifest = app.add_subcommand("manifest", "work with the manifests of sequence renders");
@@ -425,6 +434,8 @@ int main(int argc, char** argv) {
       return run_devices();
     if (*cmd_bench)
       return clr::cli::run_bench(bench);
+    if (*cmd_warm)
+      return clr::cli::run_warm(warm);
     if (*cmd_plan)
       return run_plan(plan_scene, plan_overrides, plan_aov, plan_quality, plan_limits);
     if (*cmd_compare) {

@@ -13,6 +13,7 @@
 #include "scene/scene_indices.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace clr {
@@ -43,11 +44,20 @@ std::filesystem::path cache_dir(const RenderOptions& o) {
   return o.cache_dir.empty() ? ProgramCache::default_disk_dir() : o.cache_dir;
 }
 
+// "No disk cache" (--no-cache, CLRASTER_CACHE_DIR=off) means the shared one too.
+std::filesystem::path shared_cache_dir(const RenderOptions& o) {
+  const char* user_dir = std::getenv("CLRASTER_CACHE_DIR");
+  if (!o.disk_cache || o.shared_cache_dir == "off" ||
+      (o.cache_dir.empty() && user_dir && std::string(user_dir) == "off"))
+    return {};
+  return o.shared_cache_dir.empty() ? ProgramCache::default_shared_dir() : o.shared_cache_dir;
+}
+
 } // namespace
 
 RenderPipeline::RenderPipeline(const RenderOptions& options)
     : options_(options), device_(options.device),
-      cache_(device_, cache_dir(options), tile_height_defines(options.tile_height)) {}
+      cache_(device_, cache_dir(options), tile_height_defines(options.tile_height), shared_cache_dir(options)) {}
 
 RenderPipeline::~RenderPipeline() = default;
 
@@ -297,6 +307,7 @@ RenderResult RenderPipeline::render_frame(const Camera& camera, const Renderer::
     for (const StageTime& s : stats_.stages)
       stats_.frame_device_ms += s.ms;
     record_counters(counters);
+    cache_.save_pending_binaries(); // now with the kernels compiled for this frame's work-group sizes
     stats_.compile = cache_.stats();
     shadows_->maps_built();
     return result;

@@ -69,7 +69,8 @@ std::string RenderStats::describe() const {
   s.precision(3);
   s << "device: " << device << "\n";
   s << "compile: " << compile.compile_ms << " ms (" << compile.built_from_source << " built, "
-    << compile.loaded_from_disk << " from disk cache, " << compile.reused_in_memory << " reused in memory)\n";
+    << compile.loaded_from_disk << " from disk cache, " << compile.loaded_from_shared << " from the shared cache, "
+    << compile.reused_in_memory << " reused in memory)\n";
   for (const std::string& p : compile.programs)
     s << "  program " << p << "\n";
   s << "prepare: " << prepare_ms << " ms (upload, plan, passes; includes compile)\n";

@@ -48,6 +48,7 @@ std::string RenderStats::to_json() const {
                       {{"ms", compile.compile_ms},
                        {"built_from_source", compile.built_from_source},
                        {"loaded_from_disk", compile.loaded_from_disk},
+                       {"loaded_from_shared", compile.loaded_from_shared},
                        {"reused_in_memory", compile.reused_in_memory},
                        {"programs", compile.programs},
                        {"warnings", compile.warnings}}},

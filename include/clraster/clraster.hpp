@@ -91,7 +91,11 @@ struct RenderOptions {
   // with clr::MemoryError before it allocates, and so does a buffer's growth
   // after an overflow (the node pool's too) that would pass it.
   std::uint64_t memory_limit = 0;
-  std::filesystem::path cache_dir;                       // overrides the default cache directory
+  std::filesystem::path cache_dir; // overrides the default cache directory
+  // The read-only cache consulted when cache_dir has no binary: "" =
+  // CLRASTER_SHARED_CACHE_DIR or /var/cache/clraster (filled by `clraster
+  // warm`); "off" = none.
+  std::filesystem::path shared_cache_dir;
   WorkGroupSizes work_groups = WorkGroupSizes::standard; // for determinism tests
   // Rows of a screen tile, 16 or 8 (columns are the 16 lanes): a speed knob
   // whose images are bit-identical (tests/ci/tile_size.sh checks it).

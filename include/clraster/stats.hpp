@@ -25,8 +25,9 @@ struct CompileStats {
   double compile_ms = 0; // clBuildProgram from source or binary, plus binary I/O
   int built_from_source = 0;
   int loaded_from_disk = 0;
+  int loaded_from_shared = 0; // from the read-only cache `clraster warm` fills (ProgramCache::default_shared_dir)
   int reused_in_memory = 0;
-  std::vector<std::string> programs; // "raster.cl [-DCLR_DEPTH_ONLY] disk-hit 12.3 ms"
+  std::vector<std::string> programs; // "raster.cl [-DCLR_DEPTH_ONLY] disk-hit 12.3 ms" (built, disk-hit, shared-hit)
   std::vector<std::string> warnings; // one line each, e.g. a cache directory that cannot be used
 };
 

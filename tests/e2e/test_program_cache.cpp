@@ -65,7 +65,7 @@ std::string read_bytes(const fs::path& path) {
 // ---- the CLI ------------------------------------------------------------
 
 struct ProgramLine {
-  std::string label, how; // "shade.cl [CLR_HAS_POINT ...]", "built" | "disk-hit"
+  std::string label, how; // "shade.cl [CLR_HAS_POINT ...]", "built" | "disk-hit" | "shared-hit"
 };
 
 struct CliRun {
@@ -97,12 +97,11 @@ fs::path write_scene(const fs::path& dir) {
   return path;
 }
 
-CliRun run_render(const std::string& cache_env, const fs::path& scene, const fs::path& out,
-                  const std::string& extra = "") {
-  std::string cmd = "CLRASTER_CACHE_DIR='" + cache_env + "' '" + clraster_binary().string() + "' render '" +
-                    scene.string() + "' -o '" + out.string() + "' --stats " + extra + " 2>&1";
+// Runs a shell command line, output and errors together, and parses a
+// render's --stats program lines.
+CliRun run_cli(const std::string& cmd) {
   CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
   if (!pipe)
     return r;
   char buf[4096];
@@ -117,11 +116,19 @@ CliRun run_render(const std::string& cache_env, const fs::path& scene, const fs:
   }
   std::istringstream lines(r.output);
   std::string line;
-  std::regex program(R"(^  program (.*) (built|disk-hit) \d+ ms$)");
+  std::regex program(R"(^  program (.*) (built|disk-hit|shared-hit) \d+ ms$)");
   while (std::getline(lines, line))
     if (std::regex_match(line, m, program))
       r.programs.push_back({m[1], m[2]});
   return r;
+}
+
+// `env` precedes the command: by default no shared cache, so that what a test
+// counts does not depend on what `clraster warm` left on this machine.
+CliRun run_render(const std::string& cache_env, const fs::path& scene, const fs::path& out,
+                  const std::string& extra = "", const std::string& env = "CLRASTER_SHARED_CACHE_DIR=off") {
+  return run_cli(env + " CLRASTER_CACHE_DIR='" + cache_env + "' '" + clraster_binary().string() + "' render '" +
+                 scene.string() + "' -o '" + out.string() + "' --stats " + extra);
 }
 
 TEST(ProgramCache, SecondCliRunLoadsEveryProgramFromDisk) {
@@ -213,6 +220,47 @@ TEST(ProgramCache, CacheOffAndNoCacheNeverTouchTheDisk) {
   EXPECT_FALSE(fs::exists(fs::current_path() / "off")) << "'off' is not a directory name";
 }
 
+// `clraster warm` fills a cache that another user's first render reads (its
+// own cache empty, PoCL's too): every program comes from the shared cache, and
+// nothing is compiled, not even PoCL's per-work-group-size kernels, because
+// the binaries are written after the first frame and carry them. With
+// POCL_DEBUG=timing PoCL logs "llvm_workgroup_ir_func_gen" for each such
+// compile; the warm run's log has it, the new user's must not.
+TEST(ProgramCache, WarmFillsTheSharedCacheSoANewUserCompilesNothing) {
+  fs::path dir = private_scratch("work"), shared = dir / "shared", user = dir / "user";
+  fs::path scene = write_scene(dir), out = dir / "out.png", plain = dir / "plain.png";
+  const std::string work_group_compile = "llvm_workgroup_ir_func_gen";
+  CliRun warm =
+      run_cli("CLRASTER_CACHE_DIR='" + (dir / "warm-user").string() + "' POCL_DEBUG=timing '" +
+              clraster_binary().string() + "' warm --cache-dir '" + shared.string() + "' '" + scene.string() + "'");
+  ASSERT_EQ(warm.status, 0) << warm.output;
+  ASSERT_NE(warm.output.find("warm: " + scene.string() + ": "), std::string::npos) << warm.output;
+  const bool pocl = warm.output.find("POCL") != std::string::npos;
+  if (pocl) {
+    EXPECT_NE(warm.output.find(work_group_compile), std::string::npos) << "the marker is PoCL's";
+  }
+  ASSERT_GE(cache_files(shared).size(), 7u);
+
+  CliRun first = run_render(user.string(), scene, out, "",
+                            "CLRASTER_SHARED_CACHE_DIR='" + shared.string() + "' POCL_DEBUG=timing");
+  ASSERT_EQ(first.status, 0) << first.output;
+  ASSERT_GE(first.programs.size(), 7u) << first.output;
+  EXPECT_EQ(first.count("shared-hit"), int(first.programs.size())) << first.output;
+  EXPECT_EQ(first.built, 0);
+  if (pocl) {
+    EXPECT_EQ(first.output.find(work_group_compile), std::string::npos) << "a kernel was compiled in the first frame";
+  }
+  EXPECT_TRUE(cache_files(user).empty()) << "the shared binaries are not copied";
+
+  // A shared cache that is not there is no error: the programs are built,
+  // and they render the image the shared binaries rendered.
+  CliRun missing = run_render((dir / "user2").string(), scene, plain, "",
+                              "CLRASTER_SHARED_CACHE_DIR='" + (dir / "none").string() + "'");
+  ASSERT_EQ(missing.status, 0) << missing.output;
+  EXPECT_EQ(missing.count("built"), int(missing.programs.size())) << missing.output;
+  EXPECT_EQ(read_bytes(out), read_bytes(plain));
+}
+
 // ---- ProgramCache directly ----------------------------------------------
 
 ClDevice& device() {
@@ -295,6 +343,7 @@ TEST(ProgramCache, ChangedIncludedHeaderChangesTheKeyOfEveryIncluder) {
   ASSERT_TRUE(patch.ok());
   ProgramCache c(device(), dir);
   c.program("raster.cl", {});
+  c.save_pending_binaries(); // what the renderer does after a frame
   EXPECT_EQ(c.stats().built_from_source, 1) << header << " changed: raster.cl built again";
   EXPECT_EQ(cache_files(dir).size(), before + 1);
 }
@@ -334,6 +383,7 @@ TEST(ProgramCache, DefinesArePartOfTheKey) {
   c.program("clear.cl", {});
   c.program("clear.cl", {"CLR_TEST_UNUSED_DEFINE=1"}); // changes no code, still another program
   c.program("clear.cl", {});                           // same options: reused in memory
+  c.save_pending_binaries();
   EXPECT_EQ(c.stats().built_from_source + c.stats().loaded_from_disk, 2);
   EXPECT_EQ(c.stats().reused_in_memory, 1);
   EXPECT_EQ(cache_files(dir).size(), 2u);

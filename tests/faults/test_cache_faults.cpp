@@ -29,7 +29,7 @@ struct GoodCache {
 
 RunOptions cache_env(const fs::path& cache) {
   RunOptions o;
-  o.env = {{"CLRASTER_CACHE_DIR", cache.string()}};
+  o.env = {{"CLRASTER_CACHE_DIR", cache.string()}, {"CLRASTER_SHARED_CACHE_DIR", "off"}};
   o.timeout_s = 300;
   return o;
 }
