@@ -21,6 +21,10 @@ void set_transparency(Scene& s, Transparency method, int max_layers) {
 
 void draft(Scene& s) {
   s.render.samples = 1;
+  // The scene-wide filter only: a material naming its own filter or
+  // anisotropy keeps it (part of what that asset means, like a pixel-art
+  // texture's nearest), as materials override render.texture_filter.
+  s.render.texture_filter = TextureFilter::bilinear;
   for (Light& l : s.lights)
     if (shadowed(l)) {
       l.shadow.method = ShadowMethod::map;
@@ -32,6 +36,7 @@ void draft(Scene& s) {
 
 void balanced(Scene& s) {
   s.render.samples = 4;
+  s.render.texture_filter = TextureFilter::trilinear;
   s.render.perspective_correct = true;
   for (Light& l : s.lights)
     if (shadowed(l)) {
@@ -45,6 +50,8 @@ void balanced(Scene& s) {
 
 void exact(Scene& s) {
   s.render.samples = 16;
+  s.render.texture_filter = TextureFilter::anisotropic;
+  s.render.anisotropy = 16;
   s.render.perspective_correct = true;
   for (Object& o : s.objects)
     o.shading = Shading::phong;

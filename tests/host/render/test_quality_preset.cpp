@@ -128,6 +128,30 @@ TEST(QualityPreset, TransparencyNoneIsKept) {
   }
 }
 
+// The scene-wide filter follows the preset (docs/accuracy.md, "texture
+// filter"); a material's own filter and anisotropy stay.
+TEST(QualityPreset, TextureFilter) {
+  const struct {
+    const char* preset;
+    TextureFilter filter;
+    int anisotropy;
+  } want[] = {{"draft", TextureFilter::bilinear, 2},
+              {"balanced", TextureFilter::trilinear, 2},
+              {"exact", TextureFilter::anisotropic, 16}};
+  for (const auto& w : want) {
+    Scene s = knob_scene();
+    s.render.texture_filter = TextureFilter::nearest;
+    s.render.anisotropy = 2;
+    s.materials[0].maps.filter = TextureFilter::nearest;
+    s.materials[0].maps.anisotropy = 4;
+    apply_quality_preset(s, w.preset);
+    EXPECT_EQ(s.render.texture_filter, w.filter) << w.preset;
+    EXPECT_EQ(s.render.anisotropy, w.anisotropy) << w.preset;
+    EXPECT_EQ(s.materials[0].maps.filter, TextureFilter::nearest) << w.preset;
+    EXPECT_EQ(s.materials[0].maps.anisotropy, 4) << w.preset;
+  }
+}
+
 TEST(QualityPreset, GeometryMaterialsAndLightsUntouched) {
   for (const char* preset : {"draft", "balanced", "exact"}) {
     Scene before = knob_scene(), s = knob_scene();
