@@ -343,6 +343,11 @@ int main(int argc, char** argv) {
   cmd_ref->add_option("--aov", ref_aov, "write one quantity instead of the colour: " + clr::aov_name_list());
   cmd_ref->add_option("--samples", ref.render.samples, "samples per pixel (a square; 0 = the scene's)")
       ->check(CLI::Validator(check_sample_count, "SQUARE"));
+  cmd_ref
+      ->add_option("--texture-samples", ref.render.texture_samples,
+                   "texture lookups per sample over its footprint on the triangle's plane (a square; 0 = one at "
+                   "the hit)")
+      ->check(CLI::Validator(check_sample_count, "SQUARE"));
   cmd_ref->add_flag("--srgb", ref.srgb, "sRGB-encode an 8-bit output");
   add_memory_limit(cmd_ref, ref.render.memory_limit);
   add_read_limits(cmd_ref, ref.read_limits);

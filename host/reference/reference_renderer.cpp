@@ -39,15 +39,18 @@ public:
         camera_(scene.camera, scene.image.width, scene.image.height),
         lights_(expand_lights(scene, options.area_light_samples)),
         shader_(ShadeContext{scene_, world_, bvh_, camera_, lights_, options_}),
-        grid_(grid_size(options.samples > 0 ? options.samples : scene.render.samples)) {}
+        grid_(grid_size(options.samples > 0 ? options.samples : scene.render.samples)) {
+    if (options.texture_samples > 1)
+      grid_size(options.texture_samples); // a square, or the error
+  }
 
   glm::dvec3 pixel(int x, int y, Scratch& scratch) const;
 
 private:
   static int grid_size(int samples);
   bool opaque(const SurfaceHit& hit) const;
-  glm::dvec3 sample_color(const Ray& ray, Scratch& scratch) const;
-  glm::dvec3 sample_aov(const Ray& ray, Scratch& scratch) const;
+  glm::dvec3 sample_color(const Ray& ray, const SampleCell& cell, Scratch& scratch) const;
+  glm::dvec3 sample_aov(const Ray& ray, const SampleCell& cell, Scratch& scratch) const;
   glm::dvec3 triangle_id_at(double sx, double sy, Scratch& scratch) const;
 
   const Scene& scene_;
@@ -77,17 +80,17 @@ bool Frame::opaque(const SurfaceHit& hit) const {
 // The nearest opaque surface (or the background), with the transparent
 // surfaces in front of it (the max_layers nearest, if limited) blended over
 // it back to front: c = alpha * c_src + (1 - alpha) * c_dst.
-glm::dvec3 Frame::sample_color(const Ray& ray, Scratch& scratch) const {
+glm::dvec3 Frame::sample_color(const Ray& ray, const SampleCell& cell, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
   const auto& hits = scratch.hits;
   const auto first_opaque = std::find_if(hits.begin(), hits.end(), [&](const SurfaceHit& h) { return opaque(h); });
-  glm::dvec3 c =
-      first_opaque == hits.end() ? glm::dvec3(scene_.image.background) : shader_.shade(*first_opaque, false).color;
+  glm::dvec3 c = first_opaque == hits.end() ? glm::dvec3(scene_.image.background)
+                                            : shader_.shade(*first_opaque, false, cell).color;
   std::size_t layers = static_cast<std::size_t>(first_opaque - hits.begin());
   if (options_.max_layers > 0)
     layers = std::min(layers, static_cast<std::size_t>(options_.max_layers));
   for (std::size_t i = layers; i-- > 0;) {
-    const Shaded s = shader_.shade(hits[i], false);
+    const Shaded s = shader_.shade(hits[i], false, cell);
     c = s.alpha * s.color + (1.0 - s.alpha) * c;
   }
   return c;
@@ -95,14 +98,14 @@ glm::dvec3 Frame::sample_color(const Ray& ray, Scratch& scratch) const {
 
 // AOVs describe the nearest visible surface (transparent or not), unblended;
 // 0 where the ray sees no surface.
-glm::dvec3 Frame::sample_aov(const Ray& ray, Scratch& scratch) const {
+glm::dvec3 Frame::sample_aov(const Ray& ray, const SampleCell& cell, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
   if (scratch.hits.empty())
     return glm::dvec3(0.0);
   const SurfaceHit& hit = scratch.hits.front();
   if (options_.aov == Aov::depth)
     return glm::dvec3(hit.depth);
-  const Shaded s = shader_.shade(hit, options_.aov == Aov::shadow);
+  const Shaded s = shader_.shade(hit, options_.aov == Aov::shadow, cell);
   switch (options_.aov) {
   case Aov::normal:
     return camera_.to_view(s.normal) * 0.5 + 0.5;
@@ -139,8 +142,9 @@ glm::dvec3 Frame::pixel(int x, int y, Scratch& scratch) const {
   glm::dvec3 sum(0.0);
   for (int j = 0; j < grid_; ++j)
     for (int i = 0; i < grid_; ++i) {
+      const SampleCell cell{x + double(i) / grid_, y + double(j) / grid_, 1.0 / grid_};
       const Ray ray = camera_.ray_through(x + (i + 0.5) / grid_, y + (j + 0.5) / grid_);
-      sum += options_.aov == Aov::color ? sample_color(ray, scratch) : sample_aov(ray, scratch);
+      sum += options_.aov == Aov::color ? sample_color(ray, cell, scratch) : sample_aov(ray, cell, scratch);
     }
   return sum / static_cast<double>(grid_ * grid_);
 }

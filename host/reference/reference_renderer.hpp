@@ -33,6 +33,13 @@ struct ReferenceOptions {
   int samples = 0;            // per pixel, a square (1, 4, 16, ...); 0 = scene render.samples
   int area_light_samples = 0; // per area light; 0 = each light's own area.samples
   int max_layers = 0;         // transparent layers kept per sample (nearest first); 0 = all
+  // Texture footprint: > 1 (a square) averages each sample's texture maps
+  // over that many rays through the sample's cell of the pixel, each meeting
+  // the plane of the sample's triangle (the texture integrated over the
+  // footprint while the geometry stays sampled at the sample's centre: the
+  // ground truth of the rasterizer's texture filters at 1 spp, without the
+  // supersampled silhouettes); 0 or 1: one lookup at the hit.
+  int texture_samples = 0;
   // true: a light with shadow method "planar" shadows only points lying on
   // its plane (planar-shadow ground truth); false: exact visibility everywhere.
   bool planar_shadows_on_plane_only = false;

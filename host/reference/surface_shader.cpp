@@ -132,26 +132,73 @@ double SurfaceShader::visibility(const Emitter& e, const SurfaceHit& hit) const 
   return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri) ? 0.0 : 1.0;
 }
 
-// The material's maps at the hit's texture coordinates (the interpolation
-// weights of the shading, so screen-linear mode matches too), in Phong
-// shading only, as the renderer samples them.
-MapValues SurfaceShader::map_values(const SurfaceHit& hit, const Material& m, Shading model,
-                                    const glm::dvec3& w) const {
+glm::dvec2 SurfaceShader::uv_at(const SurfaceHit& hit, const glm::dvec3& w) const {
   const WorldObject& wo = ctx_.world.objects[hit.tri.object];
-  if (!m.maps.any() || model != Shading::phong || wo.mesh->uvs.empty())
-    return {};
   glm::dvec2 uv(0.0);
   for (int k = 0; k < 3; ++k)
     uv += w[k] * glm::dvec2(wo.mesh->uvs[wo.mesh->triangles[hit.tri.prim][k]]);
-  return material_map_values(m.maps, uv);
+  return uv;
 }
 
-Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov) const {
+// The material's maps at the hit's texture coordinates (the interpolation
+// weights of the shading, so screen-linear mode matches too), in Phong
+// shading only, as the renderer samples them; with texture_samples, averaged
+// over the sample's footprint.
+MapValues SurfaceShader::map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w,
+                                    const SampleCell& cell) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
+  if (!m.maps.any() || model != Shading::phong || wo.mesh->uvs.empty())
+    return {};
+  if (ctx_.options.texture_samples > 1)
+    return footprint_map_values(hit, m.maps, cell);
+  return material_map_values(m.maps, uv_at(hit, w));
+}
+
+// An n x n grid of rays through the sample's cell, each meeting the plane of
+// the hit's triangle (extended past its edges, so the footprint of a pixel on
+// a silhouette is the triangle's own); rays parallel to the plane or meeting
+// it behind the eye are left out of the mean.
+MapValues SurfaceShader::footprint_map_values(const SurfaceHit& hit, const MaterialMaps& maps,
+                                              const SampleCell& cell) const {
+  const WorldObject& wo = ctx_.world.objects[hit.tri.object];
+  const glm::dvec3 a = wo.vertex(hit.tri.prim, 0), b = wo.vertex(hit.tri.prim, 1), c = wo.vertex(hit.tri.prim, 2);
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double nn = glm::dot(n, n);
+  const int grid = static_cast<int>(std::lround(std::sqrt(double(ctx_.options.texture_samples))));
+  MapValues sum{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), 0.0};
+  int count = 0;
+  for (int j = 0; j < grid; ++j)
+    for (int i = 0; i < grid; ++i) {
+      const Ray r =
+          ctx_.camera.ray_through(cell.x0 + (i + 0.5) * cell.size / grid, cell.y0 + (j + 0.5) * cell.size / grid);
+      const double along = glm::dot(n, r.dir);
+      const double t = std::abs(along) > 1e-300 ? glm::dot(n, a - r.origin) / along : -1.0;
+      if (!(t > 0.0) || !std::isfinite(t))
+        continue;
+      const glm::dvec3 p = r.origin + t * r.dir;
+      SurfaceHit on_plane = hit;
+      on_plane.bary.x = glm::dot(glm::cross(c - b, p - b), n) / nn;
+      on_plane.bary.y = glm::dot(glm::cross(a - c, p - c), n) / nn;
+      on_plane.bary.z = 1.0 - on_plane.bary.x - on_plane.bary.y;
+      const MapValues v = material_map_values(maps, uv_at(on_plane, weights(on_plane)));
+      sum.kd += v.kd;
+      sum.ks += v.ks;
+      sum.ke += v.ke;
+      sum.d += v.d;
+      ++count;
+    }
+  if (count == 0)
+    return material_map_values(maps, uv_at(hit, weights(hit)));
+  const double inv = 1.0 / count;
+  return {sum.kd * inv, sum.ks * inv, sum.ke * inv, sum.d * inv};
+}
+
+Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov, const SampleCell& cell) const {
   const WorldObject& wo = ctx_.world.objects[hit.tri.object];
   const Material& m = ctx_.scene.materials[wo.object->material_of(hit.tri.prim)];
   const Shading model = model_of(hit);
   const glm::dvec3 w = weights(hit);
-  const MapValues maps = map_values(hit, m, model, w);
+  const MapValues maps = map_values(hit, m, model, w, cell);
   const glm::dvec3 kd = glm::dvec3(m.kd) * maps.kd, ks = glm::dvec3(m.ks) * maps.ks;
   Shaded out;
   out.emission = glm::dvec3(m.ke) * maps.ke;

@@ -27,6 +27,12 @@ struct Shaded {
   double alpha = 1.0;
 };
 
+// The image-space square a camera sample stands for: its cell of the pixel's
+// sample grid, from (x0, y0), size pixels wide (ReferenceOptions::texture_samples).
+struct SampleCell {
+  double x0 = 0.0, y0 = 0.0, size = 1.0;
+};
+
 struct ShadeContext {
   const Scene& scene;
   const WorldGeometry& world;
@@ -39,8 +45,9 @@ struct ShadeContext {
 class SurfaceShader {
 public:
   explicit SurfaceShader(const ShadeContext& ctx);
-  // `with_shadow_aov`: also trace the first shadowed light where it adds nothing.
-  Shaded shade(const SurfaceHit& hit, bool with_shadow_aov) const;
+  // `with_shadow_aov`: also trace the first shadowed light where it adds
+  // nothing. `cell`: the sample's footprint, for texture_samples.
+  Shaded shade(const SurfaceHit& hit, bool with_shadow_aov, const SampleCell& cell) const;
   // Exact visibility (0 or 1) of one emitter from the hit point.
   double visibility(const Emitter& e, const SurfaceHit& hit) const;
 
@@ -50,7 +57,10 @@ private:
   };
   Shading model_of(const SurfaceHit& hit) const;
   glm::dvec3 weights(const SurfaceHit& hit) const;
-  MapValues map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w) const;
+  MapValues map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w,
+                       const SampleCell& cell) const;
+  glm::dvec2 uv_at(const SurfaceHit& hit, const glm::dvec3& w) const;
+  MapValues footprint_map_values(const SurfaceHit& hit, const MaterialMaps& maps, const SampleCell& cell) const;
   glm::dvec3 vertex_normal(const SurfaceHit& hit, int corner) const;
   glm::dvec3 oriented_face_normal(const SurfaceHit& hit) const;
   // Where the equation is evaluated: the centroid (flat), the hit (phong) or

@@ -112,5 +112,28 @@ TEST(Textures, GrazingCheckerboardOrdersTheFiltersAgainstTheIntegratedReference)
   EXPECT_GT(aniso, 30.0);
 }
 
+// ReferenceOptions::texture_samples (the study's ground truth for the
+// filters): one geometry sample per pixel whose maps are averaged over 8 x 8
+// rays meeting the triangle's plane equals, inside the floor, the 64-sample
+// reference (the same rays, each shaded) up to double rounding; the plain
+// 1-sample reference (one lookup) is far from both.
+TEST(Textures, FootprintReferenceEqualsTheSupersampledOneInsideASurface) {
+  const Scene s = checker_floor(TextureFilter::trilinear);
+  ref::ReferenceOptions supersampled, footprint, point;
+  supersampled.samples = 64;
+  footprint.samples = 1;
+  footprint.texture_samples = 64;
+  point.samples = 1;
+  const ref::FloatImage want = ref::render_reference(s, supersampled);
+  const std::vector<std::uint8_t> mask = interior_pixels(s);
+  const auto as_image = [](const ref::FloatImage& f) { return Image{f.width, f.height, f.pixels}; };
+  const MaskedError e = masked_error(as_image(ref::render_reference(s, footprint)), want, mask);
+  const MaskedError p = masked_error(as_image(ref::render_reference(s, point)), want, mask);
+  std::printf("footprint reference: max %.2g; one lookup: max %.3f, over %d pixels\n", e.max_abs, p.max_abs, e.pixels);
+  EXPECT_GT(e.pixels, 5000);
+  EXPECT_LT(e.max_abs, 1e-5f);
+  EXPECT_GT(p.max_abs, 0.2f);
+}
+
 } // namespace
 } // namespace clr::test
