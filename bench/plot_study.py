@@ -6,9 +6,9 @@ the Pareto front (the settings no other setting beats in both) marked.
 
 Writes <out>/<scene>.png (one panel per sweep; the bunny's shadow sweep gets a
 second panel with the shadow-map build added to the frame, as when the light
-moves every frame) and <out>/presets.png (the three --quality presets on the
-three scenes). Needs numpy and matplotlib (pip install matplotlib); the
-study itself does not.
+moves every frame; checker.png and spot.png are the texture-filter sweeps) and
+<out>/presets.png (the three --quality presets on every scene). Needs numpy and matplotlib (Debian python3-numpy,
+python3-matplotlib; scripts/install-deps.sh); the study itself does not.
 """
 import argparse
 import csv
@@ -27,7 +27,7 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 except ImportError:
-    sys.exit("plot_study: matplotlib is missing (pip install matplotlib)")
+    sys.exit("plot_study: matplotlib is missing (Debian python3-matplotlib, in scripts/install-deps.sh)")
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 METRICS = {"rmse": ("RMSE (linear RGB)", True), "flip": ("HDR-FLIP mean", True)}
@@ -40,6 +40,7 @@ def series_of(sweep, setting):
         (r"(\w+) (\d+) seg", lambda m: (m[1], m[2])),
         (r"linked-list K=(\d+)", lambda m: ("linked-list", "K=" + m[1])),
         (r"samples (\d+)", lambda m: ("samples", m[1] + " spp")),
+        (r"anisotropic (\d+)", lambda m: ("anisotropic", m[1] + " probes")),
     ]
     for pat, f in patterns:
         m = re.fullmatch(pat, setting)

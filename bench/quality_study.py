@@ -5,15 +5,16 @@ milliseconds and memory, and how far each setting is from the exact reference.
     python3 bench/quality_study.py [--clraster build/clraster] [--quick] [--out DIR]
 
 Drives the clraster CLI only (nothing is imported from the build):
-  clraster reference SCENE -o ref.exr --samples S --set ...  ground truth, once per (scene, reference)
+  clraster reference SCENE -o ref.exr --samples S [--texture-samples T] --set ...  ground truth, once per reference
   clraster bench SCENE --frames N --warmup 2 --set ...       median ms/frame (static lights: shadow maps reused)
   clraster render SCENE -o row.exr --stats --set ...         the image, shadow-map build time, transparency pool
   clraster plan SCENE --set ...                               the planned buffers (memory)
   clraster compare REF row.exr                                RMSE, PSNR, max abs, SSIM, FLIP (flip-evaluator)
 
-Scenes are bench/study/{bunny,glass,lowpoly}.json; each sweep changes one knob
-over a base configuration and compares against the reference that isolates
-that knob (see REFERENCES and docs/accuracy.md). Writes, under --out
+Scenes are bench/study/{bunny,glass,lowpoly,checker,spot}.json; each sweep
+changes one knob over a base configuration and compares against the reference
+that isolates that knob (see study() and docs/accuracy.md). A --scenes run
+replaces those scenes' rows in an existing study.csv and keeps the others. Writes, under --out
 (default docs/accuracy, or build/quality-study-quick/out with --quick):
   study.csv         one row per (scene, sweep, setting)
   references.csv    the ground-truth images: what they are and how long the ray caster took
@@ -148,6 +149,22 @@ def study(quick):
             {"name": "presets", "knob": "--quality presets (reference 16 spp, per-pixel Phong, same 16 segments)",
              "ref": (lowpoly_phong, 16), "rows": presets},
         ]}
+    tex_samples = 64 if quick else 256
+    filters = [(f, [f"render.texture_filter={f}"], None) for f in ("nearest", "bilinear", "trilinear")] + [
+        (f"anisotropic {n}", ["render.texture_filter=anisotropic", f"render.anisotropy={n}"], None)
+        for n in (2, 4, 8, 16)]
+    for name, file, what in (("checker", "bench/study/checker.json", "checkerboard floor at a grazing angle"),
+                             ("spot", "bench/study/spot.json", "the spot cow, 2048^2 checkerboard map_kd")):
+        scenes[name] = {
+            "file": file,
+            "sweeps": [
+                {"name": "filter", "knob": f"texture filter, {what} (reference: {tex_samples} bilinear level-0 "
+                                           f"lookups over each pixel's footprint, geometry at the pixel centre)",
+                 "ref": ([], 1), "ref_flags": ["--texture-samples", str(tex_samples)], "texture": True,
+                 "rows": filters},
+                {"name": "presets", "knob": "--quality presets (reference 16 spp, 16 lookups per sample)",
+                 "ref": ([], 16), "ref_flags": ["--texture-samples", "16"], "texture": True, "rows": presets},
+            ]}
     return scenes
 
 
@@ -184,21 +201,23 @@ def parse_bench(text):
 
 def parse_stats(text):
     """Shadow-map build (device ms), wall ms of the (first) frame, transparency pool (MiB)."""
-    map_ms = sum(float(x) for x in re.findall(r"^\s+shadow map[^:]*: light \d+: ([0-9.]+) ms", text, re.M))
+    map_ms = sum((float(x) for x in re.findall(r"^\s+shadow map[^:]*: light \d+: ([0-9.]+) ms", text, re.M)), 0.0)
     frame = re.search(r"^frame: [0-9.]+ ms device, ([0-9.]+) ms wall", text, re.M)
     pool = re.search(r"pool (\d+) MiB", text)
     return map_ms, float(frame.group(1)) if frame else 0.0, float(pool.group(1)) if pool else 0.0
 
 
 def parse_plan_mib(text):
-    """Sum of the planned buffers in MiB, and the planned transparency node pool alone."""
-    total = nodes = 0.0
+    """Sum of the planned buffers in MiB, the planned transparency node pool and the texture pyramids."""
+    total = nodes = tex = 0.0
     device = text.split("buffers:", 1)[-1].split("kernel programs:", 1)[0]  # not the host copies
     for name, kib in re.findall(r"^  (.+?)  (\d+) KiB", device, re.M):
         total += int(kib) / 1024.0
         if name.startswith("oit_nodes"):
             nodes += int(kib) / 1024.0
-    return total, nodes
+        if name.startswith("tex_texels"):
+            tex += int(kib) / 1024.0
+    return total, nodes, tex
 
 
 def parse_compare(text):
@@ -219,7 +238,7 @@ def main():
     ap.add_argument("--out", help="tables (default docs/accuracy; --quick: <work>/out)")
     ap.add_argument("--work", help="images and logs (default build/quality-study[-quick])")
     ap.add_argument("--frames", type=int, help="timed frames per setting (default 7; --quick 2)")
-    ap.add_argument("--scenes", help="comma-separated subset of bunny,glass,lowpoly")
+    ap.add_argument("--scenes", help="comma-separated subset of bunny,glass,lowpoly,checker,spot")
     ap.add_argument("--jobs", type=int, default=2, help="image comparisons run at a time (after all timings)")
     ap.add_argument("--doc", help="markdown file whose <!-- BEGIN study:... --> blocks get the tables "
                                   "(default docs/accuracy.md, none with --quick)")
@@ -254,16 +273,17 @@ def main():
     for sname, sc in scenes.items():
         for sw in sc["sweeps"]:
             ov, spp = sw["ref"]
-            k = key(sname, ov, spp, size)
+            flags = sw.get("ref_flags", [])
+            k = key(sname, ov, spp, size, *flags)
             sw["ref_key"] = k
             if k in refs:
                 continue
             path = os.path.join(work, f"ref-{sname}-{k}.exr")
-            txt = run([clr, "reference", sc["file"], "-o", path, "--samples", str(spp)] + sets(size + ov), log)
+            txt = run([clr, "reference", sc["file"], "-o", path, "--samples", str(spp)] + flags + sets(size + ov), log)
             secs = re.search(r", ([0-9.]+) s\)", txt)
             tris = re.search(r", (\d+) triangles", txt)
             refs[k] = path
-            ref_rows.append({"scene": sname, "reference": k, "samples": spp, "overrides": " ".join(ov),
+            ref_rows.append({"scene": sname, "reference": k, "samples": spp, "overrides": " ".join(flags + ov),
                              "triangles": tris.group(1) if tris else "", "seconds": secs.group(1) if secs else ""})
             print(f"reference {sname} {spp} spp {' '.join(ov)}: {secs.group(1) if secs else '?'} s", flush=True)
 
@@ -285,10 +305,11 @@ def main():
                     bench = run([clr, "bench", sc["file"], "--frames", str(n), "--warmup", str(warmup)]
                                 + q + sets(size + ov), log)
                     ms, ms_min, dev_ms = parse_bench(bench)
-                    plan_mib, nodes_mib = parse_plan_mib(run([clr, "plan", sc["file"]] + q + sets(size + ov), log))
+                    plan_mib, nodes_mib, tex_mib = parse_plan_mib(
+                        run([clr, "plan", sc["file"]] + q + sets(size + ov), log))
                     mem = plan_mib - nodes_mib + max(nodes_mib, pool)
                     measured[k] = {"ms_frame": ms, "ms_min": ms_min, "device_ms": dev_ms, "map_ms": map_ms,
-                                   "memory_mb": mem, "frames": n, "image": img}
+                                   "memory_mb": mem, "tex_mb": tex_mib, "frames": n, "image": img}
                     print(f"{sname:8s} {sw['name']:13s} {label:22s} {ms:9.2f} ms/frame  +{map_ms:8.1f} ms maps  "
                           f"{mem:8.1f} MiB", flush=True)
                 rows.append({"scene": sname, "sweep": sw["name"], "setting": label,
@@ -303,15 +324,33 @@ def main():
             row.update(metrics)
 
     elapsed = time.monotonic() - t_start
-    write_outputs(out, scenes, rows, ref_rows, {
+    meta = {
         "mode": "quick" if a.quick else "full", "seconds": round(elapsed, 1),
-        "frames": frames, "warmup": warmup, "image": "320x180" if a.quick else "scene size (960x540)",
+        "frames": frames, "warmup": warmup, "image": "320x180" if a.quick else "scene size (960x540 or 640x360)",
         "date": datetime.datetime.now().isoformat(timespec="seconds"),
         "machine": f"{platform.node()} {platform.machine()} {os.cpu_count()} cpus",
         "device": device_line(clr, log),
         "commit": subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                                 text=True).stdout.strip()}, doc)
-    print(f"study: {len(rows)} rows in {elapsed / 60:.1f} min; tables in {out}")
+                                 text=True).stdout.strip()}
+    n = len(rows)
+    if a.scenes and os.path.exists(os.path.join(out, "study.csv")):
+        rows, ref_rows, meta = merge_outputs(out, list(scenes), rows, ref_rows, meta)
+        scenes = study(a.quick)
+    write_outputs(out, scenes, rows, ref_rows, meta, doc)
+    print(f"study: {n} rows in {elapsed / 60:.1f} min; tables in {out}")
+
+
+def merge_outputs(out, names, rows, ref_rows, meta):
+    """A --scenes run replaces those scenes' rows in an earlier run's outputs and keeps the
+    others; its meta becomes an update beside the earlier run's (for the scenes it names)."""
+    old_rows, old_refs, old_meta = read_outputs(out)
+    order = list(study(meta["mode"] == "quick"))
+    rank = {name: i for i, name in enumerate(order)}
+    rows = sorted([r for r in old_rows if r["scene"] not in names] + rows, key=lambda r: rank.get(r["scene"], 99))
+    ref_rows = [r for r in old_refs if r["scene"] not in names] + ref_rows
+    updates = [u for u in old_meta.get("updates", []) if not set(u["scenes"]) <= set(names)]
+    old_meta["updates"] = updates + [{**meta, "scenes": names}]
+    return rows, ref_rows, old_meta
 
 
 def device_line(clr, log):
@@ -321,7 +360,7 @@ def device_line(clr, log):
         return "?"
 
 
-COLUMNS = ["scene", "sweep", "setting", "ms_frame", "map_ms", "memory_mb", "rmse", "psnr", "ssim", "flip",
+COLUMNS = ["scene", "sweep", "setting", "ms_frame", "map_ms", "memory_mb", "tex_mb", "rmse", "psnr", "ssim", "flip",
            "max_abs", "over", "ref_samples", "reference", "ms_min", "device_ms", "frames", "overrides"]
 
 
@@ -371,28 +410,37 @@ def read_outputs(out):
 
 TABLE_HEAD = ["| setting | ms/frame | +maps ms | MiB | RMSE | PSNR dB | SSIM | FLIP | max abs | % px > 1.5/255 |",
               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+# Texture sweeps (no shadow maps): the texture pyramids' share of the memory instead.
+TEXTURE_HEAD = [TABLE_HEAD[0].replace("+maps ms", "texture MiB"), TABLE_HEAD[1]]
 
 
-def table_row(r, first):
-    return (f"| {first} | {fmt(r['ms_frame'], 1)} | {fmt(r['map_ms'], 1)} | {fmt(r['memory_mb'], 1)} | "
+def table_row(r, first, texture=False):
+    second = fmt(r.get("tex_mb", float("nan")), 1) if texture else fmt(r["map_ms"], 1)
+    return (f"| {first} | {fmt(r['ms_frame'], 1)} | {second} | {fmt(r['memory_mb'], 1)} | "
             f"{fmt(r['rmse'], -1)} | {fmt(r['psnr'], 2)} | {fmt(r['ssim'], 5)} | {fmt(r['flip'], -1)} | "
             f"{fmt(r['max_abs'], 3)} | {fmt(r['over'], 3)} |")
 
 
 def sweep_table(scene_file, sw, rows):
     ov, spp = sw["ref"]
-    lines = [f"Reference: `clraster reference {scene_file} --samples {spp}"
+    flags = sw.get("ref_flags", [])
+    lines = [f"Reference: `clraster reference {scene_file} --samples {spp}" + "".join(" " + f for f in flags)
              + (" " + " ".join("--set " + o for o in ov) if ov else "") + "`", ""]
-    lines += TABLE_HEAD
-    lines += [table_row(r, r["setting"]) for r in rows]
+    texture = sw.get("texture", False)
+    lines += TEXTURE_HEAD if texture else TABLE_HEAD
+    lines += [table_row(r, r["setting"], texture) for r in rows]
     return lines
 
 
 def write_markdown(out, scenes, rows, ref_rows, meta, doc):
-    meta_line = (f"Measured {meta['date'][:10]} at commit {meta['commit']} ({meta['mode']} run, "
-                 f"{meta['seconds'] / 60:.1f} min): {min(3, meta['frames'])} to {meta['frames']} timed frames per setting "
-                 f"(about {FRAME_BUDGET_MS / 1000:.0f} s in all) after {meta['warmup']} warm-up; images "
-                 f"{meta['image']}; {meta['machine']}; {meta['device']}.")
+    def measured(m, what):
+        return (f"{what} {m['date'][:10]} at commit {m['commit']} ({m['mode']} run, "
+                f"{m['seconds'] / 60:.1f} min): {min(3, m['frames'])} to {m['frames']} timed frames per setting "
+                f"(about {FRAME_BUDGET_MS / 1000:.0f} s in all) after {m['warmup']} warm-up; images "
+                f"{m['image']}; {m['machine']}; {m['device']}.")
+    meta_line = measured(meta, "Measured")
+    for u in meta.get("updates", []):
+        meta_line += " " + measured(u, f"Scenes {', '.join(u['scenes'])} measured")
     blocks = {"meta": [meta_line]}
     lines = [f"<!-- generated by bench/quality_study.py; do not edit -->", "", meta_line, "",
              "`ms/frame`: median wall time of `clraster bench` (shadow maps of static lights are reused, so "

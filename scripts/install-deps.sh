@@ -8,7 +8,7 @@
 # so a second run costs nothing.
 set -eu
 pkgs=(
-  cmake make g++ clang git python3 python3-numpy python3-venv python3-dev
+  cmake make g++ clang git python3 python3-numpy python3-matplotlib python3-venv python3-dev
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
   libglm-dev libopenimageio-dev openimageio-tools fonts-dejavu-core
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libassimp-dev
