@@ -5,6 +5,7 @@
 // "terms" scenes are free of NaN/Inf and the four single-term images add up
 // to the full model.
 #include "clraster/clraster.hpp"
+#include "support/reference_compare.hpp"
 #include "support/test_paths.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -51,7 +52,10 @@ Pixels read_pixels(const fs::path& path) {
 }
 
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string q = "'"; // appended, not "'" + ...: GCC 12 warns (-Wrestrict) on that once inlined here
+  q += p.string();
+  q += "'";
+  return q;
 }
 
 // Runs a shell command, returns its exit status (-1 if it did not exit normally).
@@ -180,6 +184,77 @@ TEST(Gallery, TermScenesAreFiniteAndAddUpToTheFullModel) {
       }
   EXPECT_LT(max_err, 1e-4);
   EXPECT_GT(total / (160.0 * 100 * 3), 0.05) << "the full-model image is nearly black";
+}
+
+// The texture-filter figures (31-34) at 160 x 100, rendered in process, in
+// the band of floor 12 to 60 units away (rows 49 to 58), where a pixel's
+// footprint spans one to several checks: trilinear blurs it (its variation
+// is a fraction of anisotropic's), and anisotropic is closest to the texture
+// integrated over each pixel (the reference with 256 lookups per pixel),
+// nearer than the aliased nearest and bilinear.
+TEST(Gallery, TextureFilterFiguresBlurAliasAndStaySharp) {
+  const fs::path dir = source_dir() / "scenes" / "lecture";
+  const char* names[] = {"31-texture-nearest", "32-texture-bilinear", "33-texture-trilinear", "34-texture-anisotropic"};
+  const std::vector<std::string> size{"image.width=160", "image.height=100"};
+  const int w = 160, y0 = 49, y1 = 59;
+  ref::ReferenceOptions footprint;
+  footprint.samples = 1;
+  footprint.texture_samples = 256;
+  const ref::FloatImage want =
+      ref::render_reference(load_scene_file(dir / (std::string(names[3]) + ".json"), size), footprint);
+  ASSERT_EQ(want.width, w);
+  double spread[4] = {}, error[4] = {};
+  for (int i = 0; i < 4; ++i) {
+    const Image img = render(load_scene_file(dir / (std::string(names[i]) + ".json"), size));
+    ASSERT_EQ(img.w, w) << names[i];
+    for (int y = y0; y < y1; ++y) {
+      double mean = 0;
+      for (int x = 0; x < w; ++x)
+        mean += img.at(x, y).g / w;
+      for (int x = 0; x < w; ++x) {
+        spread[i] += std::abs(img.at(x, y).g - mean);
+        const double d = img.at(x, y).g - want.pixels[want.index(x, y, 1)];
+        error[i] += d * d;
+      }
+    }
+    const int n = w * (y1 - y0);
+    spread[i] /= n;
+    error[i] = std::sqrt(error[i] / n);
+    std::printf("%s: mean deviation %.4f, RMSE against the integrated texture %.4f\n", names[i], spread[i], error[i]);
+  }
+  // Measured: deviation 0.360, 0.346, 0.053, 0.131; RMSE 0.293, 0.280, 0.110, 0.026.
+  EXPECT_LT(spread[2], 0.5 * spread[3]) << "trilinear does not blur the far floor";
+  EXPECT_LT(error[3], 0.5 * error[0]) << "anisotropic is not closer than nearest";
+  EXPECT_LT(error[3], 0.5 * error[1]) << "anisotropic is not closer than bilinear";
+  EXPECT_LT(error[3], error[2]) << "anisotropic is not closer than trilinear";
+}
+
+// examples/textured-spot: the glTF the example writes from spot.obj renders
+// with its base colour map: the cow shows the dark checks and the light
+// checks' tints (red growing with u, blue falling with it), which an
+// untextured (or unsampled) base colour would not.
+TEST(Gallery, TexturedGltfExampleShowsItsTexture) {
+  if (!have_model("spot.obj"))
+    GTEST_SKIP() << "needs ../shared/models/spot.obj";
+  const fs::path out = scratch_dir("gallery_textured_spot");
+  const fs::path log = out / "render.log";
+  const std::string command = "CLRASTER=" + quoted(clraster_binary()) + " bash " +
+                              quoted(source_dir() / "examples" / "textured-spot" / "render.sh") + " " + quoted(out) +
+                              " --width 160 --height 100 > " + quoted(log) + " 2>&1";
+  ASSERT_EQ(run(command), 0) << command << "\n" << read_text(log);
+  const Pixels img = read_pixels(out / "textured-spot.png");
+  ASSERT_EQ(img.w, 160);
+  ASSERT_EQ(img.h, 100);
+  int reddish = 0, bluish = 0;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) {
+      const float r = img.at(x, y, 0), b = img.at(x, y, 2);
+      reddish += r > 0.1f && r > 1.5f * b;
+      bluish += b > 0.1f && b > 1.5f * r;
+    }
+  std::printf("textured spot: %d reddish, %d bluish pixels\n", reddish, bluish);
+  EXPECT_GT(reddish, 100);
+  EXPECT_GT(bluish, 100);
 }
 
 } // namespace
