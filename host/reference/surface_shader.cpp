@@ -203,7 +203,7 @@ Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov, const S
   Shaded out;
   out.emission = glm::dvec3(m.ke) * maps.ke;
   out.ambient = glm::dvec3(m.ka) * maps.kd * ctx_.lights.ambient;
-  out.albedo = glm::dvec3(m.kd); // the AOV shows the factor (the renderer's albedo AOV has no maps)
+  out.albedo = glm::dvec3(m.kd) * maps.kd;
   out.alpha = m.alpha * maps.d;
   const EvalPoints at = eval_points(hit, model, w);
   // gouraud has no single evaluation normal; its AOV normal is the interpolated one.

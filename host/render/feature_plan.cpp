@@ -91,6 +91,8 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_AOV=" + std::to_string(p.aov_code));
   if (!p.perspective_correct)
     d.push_back("CLR_SCREEN_LINEAR");
+  if (p.textures) // before the return: the albedo AOV samples map_kd
+    d.push_back("CLR_HAS_TEXTURES");
   if (!p.lit)
     return d; // geometric AOVs read no shading model's code
   if (p.phong)
@@ -99,8 +101,6 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_HAS_GOURAUD");
   if (p.flat)
     d.push_back("CLR_HAS_FLAT");
-  if (p.textures)
-    d.push_back("CLR_HAS_TEXTURES");
   // Colour sets are stored only by vertex_light / face_light.
   if (p.color_sets != 1 && (p.gouraud || p.flat))
     d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
@@ -335,7 +335,9 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   p.aov_code = aov_code(options.aov);
   p.blinn = scene.render.reflection == Reflection::blinn_phong;
   p.perspective_correct = scene.render.perspective_correct;
-  p.textures = scene_has_textures(scene) && p.aov_code == CLR_AOV_COLOR;
+  // Every AOV the maps change (the colour, its terms, the albedo) samples them.
+  p.textures = scene_has_textures(scene) && p.aov_code != CLR_AOV_NORMAL && p.aov_code != CLR_AOV_DEPTH &&
+               p.aov_code != CLR_AOV_SHADOW && p.aov_code != CLR_AOV_TRIANGLE_ID;
   p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;

@@ -7,6 +7,9 @@
 //  - a checkerboard floor at a grazing angle against the 64-sample reference:
 //    anisotropic filtering is closest to it, then trilinear (blurred), and
 //    nearest and bilinear (aliased) are furthest (the accuracy knob's order).
+//  - the albedo and diffuse AOVs carry the texture as the reference's do;
+//  - the footprint-integrated reference (texture_samples) equals the
+//    supersampled one inside a surface.
 #include "render/feature_plan.hpp"
 #include "scene/primitives.hpp"
 #include "scene/texture_load.hpp"
@@ -67,6 +70,29 @@ TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
   // of a texel difference of up to 0.8 (measured 9e-7).
   std::printf("magnified: max %.2g over %d pixels\n", e.max_abs, e.pixels);
   EXPECT_LT(e.max_abs, 2e-4f) << "PSNR " << e.psnr;
+}
+
+// The AOVs the maps change sample them as the colour does: the albedo (kd
+// times map_kd) and the diffuse term of the magnified plane match the
+// reference at pixel centres.
+TEST(Textures, AlbedoAndDiffuseAovsCarryTheTexture) {
+  Scene s = empty_scene(160, 120);
+  s.camera.eye = {0.3, 1.6, 2.2};
+  s.camera.target = {0, 0, 0};
+  Material m;
+  m.kd = glm::vec3(0.9f, 0.8f, 0.7f);
+  m.maps.kd = random_colours(8, 5);
+  add_object(s, make_plane(2.6, 2.2), add_material(s, m));
+  s.lights.push_back(directional_light({-0.3, -1, -0.5}, 0.7f));
+  for (const char* aov : {"albedo", "diffuse"}) {
+    ref::ReferenceOptions o;
+    o.samples = 1;
+    o.aov = ref::parse_aov(aov).value();
+    const MaskedError e = masked_error(render(s, aov), ref::render_reference(s, o), interior_pixels(s));
+    std::printf("%s AOV: max %.2g over %d pixels\n", aov, e.max_abs, e.pixels);
+    EXPECT_GT(e.pixels, 8000) << aov;
+    EXPECT_LT(e.max_abs, 2e-4f) << aov;
+  }
 }
 
 // A 200 x 200 floor whose coordinates run 0..16 over it, under a camera 1
