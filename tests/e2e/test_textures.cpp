@@ -47,7 +47,8 @@ std::shared_ptr<TextureImage> checkerboard(int side, int checks) {
   return texture_of(std::move(base));
 }
 
-TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
+// An oblique plane under an 8 x 8 texture of random colours, magnified.
+Scene magnified_plane() {
   Scene s = empty_scene(160, 120);
   s.camera.eye = {0.3, 1.6, 2.2};
   s.camera.target = {0, 0, 0};
@@ -59,6 +60,11 @@ TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
   add_object(s, make_plane(2.6, 2.2), add_material(s, m));
   s.lights.push_back(ambient_light(0.3f));
   s.lights.push_back(directional_light({-0.3, -1, -0.5}, 0.7f));
+  return s;
+}
+
+TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
+  const Scene s = magnified_plane();
   ASSERT_TRUE(make_feature_plan(s).textures);
   const Image img = render(s);
   ref::ReferenceOptions o;
@@ -76,14 +82,7 @@ TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
 // times map_kd) and the diffuse term of the magnified plane match the
 // reference at pixel centres.
 TEST(Textures, AlbedoAndDiffuseAovsCarryTheTexture) {
-  Scene s = empty_scene(160, 120);
-  s.camera.eye = {0.3, 1.6, 2.2};
-  s.camera.target = {0, 0, 0};
-  Material m;
-  m.kd = glm::vec3(0.9f, 0.8f, 0.7f);
-  m.maps.kd = random_colours(8, 5);
-  add_object(s, make_plane(2.6, 2.2), add_material(s, m));
-  s.lights.push_back(directional_light({-0.3, -1, -0.5}, 0.7f));
+  const Scene s = magnified_plane();
   for (const char* aov : {"albedo", "diffuse"}) {
     ref::ReferenceOptions o;
     o.samples = 1;
