@@ -7,6 +7,9 @@
 //  - a checkerboard floor at a grazing angle against the 64-sample reference:
 //    anisotropic filtering is closest to it, then trilinear (blurred), and
 //    nearest and bilinear (aliased) are furthest (the accuracy knob's order).
+//  - the albedo and diffuse AOVs carry the texture as the reference's do;
+//  - the footprint-integrated reference (texture_samples) equals the
+//    supersampled one inside a surface.
 #include "render/feature_plan.hpp"
 #include "scene/primitives.hpp"
 #include "scene/texture_load.hpp"
@@ -44,7 +47,8 @@ std::shared_ptr<TextureImage> checkerboard(int side, int checks) {
   return texture_of(std::move(base));
 }
 
-TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
+// An oblique plane under an 8 x 8 texture of random colours, magnified.
+Scene magnified_plane() {
   Scene s = empty_scene(160, 120);
   s.camera.eye = {0.3, 1.6, 2.2};
   s.camera.target = {0, 0, 0};
@@ -56,6 +60,11 @@ TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
   add_object(s, make_plane(2.6, 2.2), add_material(s, m));
   s.lights.push_back(ambient_light(0.3f));
   s.lights.push_back(directional_light({-0.3, -1, -0.5}, 0.7f));
+  return s;
+}
+
+TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
+  const Scene s = magnified_plane();
   ASSERT_TRUE(make_feature_plan(s).textures);
   const Image img = render(s);
   ref::ReferenceOptions o;
@@ -67,6 +76,22 @@ TEST(Textures, MagnifiedTextureMatchesTheReferenceAtPixelCentres) {
   // of a texel difference of up to 0.8 (measured 9e-7).
   std::printf("magnified: max %.2g over %d pixels\n", e.max_abs, e.pixels);
   EXPECT_LT(e.max_abs, 2e-4f) << "PSNR " << e.psnr;
+}
+
+// The AOVs the maps change sample them as the colour does: the albedo (kd
+// times map_kd) and the diffuse term of the magnified plane match the
+// reference at pixel centres.
+TEST(Textures, AlbedoAndDiffuseAovsCarryTheTexture) {
+  const Scene s = magnified_plane();
+  for (const char* aov : {"albedo", "diffuse"}) {
+    ref::ReferenceOptions o;
+    o.samples = 1;
+    o.aov = ref::parse_aov(aov).value();
+    const MaskedError e = masked_error(render(s, aov), ref::render_reference(s, o), interior_pixels(s));
+    std::printf("%s AOV: max %.2g over %d pixels\n", aov, e.max_abs, e.pixels);
+    EXPECT_GT(e.pixels, 8000) << aov;
+    EXPECT_LT(e.max_abs, 2e-4f) << aov;
+  }
 }
 
 // A 200 x 200 floor whose coordinates run 0..16 over it, under a camera 1
@@ -110,6 +135,29 @@ TEST(Textures, GrazingCheckerboardOrdersTheFiltersAgainstTheIntegratedReference)
   EXPECT_GT(tri, err[TextureFilter::nearest].psnr + 3.0);
   EXPECT_GT(tri, err[TextureFilter::bilinear].psnr + 3.0);
   EXPECT_GT(aniso, 30.0);
+}
+
+// ReferenceOptions::texture_samples (the study's ground truth for the
+// filters): one geometry sample per pixel whose maps are averaged over 8 x 8
+// rays meeting the triangle's plane equals, inside the floor, the 64-sample
+// reference (the same rays, each shaded) up to double rounding; the plain
+// 1-sample reference (one lookup) is far from both.
+TEST(Textures, FootprintReferenceEqualsTheSupersampledOneInsideASurface) {
+  const Scene s = checker_floor(TextureFilter::trilinear);
+  ref::ReferenceOptions supersampled, footprint, point;
+  supersampled.samples = 64;
+  footprint.samples = 1;
+  footprint.texture_samples = 64;
+  point.samples = 1;
+  const ref::FloatImage want = ref::render_reference(s, supersampled);
+  const std::vector<std::uint8_t> mask = interior_pixels(s);
+  const auto as_image = [](const ref::FloatImage& f) { return Image{f.width, f.height, f.pixels}; };
+  const MaskedError e = masked_error(as_image(ref::render_reference(s, footprint)), want, mask);
+  const MaskedError p = masked_error(as_image(ref::render_reference(s, point)), want, mask);
+  std::printf("footprint reference: max %.2g; one lookup: max %.3f, over %d pixels\n", e.max_abs, p.max_abs, e.pixels);
+  EXPECT_GT(e.pixels, 5000);
+  EXPECT_LT(e.max_abs, 1e-5f);
+  EXPECT_GT(p.max_abs, 0.2f);
 }
 
 } // namespace
