@@ -209,7 +209,7 @@ private:
     float strength = 1;
     a.Get(AI_MATKEY_EMISSIVE_INTENSITY, strength);
     m.ke = glm::vec3(ke.r, ke.g, ke.b) * strength;
-    m.alpha = alpha(a, base.a);
+    alpha(a, base.a, m);
     check_finite(m);
     m.ka = glm::clamp(m.ka, 0.0f, 1.0f);
     m.kd = glm::clamp(m.kd, 0.0f, 1.0f);
@@ -275,18 +275,24 @@ private:
     base = kd;
   }
 
-  // OPAQUE ignores the base alpha; BLEND blends with it; MASK keeps or drops
-  // the whole material at its cutoff (per material: no texture is sampled).
-  static float alpha(const aiMaterial& a, float base_alpha) {
+  // OPAQUE ignores the base alpha; BLEND blends with it; MASK is a cut-out:
+  // drawn opaque, samples where base alpha * the base colour map's alpha <
+  // the cutoff are discarded (the map's alpha channel serves as map_d).
+  static void alpha(const aiMaterial& a, float base_alpha, Material& m) {
     aiString mode;
-    if (a.Get(AI_MATKEY_GLTF_ALPHAMODE, mode) != AI_SUCCESS || std::strcmp(mode.C_Str(), "OPAQUE") == 0)
-      return 1.0f;
-    const float alpha = std::clamp(base_alpha, 0.0f, 1.0f);
+    if (a.Get(AI_MATKEY_GLTF_ALPHAMODE, mode) != AI_SUCCESS || std::strcmp(mode.C_Str(), "OPAQUE") == 0) {
+      m.alpha = 1.0f;
+      return;
+    }
+    m.alpha = std::clamp(base_alpha, 0.0f, 1.0f);
     if (std::strcmp(mode.C_Str(), "MASK") != 0)
-      return alpha;
+      return;
+    m.alpha_mode = AlphaMode::mask;
     float cutoff = 0.5f;
     a.Get(AI_MATKEY_GLTF_ALPHACUTOFF, cutoff);
-    return alpha >= cutoff ? 1.0f : 0.0f;
+    // glTF allows 0 (keep everything) and values above 1; the mask's range is (0, 1].
+    m.alpha_cutoff = std::isfinite(cutoff) ? std::clamp(cutoff, 1e-6f, 1.0f) : 0.5f;
+    m.maps.d = m.maps.kd;
   }
 
   void check_finite(const Material& m) const {

@@ -254,8 +254,12 @@ void SceneBuilder::warn_unknown_materials(const PendingObject& p) {
 
 // The contract: an object is transparent when any of its materials has alpha
 // < 1; a map_d (coverage map) makes it transparent too (its texels scale alpha).
+// Masked (cut-out) and opaque materials are drawn opaque (alpha_mode).
 bool SceneBuilder::is_transparent(const Object& object) const {
-  auto see_through = [&](std::size_t m) { return scene_.materials[m].alpha < 1.0f || scene_.materials[m].maps.d; };
+  auto see_through = [&](std::size_t i) {
+    const Material& m = scene_.materials[i];
+    return m.alpha_mode == AlphaMode::blend && (m.alpha < 1.0f || m.maps.d);
+  };
   if (object.material_override >= 0)
     return see_through(static_cast<std::size_t>(object.material_override));
   const std::vector<std::uint32_t>& tri = object.mesh->tri_material;

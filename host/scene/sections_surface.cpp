@@ -74,6 +74,14 @@ Material parse_material(const jr::Node& node, const std::string& name, const std
   if (const auto alpha = o.get("alpha"))
     m.alpha = static_cast<float>(alpha->number());
   m.maps = parse_material_maps(o, base_dir, textures);
+  if (const auto mode = o.get("alpha_mode"))
+    m.alpha_mode = mode->choose<AlphaMode>(
+        {{"blend", AlphaMode::blend}, {"opaque", AlphaMode::opaque}, {"mask", AlphaMode::mask}});
+  if (const auto cutoff = o.get("alpha_cutoff")) {
+    if (!m.masked())
+      cutoff->fail("alpha_cutoff needs alpha_mode \"mask\"");
+    m.alpha_cutoff = static_cast<float>(cutoff->number());
+  }
   return m;
 }
 

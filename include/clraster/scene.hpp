@@ -59,12 +59,21 @@ struct MaterialMaps {
   bool any() const { return kd || ks || ke || d; }
 };
 
+// How a material's alpha (alpha * map_d) is used: blend (the contract: alpha
+// < 1 or a map_d makes the object transparent), opaque (alpha and map_d
+// ignored), mask (a cut-out, drawn opaque: samples with alpha * map_d <
+// alpha_cutoff are discarded; docs/scene-format-extensions.md).
+enum class AlphaMode { blend, opaque, mask };
+
 struct Material {
   std::string name;
   glm::vec3 ka{0.8f}, kd{0.8f}, ks{0.0f}, ke{0.0f};
   float ns = 32.0f;
   float alpha = 1.0f;
+  AlphaMode alpha_mode = AlphaMode::blend;
+  float alpha_cutoff = 0.5f; // mask: in (0, 1]
   MaterialMaps maps;
+  bool masked() const { return alpha_mode == AlphaMode::mask; }
 };
 
 enum class LightType { ambient, point, directional, spot };

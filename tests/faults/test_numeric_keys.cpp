@@ -92,7 +92,8 @@ const std::map<std::string, std::vector<Context>>& contexts() {
       {"camera", {{"/camera"}, {"/camera", {"camera.projection=orthographic"}}}},
       {"render", {{"/render"}}},
       {"render.transparency", {{"/render/transparency"}}},
-      {"materials.*", {{"/materials/m"}, {"/materials/glass"}}},
+      // The third: a cut-out (alpha_cutoff needs alpha_mode mask; the alpha test in the raster and shadow maps).
+      {"materials.*", {{"/materials/m"}, {"/materials/glass"}, {"/materials/m", {"materials.m.alpha_mode=mask"}}}},
       {"lights[] ambient", {{"/lights/0"}}},
       {"lights[] point", {{"/lights/1"}}},
       {"lights[] spot", {{"/lights/2"}, {"/lights/4"}}},

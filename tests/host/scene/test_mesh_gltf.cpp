@@ -101,9 +101,13 @@ TEST(SceneGltf, AlphaModes) {
   b.doc["materials"][1]["alphaCutoff"] = 0.6;
   MeshData m = load(write_gltf(dir, b));
   EXPECT_EQ(m.materials[0].alpha, 0.5f);
-  EXPECT_EQ(m.materials[1].alpha, 0.0f); // 0.5 < cutoff: the whole material is cut out
-  b.doc["materials"][1]["alphaCutoff"] = 0.4;
-  EXPECT_EQ(load(write_gltf(dir, b)).materials[1].alpha, 1.0f);
+  EXPECT_EQ(m.materials[0].alpha_mode, AlphaMode::blend);
+  // MASK: a cut-out with the base alpha and the cutoff (the alpha test per sample)
+  EXPECT_EQ(m.materials[1].alpha, 0.5f);
+  EXPECT_EQ(m.materials[1].alpha_mode, AlphaMode::mask);
+  EXPECT_EQ(m.materials[1].alpha_cutoff, 0.6f);
+  b.doc["materials"][1]["alphaCutoff"] = 0;
+  EXPECT_EQ(load(write_gltf(dir, b)).materials[1].alpha_cutoff, 1e-6f); // glTF's 0 keeps every sample
 }
 
 TEST(SceneGltf, EmbeddedExternalAndBinaryBuffersLoadAlike) {
