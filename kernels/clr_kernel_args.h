@@ -99,7 +99,21 @@
   VAL(clr_u32, pitch)                                                                                                  \
   BUF(volatile clr_Counters, counters)                                                                                 \
   BUF(const ulong, scene_vis) /* stencil: the camera's keys */                                                         \
-  BUF(uint, tile_state)       /* depth-only, visibility: a word per tile */
+  BUF(uint, tile_state)       /* depth-only, visibility: a word per tile */                                            \
+  GROUP(alpha_mask_inputs, mask)
+
+/* What the alpha test of masked materials reads (-DCLR_ALPHA_MASK, lib/alpha_mask.clh). */
+#define CLR_ARGS_alpha_mask_inputs(BUF, VAL, GROUP)                                                                    \
+  BUF(const uint4, mask_tris)                                                                                          \
+  BUF(const float, mask_vtx)                                                                                           \
+  VAL(clr_u32, mask_vtx_stride)                                                                                        \
+  BUF(const uint, mask_tri_material)                                                                                   \
+  BUF(const clr_Material, mask_mats)                                                                                   \
+  BUF(const float, mask_uvs)                                                                                           \
+  BUF(const clr_MaterialMaps, mask_mat_maps)                                                                           \
+  BUF(const clr_Texture, mask_textures)                                                                                \
+  BUF(const clr_TexLevel, mask_tex_levels)                                                                             \
+  BUF(const float, mask_tex_texels)
 
 /* ---- shading ------------------------------------------------------------ */
 /* Everything the shading of a sample reads (lib/shade_sample.clh). */

@@ -237,7 +237,8 @@ typedef struct clr_RasterTri {
 typedef struct clr_Material {
   clr_f32 ka[4], kd[4], ks[4], ke[4]; /* rgb + pad */
   clr_f32 ns, alpha;
-  clr_u32 pad_[2];
+  clr_f32 alpha_cutoff; /* > 0: alpha mask (lib/alpha_mask.clh), drawn opaque; 0: none */
+  clr_u32 pad_;
 } clr_Material; /* 80 bytes */
 
 typedef struct clr_Light {

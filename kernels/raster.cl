@@ -15,11 +15,19 @@
  * CLR_RASTER_MASK (planar shadows: ORs view.mask_bit into covered samples),
  * CLR_RASTER_STENCIL (shadow volumes: z-fail count against the scene's keys),
  * CLR_RASTER_COUNT (tests: counts how often each sample is covered).
+ * CLR_ALPHA_MASK (visibility and depth-only views of scenes with cut-outs):
+ * covered samples of masked triangles that fail the alpha test are dropped
+ * before the depth test (lib/alpha_mask.clh).
  */
 #include "clr_shared.h"
 #include "lib/depth.clh"
 #include "lib/raster_row.clh"
 #include "lib/vec16.clh"
+#ifdef CLR_ALPHA_MASK
+#include "lib/alpha_mask.clh"
+#else
+typedef int AlphaMaskInputs; /* unused: no cut-outs in the scene */
+#endif
 /* Shadow maps and the camera's visibility buffer keep a word per tile
  * (tile_state): 0 when the tile's rows in the target hold only CLEAR, 1 when
  * they may hold keys (the host sets 1 for every tile of a new or re-laid-out
@@ -81,7 +89,7 @@ CLR_INLINE void raster_merge_row(volatile __global clr_key* dst, key16 best) {
 CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris, clr_ViewParams view,
                             __global const uint* tile_offsets, __global const uint* bin_tri_ids,
                             volatile __global clr_raster_target* target, uint pitch, __global const ulong* scene_vis,
-                            __global uint* tile_state) {
+                            __global uint* tile_state, const AlphaMaskInputs* alpha_in) {
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
@@ -123,6 +131,10 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
 #if !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) && !defined(CLR_RASTER_STENCIL) && !defined(CLR_DEPTH_ONLY)
     ulong id = (ulong)(t->tri_id | ((t->bias & CLR_RASTER_BACK) ? CLR_KEY_BACK_BIT : 0u));
 #endif
+#ifdef CLR_ALPHA_MASK
+    AlphaMaskTri alpha_tri = alpha_mask_tri(alpha_in, t->tri_id);
+    float16 sample_x = convert_float16((int16)x0 + CLR_LANE_INDEX) + 0.5f;
+#endif
     for (int r = r0; r <= r1; ++r) {
       int y = y0 + r;
       float16 z_row = 0.0f;
@@ -145,6 +157,10 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
 #else
       float16 z = z_row;
       mask &= depth_within_far(z, &view);
+#ifdef CLR_ALPHA_MASK
+      if (alpha_tri.cutoff > 0.0f && clr_any(mask))
+        mask &= alpha_mask_keep(alpha_in, &alpha_tri, sample_x, (float)y + 0.5f);
+#endif
 #ifdef CLR_DEPTH_ONLY
       key16 key = depth_key_hi(z, view.orthographic);
 #else
@@ -199,9 +215,15 @@ CLR_INLINE void count_fragments(volatile __global clr_Counters* counters, __loca
 __kernel void raster_tiles(CLR_PARAMS(raster_tiles)) {
   __local uint part[CLR_COUNT_GROUP_MAX];
   uint tile = get_global_id(0);
+#ifdef CLR_ALPHA_MASK
+  AlphaMaskInputs alpha_in = {mask_tris, mask_vtx, mask_vtx_stride, mask_tri_material,
+                              mask_mats, mask_uvs, mask_mat_maps,   {mask_textures, mask_tex_levels, mask_tex_texels}};
+#else
+  AlphaMaskInputs alpha_in = 0;
+#endif
   /* The grid is rounded up to whole work-groups: items past the last tile count 0. */
-  uint n = tile < view.tiles_x * view.tiles_y
-               ? raster_tile(tile, setup_tris, view, tile_offsets, bin_tri_ids, target, pitch, scene_vis, tile_state)
-               : 0u;
+  uint n = tile < view.tiles_x * view.tiles_y ? raster_tile(tile, setup_tris, view, tile_offsets, bin_tri_ids, target,
+                                                            pitch, scene_vis, tile_state, &alpha_in)
+                                              : 0u;
   count_fragments(counters, part, n);
 }

@@ -89,6 +89,7 @@ CLR_KARG_STRUCT_(transparent_tiles)
 CLR_KARG_STRUCT_(output_image)
 CLR_KARG_STRUCT_(generated_geometry)
 CLR_KARG_STRUCT_(caster_geometry)
+CLR_KARG_STRUCT_(alpha_mask_inputs)
 
 CLR_KARG_STRUCT_(vertex_transform)
 CLR_KARG_STRUCT_(vertex_light)

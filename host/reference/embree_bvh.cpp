@@ -24,6 +24,7 @@ struct CollectContext {
 struct ShadowContext {
   RTCIntersectContext base;
   TriangleRef skip;
+  const EmbreeBvh::SeeThrough* see_through;
 };
 
 void collect_filter(const RTCFilterFunctionNArguments* args) {
@@ -42,6 +43,11 @@ void shadow_filter(const RTCFilterFunctionNArguments* args) {
     const TriangleRef hit{RTCHitN_geomID(args->hit, args->N, i), RTCHitN_primID(args->hit, args->N, i)};
     if (hit == ctx->skip)
       args->valid[i] = 0;
+    else if (ctx->see_through) {
+      const double u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
+      if ((*ctx->see_through)(hit, glm::dvec3(1.0 - u - v, u, v)))
+        args->valid[i] = 0;
+    }
   }
 }
 
@@ -162,10 +168,12 @@ void EmbreeBvh::all_hits(const glm::dvec3& origin, const glm::dvec3& dir, std::v
   out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
-bool EmbreeBvh::occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip) const {
+bool EmbreeBvh::occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip,
+                         const SeeThrough* see_through) const {
   ShadowContext ctx{};
   rtcInitIntersectContext(&ctx.base);
   ctx.skip = skip;
+  ctx.see_through = see_through;
   const float t_far = std::isinf(t_max) ? std::numeric_limits<float>::infinity() : static_cast<float>(t_max);
   alignas(16) RTCRay ray = make_ray(origin - centre_, dir, t_far);
   rtcOccluded1(casters_.get(), &ctx.base, &ray);

@@ -8,6 +8,7 @@
 #include "reference/world_geometry.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <glm/glm.hpp>
 #include <memory>
 #include <vector>
@@ -42,7 +43,11 @@ public:
   // True when a triangle of an object with casts_shadows crosses the segment
   // origin + t*dir, 0 <= t <= t_max (dir need not be unit). `skip` (the
   // triangle the point lies on; a flat triangle never shadows itself) is ignored.
-  bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip) const;
+  // `see_through` (may be null): hits it returns true for, given the hit's
+  // barycentrics (b0, b1, b2), do not block (cut-outs in shadow maps).
+  using SeeThrough = std::function<bool(TriangleRef, const glm::dvec3&)>;
+  bool occluded(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, TriangleRef skip,
+                const SeeThrough* see_through = nullptr) const;
 
 private:
   std::unique_ptr<RTCDeviceTy, EmbreeDeviceDeleter> device_;

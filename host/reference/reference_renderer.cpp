@@ -71,7 +71,8 @@ bool Frame::opaque(const SurfaceHit& hit) const {
   if (scene_.render.transparency == Transparency::none)
     return true; // alpha ignored: every surface is opaque
   const Object& object = *world_.objects[hit.tri.object].object;
-  return scene_.materials[object.material_of(hit.tri.prim)].alpha >= 1.0f;
+  const Material& m = scene_.materials[object.material_of(hit.tri.prim)];
+  return m.alpha_mode != AlphaMode::blend || m.alpha >= 1.0f;
 }
 
 // The nearest opaque surface (or the background), with the transparent
@@ -79,6 +80,8 @@ bool Frame::opaque(const SurfaceHit& hit) const {
 // it back to front: c = alpha * c_src + (1 - alpha) * c_dst.
 glm::dvec3 Frame::sample_color(const Ray& ray, Scratch& scratch) const {
   visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
+  // Cut-outs' holes show what lies behind them (the opaque pass's alpha test).
+  std::erase_if(scratch.hits, [&](const SurfaceHit& h) { return shader_.cut_out(h); });
   const auto& hits = scratch.hits;
   const auto first_opaque = std::find_if(hits.begin(), hits.end(), [&](const SurfaceHit& h) { return opaque(h); });
   glm::dvec3 c =

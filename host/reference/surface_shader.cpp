@@ -122,14 +122,36 @@ double SurfaceShader::visibility(const Emitter& e, const SurfaceHit& hit) const 
   const ToLight from_hit = to_light(e, hit.p, face, min_distance_);
   const glm::dvec3 side = glm::dot(face, from_hit.l) >= 0.0 ? face : -face;
   const glm::dvec3 origin = hit.p + eps_offset_ * side;
+  // Shadow maps honour cut-outs (their depth-only raster runs the alpha test);
+  // shadow volumes and planar shadows treat masked casters as opaque.
+  const EmbreeBvh::SeeThrough holes = [&](TriangleRef tri, const glm::dvec3& bary) { return cut_out_at(tri, bary); };
+  const EmbreeBvh::SeeThrough* see_through = e.shadow == ShadowMethod::map ? &holes : nullptr;
   if (e.type == LightType::directional)
-    return ctx_.bvh.occluded(origin, from_hit.l, INFINITY, hit.tri) ? 0.0 : 1.0;
+    return ctx_.bvh.occluded(origin, from_hit.l, INFINITY, hit.tri, see_through) ? 0.0 : 1.0;
   const glm::dvec3 d = e.position - origin;
   const double dist = glm::length(d);
   const double t_max = dist - eps_offset_; // stop short of the light itself
   if (!(t_max > 0.0))
     return 1.0;
-  return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri) ? 0.0 : 1.0;
+  return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri, see_through) ? 0.0 : 1.0;
+}
+
+bool SurfaceShader::cut_out_at(TriangleRef tri, const glm::dvec3& w) const {
+  const WorldObject& wo = ctx_.world.objects[tri.object];
+  if (wo.object->transparent) // drawn by the transparency pass, which blends instead
+    return false;
+  const Material& m = ctx_.scene.materials[wo.object->material_of(tri.prim)];
+  if (!m.masked())
+    return false;
+  glm::dvec2 uv(0.0);
+  if (!wo.mesh->uvs.empty())
+    for (int k = 0; k < 3; ++k)
+      uv += w[k] * glm::dvec2(wo.mesh->uvs[wo.mesh->triangles[tri.prim][k]]);
+  return ref::cut_out(m, uv);
+}
+
+bool SurfaceShader::cut_out(const SurfaceHit& hit) const {
+  return cut_out_at(hit.tri, weights(hit));
 }
 
 // The material's maps at the hit's texture coordinates (the interpolation

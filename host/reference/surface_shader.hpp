@@ -43,12 +43,17 @@ public:
   Shaded shade(const SurfaceHit& hit, bool with_shadow_aov) const;
   // Exact visibility (0 or 1) of one emitter from the hit point.
   double visibility(const Emitter& e, const SurfaceHit& hit) const;
+  // True where the hit lies in a hole of a cut-out (alpha_mode mask) that the
+  // renderer's opaque pass tests (an opaque object's masked material).
+  bool cut_out(const SurfaceHit& hit) const;
 
 private:
   struct Corner { // one evaluation point of the equation
     glm::dvec3 p, n, v;
   };
   Shading model_of(const SurfaceHit& hit) const;
+  // The alpha test at weights w of triangle tri.
+  bool cut_out_at(TriangleRef tri, const glm::dvec3& w) const;
   glm::dvec3 weights(const SurfaceHit& hit) const;
   MapValues map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w) const;
   glm::dvec3 vertex_normal(const SurfaceHit& hit, int corner) const;

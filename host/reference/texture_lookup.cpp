@@ -38,4 +38,11 @@ MapValues material_map_values(const MaterialMaps& maps, glm::dvec2 uv) {
   return v;
 }
 
+bool cut_out(const Material& m, glm::dvec2 uv) {
+  if (!m.masked())
+    return false;
+  const double d = m.maps.d ? bilinear_lookup(m.maps.d->levels.front(), uv, m.maps.wrap).w : 1.0;
+  return double(m.alpha) * d < double(m.alpha_cutoff);
+}
+
 } // namespace clr::ref

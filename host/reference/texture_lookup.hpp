@@ -25,4 +25,9 @@ struct MapValues {
 };
 MapValues material_map_values(const MaterialMaps& maps, glm::dvec2 uv);
 
+// The alpha test of a cut-out (alpha_mode mask; kernels/lib/alpha_mask.clh):
+// true where alpha * map_d(uv) < alpha_cutoff (map_d bilinear from level 0).
+// False for materials that are not masked.
+bool cut_out(const Material& m, glm::dvec2 uv);
+
 } // namespace clr::ref

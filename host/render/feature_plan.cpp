@@ -62,6 +62,39 @@ void analyse_transparency(const Scene& scene, FeaturePlan& p) {
   p.max_layers = scene.render.max_layers;
 }
 
+// Cut-outs (alpha_mode mask) in the colour image: the alpha test runs in the
+// rasterizer. Transparent objects are not drawn in the opaque pass, so only
+// opaque objects' masks count; geometric AOVs show the surfaces unmasked.
+bool object_masked(const Scene& scene, const Object& o) {
+  if (o.transparent)
+    return false;
+  if (o.material_override >= 0)
+    return scene.materials[std::size_t(o.material_override)].masked();
+  return std::any_of(o.mesh->tri_material.begin(), o.mesh->tri_material.end(),
+                     [&](std::uint32_t m) { return scene.materials[m].masked(); });
+}
+
+void analyse_alpha_mask(const Scene& scene, FeaturePlan& p) {
+  if (p.aov_code != CLR_AOV_COLOR)
+    return;
+  for (const Object& o : scene.objects)
+    if (object_masked(scene, o)) {
+      p.alpha_mask = true;
+      p.shadow_alpha_mask |= o.casts_shadows && p.shadow_maps;
+    }
+}
+
+// `camera`: the camera's texture coordinates follow the shading's
+// interpolation mode; a light view's are perspective-correct.
+std::vector<std::string> alpha_mask_defines(const FeaturePlan& p, bool camera) {
+  std::vector<std::string> d = {"CLR_ALPHA_MASK"};
+  if (p.textures)
+    d.push_back("CLR_HAS_TEXTURES"); // masks sample map_d
+  if (camera && !p.perspective_correct)
+    d.push_back("CLR_SCREEN_LINEAR");
+  return d;
+}
+
 void analyse_shadows(const Scene& scene, FeaturePlan& p) {
   if (!p.lit)
     return; // a geometric AOV: no shadow pass, map or stencil is needed
@@ -123,14 +156,21 @@ void plan_programs(FeaturePlan& p) {
                                            : "vertex transform (no per-vertex/per-face lighting)"});
   p.programs.push_back({"setup.cl", {}, "cull, clip, snap to 64-bit edge functions"});
   p.programs.push_back({"bin.cl", {}, "triangles into 16-pixel tiles"});
-  p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
+  if (p.alpha_mask)
+    p.programs.push_back(
+        {"raster.cl", alpha_mask_defines(p, true), "coverage + 64-bit depth|id keys; alpha test of cut-outs"});
+  else
+    p.programs.push_back({"raster.cl", {}, "coverage + 64-bit depth|id keys"});
   // The light-view specialisations, only for the shadow methods present.
   bool light_views = p.shadow_maps || p.planar_shadows || p.shadow_volumes;
   if (p.shadow_maps)
     p.programs.push_back({"vertex.cl", depth_only_defines(), "shadow-map faces: clip position only", "depth-only"});
   if (light_views)
     p.programs.push_back({"setup.cl", depth_only_defines(), "light-view and shadow-geometry triangles", "depth-only"});
-  if (p.shadow_maps)
+  if (p.shadow_alpha_mask)
+    p.programs.push_back({"raster.cl", concat(depth_only_defines(), alpha_mask_defines(p, false)),
+                          "32-bit depth per shadow-map texel; alpha test of cut-out casters", "depth-only"});
+  else if (p.shadow_maps)
     p.programs.push_back({"raster.cl", depth_only_defines(), "32-bit depth per shadow-map texel", "depth-only"});
   if (p.planar_shadows) {
     p.programs.push_back({"shadow_planar.cl", {}, "casters projected onto the receiver plane"});
@@ -354,6 +394,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   analyse_transparency(scene, p);
   reject_compiled_out(scene, p);
   analyse_shadows(scene, p);
+  analyse_alpha_mask(scene, p);
   plan_programs(p);
   plan_passes(scene, p);
   CapacityPolicy policy(options.oit_memory_cap, p.transparency == Transparency::linked_list);

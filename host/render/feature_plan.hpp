@@ -45,6 +45,10 @@ struct FeaturePlan {
   // Some material has a texture map (CLR_HAS_TEXTURES; untextured scenes compile no texture code).
   bool textures = false;
   std::uint64_t texture_texels = 0; // the tiled pyramids' texels (render/texture_upload.hpp)
+  // Some drawn material is a cut-out (alpha_mode mask): the camera's raster
+  // runs the alpha test (CLR_ALPHA_MASK); the shadow maps' depth-only raster
+  // too when a masked object casts a map shadow. Scenes without compile none.
+  bool alpha_mask = false, shadow_alpha_mask = false;
   // False for the geometric AOVs (normal, depth, albedo, triangle-id): no
   // light, shadow or per-vertex/per-face lighting is planned for them.
   bool lit = true;

@@ -21,7 +21,7 @@ namespace clr {
 struct CameraPasses {
   CameraPasses(ProgramCache& cache, const FeaturePlan& plan)
       : clear(cache), vertex(cache, plan, false), setup(cache, plan, false), bin(cache),
-        raster(cache, RasterMode::visibility), shade(cache, plan), output(cache) {}
+        raster(cache, RasterMode::visibility, plan.program("raster.cl").defines), shade(cache, plan), output(cache) {}
   ClearPass clear;
   VertexPass vertex;
   SetupPass setup;
@@ -148,7 +148,7 @@ void RenderPipeline::enqueue_frame(Launcher& l, const clr_ViewParams& camera, co
   p.setup.enqueue(l, scene_buffers_, view_buffers_, camera);
   p.bin.enqueue(l, p.clear, view_buffers_, camera);
   p.raster.enqueue(l, view_buffers_, camera, shade_buffers_.vis.buffer(), grid.pitch, nullptr,
-                   &shade_buffers_.vis_tile_state.buffer());
+                   &shade_buffers_.vis_tile_state.buffer(), &scene_buffers_);
   shadows_->enqueue_planar(light_views, camera, camera_view);
   shadows_->enqueue_volumes(light_views, camera, camera_view, shade_buffers_.vis.buffer());
   if (oit_)

@@ -28,6 +28,7 @@ clr_Material device_material(const Material& m) {
   }
   d.ns = m.ns;
   d.alpha = m.alpha;
+  d.alpha_cutoff = m.masked() ? m.alpha_cutoff : 0.0f;
   return d;
 }
 

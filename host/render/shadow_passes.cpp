@@ -38,7 +38,8 @@ ShadowPasses::ShadowPasses(ProgramCache& cache, const FeaturePlan& plan) : plan_
   if (plan.shadow_maps) {
     depth_vertex_ = std::make_unique<VertexPass>(cache, plan, true);
     depth_setup_ = std::make_unique<SetupPass>(cache, plan, true);
-    depth_raster_ = std::make_unique<RasterPass>(cache, RasterMode::depth_only);
+    depth_raster_ =
+        std::make_unique<RasterPass>(cache, RasterMode::depth_only, plan.program("raster.cl", "depth-only").defines);
   }
 }
 
@@ -143,7 +144,7 @@ void ShadowPasses::enqueue_maps(const ShadowFrame& f, const FrameCapacities& cap
       depth_vertex_->transform(f.l, f.scene, f.views, params);
       depth_setup_->enqueue(f.l, f.scene, f.views, params);
       f.bin.enqueue(f.l, f.clear, f.views, params);
-      depth_raster_->enqueue(f.l, f.views, params, target, face.params.width, nullptr, &tile_state);
+      depth_raster_->enqueue(f.l, f.views, params, target, face.params.width, nullptr, &tile_state, &f.scene);
       ++face_index;
     }
   }
