@@ -8,19 +8,8 @@ texture shows aliasing (nearest, bilinear), blur (trilinear) and anisotropic
 sharpness on a floor seen at a grazing angle (scenes/checker-floor.json).
 """
 import argparse
-import struct
-import zlib
 
-
-def png_bytes(rows, width, height):
-    def chunk(kind, data):
-        body = kind + data
-        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-
-    raw = b"".join(b"\x00" + row for row in rows)  # filter type 0 per row
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8-bit RGB
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) +
-            chunk(b"IEND", b""))
+from png_bytes import RGB, png_bytes
 
 
 def main():
@@ -40,7 +29,7 @@ def main():
             row += light if (x // cell + y // cell) % 2 == 0 else dark
         rows.append(bytes(row))
     with open(args.out, "wb") as f:
-        f.write(png_bytes(rows, args.size, args.size))
+        f.write(png_bytes(rows, args.size, args.size, RGB))
 
 
 if __name__ == "__main__":

@@ -9,19 +9,8 @@ A material's map_d (scenes/lecture/31-shadow-map-cutout.json, alpha_mode "mask")
 holes show in the object and in its shadow-map shadow.
 """
 import argparse
-import struct
-import zlib
 
-
-def png_bytes(rows, width, height):
-    def chunk(kind, data):
-        body = kind + data
-        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-
-    raw = b"".join(b"\x00" + row for row in rows)  # filter type 0 per row
-    header = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)  # 8-bit greyscale
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) +
-            chunk(b"IEND", b""))
+from png_bytes import GREY, png_bytes
 
 
 def main():
@@ -45,7 +34,7 @@ def main():
             row.append(0 if hole else 255)
         rows.append(bytes(row))
     with open(args.out, "wb") as f:
-        f.write(png_bytes(rows, args.size, args.size))
+        f.write(png_bytes(rows, args.size, args.size, GREY))
 
 
 if __name__ == "__main__":
