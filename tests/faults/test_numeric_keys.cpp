@@ -40,7 +40,9 @@ namespace fs = std::filesystem;
 namespace jr = json_reader;
 using nlohmann::json;
 
-// Every section of the format appears in this scene; the contexts below say
+// Every section of the format appears in this scene (material m is a cut-out,
+// alpha_mode mask, so its alpha and alpha_cutoff are varied through the
+// rasterizer's and the shadow maps' alpha test); the contexts below say
 // where (a light type or primitive more than once where keys behave
 // differently, e.g. a shadow map and a planar shadow).
 const char* base_scene = R"({
@@ -51,7 +53,7 @@ const char* base_scene = R"({
   "render": { "samples": 1, "transparency": { "method": "linked-list", "max_layers": 8 } },
   "animation": { "fps": 10, "frames": [0, 10] },
   "materials": {
-    "m": { "ka": 0.2, "kd": [0.8, 0.5, 0.3], "ks": 0.5, "ke": 0, "ns": 20, "alpha": 1 },
+    "m": { "ka": 0.2, "kd": [0.8, 0.5, 0.3], "ks": 0.5, "ke": 0, "ns": 20, "alpha": 1, "alpha_mode": "mask" },
     "glass": { "kd": 0.9, "ks": 0.3, "alpha": 0.5 }
   },
   "lights": [
@@ -92,8 +94,7 @@ const std::map<std::string, std::vector<Context>>& contexts() {
       {"camera", {{"/camera"}, {"/camera", {"camera.projection=orthographic"}}}},
       {"render", {{"/render"}}},
       {"render.transparency", {{"/render/transparency"}}},
-      // The third: a cut-out (alpha_cutoff needs alpha_mode mask; the alpha test in the raster and shadow maps).
-      {"materials.*", {{"/materials/m"}, {"/materials/glass"}, {"/materials/m", {"materials.m.alpha_mode=mask"}}}},
+      {"materials.*", {{"/materials/m"}, {"/materials/glass"}}},
       {"lights[] ambient", {{"/lights/0"}}},
       {"lights[] point", {{"/lights/1"}}},
       {"lights[] spot", {{"/lights/2"}, {"/lights/4"}}},
