@@ -11,19 +11,8 @@ green with v, blue falls with u), so a model's texture layout and its
 orientation can be read off a render (examples/textured-spot/).
 """
 import argparse
-import struct
-import zlib
 
-
-def png_bytes(rows, width, height):
-    def chunk(kind, data):
-        body = kind + data
-        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-
-    raw = b"".join(b"\x00" + row for row in rows)  # filter type 0 per row
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8-bit RGB
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) +
-            chunk(b"IEND", b""))
+from png_bytes import RGB, png_bytes
 
 
 def main():
@@ -49,7 +38,7 @@ def main():
         row = b"".join((light(cx, cy) if (cx + cy) % 2 == 0 else dark) * cell for cx in range(args.checks))
         rows += [row] * cell
     with open(args.out, "wb") as f:
-        f.write(png_bytes(rows, args.size, args.size))
+        f.write(png_bytes(rows, args.size, args.size, RGB))
 
 
 if __name__ == "__main__":
