@@ -23,7 +23,7 @@
 # supersampling), shadow maps (cube, spot, area light), planar shadows,
 # shadow volumes, and the three transparency methods (about 1.5-2 minutes a
 # render on 2 cores: 20 minutes). Without it (the ctest entry) a subset of
-# three that still runs every stage kernel, shadow volumes and linked lists.
+# two that still runs every stage kernel, shadow volumes and linked lists.
 set -euo pipefail
 src=$1 clraster=$2 work=$3
 command -v valgrind > /dev/null || { echo "kernel_memcheck: valgrind not installed: skipped"; exit 77; }
@@ -48,7 +48,11 @@ renders=(
   "$lecture/30-crossing-panes-weighted.json|png|"
 )
 if [ "${4:-}" != all ]; then
-  renders=("${renders[0]}" "${renders[7]}" "${renders[8]}")
+  # Two renders that still run every stage kernel: the shadow-volume scene
+  # with a flat and a Gouraud object (per-face and per-vertex lighting, as in
+  # the default scene) and the glass (linked lists, resolve).
+  renders=("$lecture/25-shadow-volume-camera-inside.json|png|objects[1].shading=\"flat\";objects[2].shading=\"gouraud\""
+    "${renders[8]}")
 fi
 status=0
 for r in "${renders[@]}"; do

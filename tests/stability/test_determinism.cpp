@@ -3,9 +3,9 @@
 //  - across repeated frames of one Renderer and a fresh Renderer (float bits),
 //  - across PoCL worker-thread counts: the clraster CLI run as a subprocess
 //    with POCL_MAX_PTHREAD_COUNT=1 and =2 (PoCL reads it at initialisation,
-//    so it needs a new process) writes byte-identical PNGs, and EXRs whose
-//    pixels are bit-identical to the in-process float render (the EXR bytes
-//    differ only in the capDate header).
+//    so it needs a new process) writes EXRs whose pixels are bit-identical to
+//    the in-process float render (the EXR bytes differ only in the capDate
+//    header), and, for the covering scenes, byte-identical PNGs,
 //  - across work-group sizes: every launch whose kernel does not read its
 //    group or local id with one work-item per group and with 4x the standard
 //    group (WorkGroupSizes), for the scenes of tests/covering-scenes.txt
@@ -102,9 +102,9 @@ TEST_P(Determinism, SceneRendersBitIdentically) {
     Renderer fresh(o);
     ASSERT_TRUE(same_bits(fresh.render(scene).rgb, first.rgb)) << "a fresh Renderer differs";
   }
+  const bool covering = in_covering_scenes(file);
   const std::vector<WorkGroupSizes> other_sizes =
-      in_covering_scenes(file) ? std::vector{WorkGroupSizes::single_item, WorkGroupSizes::quadrupled}
-                               : std::vector<WorkGroupSizes>{};
+      covering ? std::vector{WorkGroupSizes::single_item, WorkGroupSizes::quadrupled} : std::vector<WorkGroupSizes>{};
   for (WorkGroupSizes sizes : other_sizes) {
     RenderOptions resized = o;
     resized.work_groups = sizes;
@@ -113,25 +113,35 @@ TEST_P(Determinism, SceneRendersBitIdentically) {
         << (sizes == WorkGroupSizes::single_item ? "one-item" : "4x") << " work-groups give another image";
   }
 
+  // Through the CLI with 1 and 2 PoCL threads: the EXR's pixels for every
+  // scene, the PNG's bytes (the 8-bit output kernel, the encoder) for the
+  // covering scenes, which run every output kernel (a process each: the
+  // suite's time).
   fs::path dir = stability_scratch();
   std::string pngs[2];
   for (int threads : {1, 2}) {
     std::string png = (dir / ("t" + std::to_string(threads) + ".png")).string();
     std::string exr = (dir / ("t" + std::to_string(threads) + ".exr")).string();
-    for (const std::string& out : {png, exr}) {
+    std::vector<std::string> outputs = {exr};
+    if (covering)
+      outputs.push_back(png);
+    for (const std::string& out : outputs) {
       std::string cmd = "POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads) + " \"" + clraster_binary().string() +
                         "\" render \"" + file.string() + "\" -o \"" + out + "\" --width 160 --height 90 > \"" +
                         (dir / "log.txt").string() + "\" 2>&1";
       ASSERT_EQ(run_command(cmd), 0) << cmd << "\n" << read_bytes(dir / "log.txt");
     }
-    pngs[threads - 1] = read_bytes(png);
+    if (covering)
+      pngs[threads - 1] = read_bytes(png);
     // EXR files carry a capDate header (the write time): compare their pixels.
     FloatImage img = read_image(exr);
     EXPECT_TRUE(same_bits(img.pixels, first.rgb))
         << threads << " PoCL thread(s): EXR pixels differ from the in-process render";
   }
-  EXPECT_FALSE(pngs[0].empty());
-  EXPECT_TRUE(pngs[0] == pngs[1]) << "PNG bytes differ between 1 and 2 PoCL threads";
+  if (covering) {
+    EXPECT_FALSE(pngs[0].empty());
+    EXPECT_TRUE(pngs[0] == pngs[1]) << "PNG bytes differ between 1 and 2 PoCL threads";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Determinism, ::testing::ValuesIn(determinism_scenes()),
