@@ -127,7 +127,7 @@
   BUF(const clr_MaterialMaps, mat_maps)                                                                                \
   BUF(const clr_Texture, textures)                                                                                     \
   BUF(const clr_TexLevel, tex_levels)                                                                                  \
-  BUF(const float, tex_texels)
+  BUF(const uint, tex_texels)
 
 #define CLR_ARGS_shade_samples(BUF, VAL, GROUP)                                                                        \
   BUF(const ulong, vis)                                                                                                \

@@ -306,10 +306,13 @@ typedef struct clr_OitNode {
 } clr_OitNode; /* 32 bytes */
 
 /* ---- textures (docs/scene-format-extensions.md, "Textures") ------------ */
-/* Texels are linear RGBA floats in square tiles of CLR_LANES texels (4 x 4
- * for 16 lanes), row-major inside a tile and tiles row-major in a level, so
- * the footprint of a block of neighbouring samples touches few cache lines.
- * Levels are padded to whole tiles. */
+/* Texels are linear RGBA in square tiles of CLR_LANES texels (4 x 4 for 16
+ * lanes), row-major inside a tile and tiles row-major in a level, so the
+ * footprint of a block of neighbouring samples touches few cache lines.
+ * Levels are padded to whole tiles. A texel is 16-bit unsigned normalised
+ * per channel (r, g, b, a in the low to high halves of two 32-bit words:
+ * value = code / 65535, within 7.7e-6 of the loaded float), or, in scenes
+ * with a texel outside [0, 1] (CLR_TEX_FLOAT), 4 floats (4 words). */
 #define CLR_TEX_TILE_LOG2 (CLR_LANES_LOG2 / 2)
 #define CLR_TEX_TILE (1 << CLR_TEX_TILE_LOG2)
 #define CLR_TEX_MAX_LEVELS 14 /* 8192 texels per side at most */
@@ -328,7 +331,7 @@ typedef struct clr_OitNode {
 #define CLR_WRAP_MIRROR 2u
 
 typedef struct clr_TexLevel {
-  clr_u32 offset;        /* first texel (4 floats each) in tex_texels */
+  clr_u32 offset;        /* first texel in tex_texels (2 or 4 32-bit words each) */
   clr_u32 width, height; /* texels */
   clr_u32 tiles_x;       /* tiles per row */
 } clr_TexLevel;          /* 16 bytes */

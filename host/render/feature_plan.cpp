@@ -101,6 +101,8 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_HAS_FLAT");
   if (p.textures)
     d.push_back("CLR_HAS_TEXTURES");
+  if (p.texture_float)
+    d.push_back("CLR_TEX_FLOAT");
   // Colour sets are stored only by vertex_light / face_light.
   if (p.color_sets != 1 && (p.gouraud || p.flat))
     d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
@@ -248,9 +250,11 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)",
                             kMeshKnob);
   if (p.textures)
-    add_buffer<float>(p, "tex_texels", std::size_t(p.texture_texels) * 4,
-                      "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles",
-                      "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
+    add_buffer<std::uint32_t>(p, "tex_texels", std::size_t(p.texture_texels) * texture_texel_words(p.texture_float),
+                              p.texture_float
+                                  ? "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles"
+                                  : "the textures' mip pyramids, linear RGBA 16-bit unorm in 4x4-texel tiles",
+                              "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
   if (n.vtx_colors)
     add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)",
                       std::string(kMeshKnob) + " x shadowed lights");
@@ -337,6 +341,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   p.perspective_correct = scene.render.perspective_correct;
   p.textures = scene_has_textures(scene) && p.aov_code == CLR_AOV_COLOR;
   p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
+  p.texture_float = p.textures && texture_texels_are_float(scene);
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
   if (p.aov_code == CLR_AOV_TRIANGLE_ID)

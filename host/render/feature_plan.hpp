@@ -45,6 +45,7 @@ struct FeaturePlan {
   // Some material has a texture map (CLR_HAS_TEXTURES; untextured scenes compile no texture code).
   bool textures = false;
   std::uint64_t texture_texels = 0; // the tiled pyramids' texels (render/texture_upload.hpp)
+  bool texture_float = false;       // texels as floats (an HDR texture), else 16-bit unorm
   // False for the geometric AOVs (normal, depth, albedo, triangle-id): no
   // light, shadow or per-vertex/per-face lighting is planned for them.
   bool lit = true;

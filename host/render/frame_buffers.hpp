@@ -31,7 +31,7 @@ struct SceneBuffers {
   DeviceBuffer<clr_MaterialMaps> mat_maps{"mat_maps"};
   DeviceBuffer<clr_Texture> textures{"textures"};
   DeviceBuffer<clr_TexLevel> tex_levels{"tex_levels"};
-  DeviceBuffer<float> tex_texels{"tex_texels"};
+  DeviceBuffer<std::uint32_t> tex_texels{"tex_texels"};
   std::uint32_t vertex_stride = 0, block_count = 0, tri_count = 0, tri_stride = 0;
   void report(std::vector<AllocatedBuffer>& out) const;
 };

@@ -1,6 +1,8 @@
 #include "render/texture_upload.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace clr {
@@ -30,6 +32,16 @@ std::uint32_t filter_code(TextureFilter f) {
 
 std::uint32_t wrap_code(TextureWrap w) {
   return w == TextureWrap::clamp ? CLR_WRAP_CLAMP : w == TextureWrap::mirror ? CLR_WRAP_MIRROR : CLR_WRAP_REPEAT;
+}
+
+// RGBA in [0, 1] as 16-bit unsigned normalised channels, r and g in the
+// first word, b and a in the second (low half first), rounded to nearest.
+void encode_unorm16(const glm::vec4& v, std::uint32_t* dst) {
+  std::uint32_t code[4];
+  for (int c = 0; c < 4; ++c)
+    code[c] = std::uint32_t(std::lround(double(v[c]) * 65535.0));
+  dst[0] = code[0] | code[1] << 16;
+  dst[1] = code[2] | code[3] << 16;
 }
 
 // The materials some object's triangle uses.
@@ -86,6 +98,15 @@ clr_MaterialMaps device_material_maps(const MaterialMaps& maps, const Render& re
   return d;
 }
 
+bool texture_texels_are_float(const Scene& scene) {
+  for (const TextureImage* t : scene_textures(scene))
+    for (const TextureImage::Level& l : t->levels)
+      for (const glm::vec4& v : l.texels)
+        if (glm::any(glm::lessThan(v, glm::vec4(0.0f))) || glm::any(glm::greaterThan(v, glm::vec4(1.0f))))
+          return true;
+  return false;
+}
+
 TextureArrays build_texture_arrays(const Scene& scene) {
   TextureArrays a;
   const std::vector<const TextureImage*> images = scene_textures(scene);
@@ -95,7 +116,9 @@ TextureArrays build_texture_arrays(const Scene& scene) {
                              " texels with their mip levels, over the renderer's limit of 2^30");
   for (const Material& m : scene.materials)
     a.mat_maps.push_back(device_material_maps(m.maps, scene.render, images));
-  a.texels.assign(std::size_t(texels) * 4, 0.0f);
+  a.float_texels = texture_texels_are_float(scene);
+  const std::uint32_t words = texture_texel_words(a.float_texels);
+  a.texels.assign(std::size_t(texels) * words, 0u);
   std::uint64_t offset = 0;
   for (const TextureImage* t : images) {
     const TextureImage::Level& base = t->levels.front();
@@ -107,9 +130,12 @@ TextureArrays build_texture_arrays(const Scene& scene) {
       for (int y = 0; y < l.height; ++y)
         for (int x = 0; x < l.width; ++x) {
           const glm::vec4& v = l.texels[std::size_t(y) * std::size_t(l.width) + std::size_t(x)];
-          float* dst = a.texels.data() + 4 * (offset + tiled_texel_index(std::uint32_t(x), std::uint32_t(y), tx));
-          for (int c = 0; c < 4; ++c)
-            dst[c] = v[c];
+          std::uint32_t* dst =
+              a.texels.data() + words * (offset + tiled_texel_index(std::uint32_t(x), std::uint32_t(y), tx));
+          if (a.float_texels)
+            std::memcpy(dst, &v[0], 4 * sizeof(float));
+          else
+            encode_unorm16(v, dst);
         }
       offset += level_texels(l);
     }

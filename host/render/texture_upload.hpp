@@ -18,8 +18,19 @@ struct TextureArrays {
   std::vector<clr_MaterialMaps> mat_maps; // one per Scene::materials entry
   std::vector<clr_Texture> textures;      // each distinct image once
   std::vector<clr_TexLevel> levels;
-  std::vector<float> texels; // 4 per texel, levels padded to whole tiles
+  bool float_texels = false;         // the texel format (texture_texels_are_float)
+  std::vector<std::uint32_t> texels; // texture_texel_words per texel, levels padded to whole tiles
 };
+
+// True when a texel of a texture the scene uses lies outside [0, 1] (an HDR
+// image): then every texel is 4 floats (the plan's CLR_TEX_FLOAT), else RGBA
+// 16-bit unorm, 2 words (a quarter of the shuffles and half the bytes per lookup).
+bool texture_texels_are_float(const Scene& scene);
+
+// 32-bit words per texel of each format.
+inline std::uint32_t texture_texel_words(bool float_texels) {
+  return float_texels ? 4 : 2;
+}
 
 // True when a material some object uses has a texture map (the plan's CLR_HAS_TEXTURES).
 bool scene_has_textures(const Scene& scene);
@@ -27,7 +38,7 @@ bool scene_has_textures(const Scene& scene);
 // The distinct images the materials objects use name, in first-use order.
 std::vector<const TextureImage*> scene_textures(const Scene& scene);
 
-// Texels (4 floats each) the layout takes for the scene's textures, padding included.
+// Texels the layout takes for the scene's textures, padding included.
 std::uint64_t texture_texel_count(const Scene& scene);
 
 // Throws std::runtime_error when the texel array would pass the 32-bit texel

@@ -10,7 +10,7 @@
 /* rgba = texture_sample(tex[i], uv[i], derivatives[i]); `in` holds u, v,
  * du/dx, dv/dx, du/dy, dv/dy as 6 arrays of n; `out` r, g, b, a as 4. */
 __kernel void texture_sample_probe(__global const clr_Texture* textures, __global const clr_TexLevel* tex_levels,
-                                   __global const float* tex_texels, __global const uint* tex, __global const float* in,
+                                   __global const uint* tex_texels, __global const uint* tex, __global const float* in,
                                    uint n, uint wrap, uint filter, uint aniso, __global float* out) {
   uint block = get_global_id(0);
   if (block * CLR_LANES >= n)
@@ -31,8 +31,8 @@ __kernel void texture_sample_probe(__global const clr_Texture* textures, __globa
  * holds u, du/dx, du/dy, v, dv/dx, dv/dy as 6 arrays of n. */
 __kernel void uv_probe(__global const uint4* tris, __global const clr_ObjectXform* xforms, __global const float* vtx,
                        uint vtx_stride, __global const float4* tri_normal, __global const uint* tri_material,
-                       __global const float* vtx_uvs, __global const uint* tri, __global const float* pos, uint n,
-                       __global float* out) {
+                       __global const float* vtx_uvs, __global const clr_MaterialMaps* mat_maps,
+                       __global const uint* tri, __global const float* pos, uint n, __global float* out) {
   uint block = get_global_id(0);
   if (block * CLR_LANES >= n)
     return;
@@ -44,6 +44,7 @@ __kernel void uv_probe(__global const uint4* tris, __global const clr_ObjectXfor
   in.tri_normal = tri_normal;
   in.tri_material = tri_material;
   in.uvs = vtx_uvs;
+  in.mat_maps = mat_maps;
   TriLanes L = tri_lanes(vload16(block, tri), (int16)0, vload16(block, pos), vload16(block, pos + n), &in);
   for (int c = 0; c < 2; ++c) {
     float16 x, dx, dy;

@@ -105,7 +105,8 @@ protected:
     }
     DeviceBuffer<clr_Texture> textures("textures");
     DeviceBuffer<clr_TexLevel> levels("levels");
-    DeviceBuffer<float> texels("texels"), b_in("in"), b_out("out");
+    DeviceBuffer<float> b_in("in"), b_out("out");
+    DeviceBuffer<std::uint32_t> texels("texels");
     DeviceBuffer<std::uint32_t> tex("tex");
     upload(textures, a.textures);
     upload(levels, a.levels);
@@ -114,7 +115,9 @@ protected:
     ids.resize(n, 0u);
     upload(tex, ids);
     b_out.reserve(ctx(), 4 * n);
-    cl::Kernel k = cache().kernel("probe/texture_probe.cl", {}, "texture_sample_probe");
+    const std::vector<std::string> format =
+        a.float_texels ? std::vector<std::string>{"CLR_TEX_FLOAT"} : std::vector<std::string>{};
+    cl::Kernel k = cache().kernel("probe/texture_probe.cl", format, "texture_sample_probe");
     set_args(k, textures.buffer(), levels.buffer(), texels.buffer(), tex.buffer(), b_in.buffer(), cl_uint(n), wrap,
              filter, aniso, b_out.buffer());
     Launcher l(queue());
@@ -241,6 +244,11 @@ protected:
     DeviceBuffer<float> b_vtx("vtx"), b_uvs("uvs"), b_pos("pos"), b_out("out");
     DeviceBuffer<cl_float4> normals("tri_normal");
     DeviceBuffer<std::uint32_t> mats("tri_material"), tri("tri");
+    DeviceBuffer<clr_MaterialMaps> maps("mat_maps");
+    clr_MaterialMaps textured{}; // material 0 has a map_kd: tri_lanes interpolates its coordinates
+    textured.tex[CLR_MAP_KD] = 0;
+    textured.tex[CLR_MAP_KS] = textured.tex[CLR_MAP_KE] = textured.tex[CLR_MAP_D] = CLR_NO_TEXTURE;
+    upload(maps, {textured});
     upload(tris, {cl_uint4{{0, 1, 2, 0}}});
     upload(xforms, {x});
     upload(b_vtx, vtx);
@@ -252,7 +260,7 @@ protected:
     b_out.reserve(ctx(), 6 * n);
     cl::Kernel k = cache().kernel("probe/texture_probe.cl", {}, "uv_probe");
     set_args(k, tris.buffer(), xforms.buffer(), b_vtx.buffer(), stride, normals.buffer(), mats.buffer(), b_uvs.buffer(),
-             tri.buffer(), b_pos.buffer(), cl_uint(n), b_out.buffer());
+             maps.buffer(), tri.buffer(), b_pos.buffer(), cl_uint(n), b_out.buffer());
     Launcher l(queue());
     l.launch("probe", k, cl::NDRange(n / CLR_LANES), cl::NDRange(1));
     l.collect();
