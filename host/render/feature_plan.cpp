@@ -90,6 +90,8 @@ std::vector<std::string> alpha_mask_defines(const FeaturePlan& p, bool camera) {
   std::vector<std::string> d = {"CLR_ALPHA_MASK"};
   if (p.textures)
     d.push_back("CLR_HAS_TEXTURES"); // masks sample map_d
+  if (p.texture_float)
+    d.push_back("CLR_TEX_FLOAT");
   if (camera && !p.perspective_correct)
     d.push_back("CLR_SCREEN_LINEAR");
   return d;
@@ -126,6 +128,8 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
     d.push_back("CLR_SCREEN_LINEAR");
   if (p.textures) // before the return: the albedo AOV samples map_kd
     d.push_back("CLR_HAS_TEXTURES");
+  if (p.texture_float)
+    d.push_back("CLR_TEX_FLOAT");
   if (!p.lit)
     return d; // geometric AOVs read no shading model's code
   if (p.phong)
@@ -288,9 +292,11 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)",
                             kMeshKnob);
   if (p.textures)
-    add_buffer<float>(p, "tex_texels", std::size_t(p.texture_texels) * 4,
-                      "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles",
-                      "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
+    add_buffer<std::uint32_t>(p, "tex_texels", std::size_t(p.texture_texels) * texture_texel_words(p.texture_float),
+                              p.texture_float
+                                  ? "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles"
+                                  : "the textures' mip pyramids, linear RGBA 16-bit unorm in 4x4-texel tiles",
+                              "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
   if (n.vtx_colors)
     add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)",
                       std::string(kMeshKnob) + " x shadowed lights");
@@ -379,6 +385,7 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   p.textures = scene_has_textures(scene) && p.aov_code != CLR_AOV_NORMAL && p.aov_code != CLR_AOV_DEPTH &&
                p.aov_code != CLR_AOV_SHADOW && p.aov_code != CLR_AOV_TRIANGLE_ID;
   p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
+  p.texture_float = p.textures && texture_texels_are_float(scene);
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
   if (p.aov_code == CLR_AOV_TRIANGLE_ID)
