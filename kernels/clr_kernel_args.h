@@ -113,7 +113,7 @@
   BUF(const clr_MaterialMaps, mask_mat_maps)                                                                           \
   BUF(const clr_Texture, mask_textures)                                                                                \
   BUF(const clr_TexLevel, mask_tex_levels)                                                                             \
-  BUF(const float, mask_tex_texels)
+  BUF(const uint, mask_tex_texels)
 
 /* ---- shading ------------------------------------------------------------ */
 /* Everything the shading of a sample reads (lib/shade_sample.clh). */
