@@ -117,8 +117,9 @@ TEST(Cutouts, HolesInThePanelAndItsShadowMatchTheReference) {
       through_shadow += obj == 0 && brighter;
       ref_through_panel += obj == 1 && ref_changed;
       ref_through_shadow += obj == 0 && ref_changed;
-      if (obj == 0 && !brighter) // elsewhere on the floor the shadow is the solid panel's
+      if (obj == 0 && !brighter) { // elsewhere on the floor the shadow is the solid panel's
         ASSERT_LT(max_channel_difference(got, solid, x, y), 1e-6f) << x << ", " << y;
+      }
     }
   std::printf("holes: %d pixels in the panel (reference %d), %d in its shadow (reference %d)\n", through_panel,
               ref_through_panel, through_shadow, ref_through_shadow);

@@ -79,7 +79,8 @@ protected:
     dm.alpha = m.alpha;
     dm.alpha_cutoff = m.masked() ? m.alpha_cutoff : 0.0f;
     DeviceBuffer<cl_uint4> tris("tris");
-    DeviceBuffer<float> b_vtx("vtx"), b_uvs("uvs"), texels("texels");
+    DeviceBuffer<float> b_vtx("vtx"), b_uvs("uvs");
+    DeviceBuffer<std::uint32_t> texels("texels");
     DeviceBuffer<std::uint32_t> tri_material("tri_material");
     DeviceBuffer<clr_Material> mats("mats");
     DeviceBuffer<clr_MaterialMaps> mat_maps("mat_maps");
@@ -94,10 +95,12 @@ protected:
     upload(mat_maps, a.mat_maps);
     upload(textures, a.textures.empty() ? std::vector<clr_Texture>(1) : a.textures);
     upload(levels, a.levels.empty() ? std::vector<clr_TexLevel>(1) : a.levels);
-    upload(texels, a.texels.empty() ? std::vector<float>(4) : a.texels);
+    upload(texels, a.texels.empty() ? std::vector<std::uint32_t>(4) : a.texels);
     keep.reserve(ctx(), std::size_t(kWidth) * kHeight);
-    cl::Kernel k =
-        cache().kernel("probe/alpha_mask_probe.cl", {"CLR_ALPHA_MASK", "CLR_HAS_TEXTURES"}, "alpha_mask_probe");
+    std::vector<std::string> defines = {"CLR_ALPHA_MASK", "CLR_HAS_TEXTURES"};
+    if (a.float_texels)
+      defines.push_back("CLR_TEX_FLOAT");
+    cl::Kernel k = cache().kernel("probe/alpha_mask_probe.cl", defines, "alpha_mask_probe");
     const kargs::alpha_mask_inputs in{.mask_tris = tris,
                                       .mask_vtx = b_vtx,
                                       .mask_vtx_stride = stride,

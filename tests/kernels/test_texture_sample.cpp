@@ -321,8 +321,9 @@ TEST_F(FloorUvTest, MipLevelFollowsTheAnalyticFootprint) {
     const double lambda = std::log2(std::max(rx, ry));
     EXPECT_NEAR(tri[i].x, std::clamp(lambda, 0.0, 8.0), 2e-3) << "sample " << i << " footprint " << rx << " x " << ry;
     const double n = probe_count(rx, ry, 16);
-    if (std::abs(std::max(rx, ry) / std::min(rx, ry) - std::round(std::max(rx, ry) / std::min(rx, ry))) > 1e-3)
+    if (std::abs(std::max(rx, ry) / std::min(rx, ry) - std::round(std::max(rx, ry) / std::min(rx, ry))) > 1e-3) {
       EXPECT_NEAR(an[i].x, std::clamp(std::log2(std::max(rx, ry) / n), 0.0, 8.0), 2e-3) << "sample " << i;
+    }
     clamped += lambda > 8;
     between += lambda > 0.5 && lambda < 7.5;
   }
