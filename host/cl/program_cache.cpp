@@ -168,11 +168,9 @@ ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std
 }
 
 ProgramCache::~ProgramCache() {
-  try {
-    save_pending_binaries(); // programs no frame has run (a caller that only builds, or a failed render)
-  } catch (const std::exception&) {
-    // The cache is an optimisation; save_binary reports its own failures.
-  }
+  // Pending binaries are not saved here: a cache held in a static is
+  // destroyed at exit, after the runtime's compiler (LLVM, loaded with the
+  // platform) has destroyed its own statics, and writing a binary compiles.
   const fs::path& pocl = runtime_cache_state().dir;
   if (pocl.empty())
     return;

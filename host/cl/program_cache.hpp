@@ -47,9 +47,9 @@ public:
   // `clraster warm` filled for every user of the machine (default_shared_dir()).
   ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines = {},
                std::filesystem::path shared_dir = {});
-  // Saves the binaries still pending (save_pending_binaries), then seals what
-  // the runtime added to its (owned) cache while this one was in use, so the
-  // next process checks those files by content, not only by form.
+  // Seals what the runtime added to its (owned) cache while this one was in
+  // use, so the next process checks those files by content, not only by form.
+  // Binaries still pending are not written (see save_pending_binaries).
   ~ProgramCache();
   ProgramCache(const ProgramCache&) = delete;
   ProgramCache& operator=(const ProgramCache&) = delete;
@@ -62,7 +62,8 @@ public:
   // by then the runtime has compiled each launched kernel for its work-group
   // size (PoCL: 0.5-1 s per kernel, inside the first frame), and PoCL's
   // binary carries those compiled kernels, so a process that loads the binary
-  // into an empty runtime cache compiles nothing at all.
+  // into an empty runtime cache compiles nothing at all. A caller that builds
+  // programs without the renderer calls it itself before it is done.
   void save_pending_binaries();
 
   cl::Program& program(const std::string& file, const std::vector<std::string>& defines);

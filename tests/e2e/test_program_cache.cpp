@@ -300,6 +300,7 @@ TEST(ProgramCache, ChangedKernelSourceBuildsAgainAndTheOriginalStaysCached) {
   {
     ProgramCache c(device(), dir);
     c.program("clear.cl", {});
+    c.save_pending_binaries(); // what the renderer does after a frame
     EXPECT_EQ(c.stats().built_from_source, 1);
   }
   ASSERT_EQ(cache_files(dir).size(), 1u);
@@ -313,6 +314,7 @@ TEST(ProgramCache, ChangedKernelSourceBuildsAgainAndTheOriginalStaysCached) {
     ASSERT_TRUE(patch.ok());
     ProgramCache c(device(), dir);
     c.kernel("clear.cl", {}, "clear_u32");
+    c.save_pending_binaries();
     EXPECT_EQ(c.stats().built_from_source, 1) << "changed source: built, not loaded";
     EXPECT_EQ(c.stats().loaded_from_disk, 0);
   }
@@ -330,6 +332,7 @@ TEST(ProgramCache, ChangedIncludedHeaderChangesTheKeyOfEveryIncluder) {
   {
     ProgramCache c(device(), dir);
     c.program("raster.cl", {});
+    c.save_pending_binaries();
   }
   std::size_t before = cache_files(dir).size();
   std::string expanded = expand_kernel_source("raster.cl");
@@ -402,6 +405,7 @@ TEST(ProgramCache, ForeignBinaryUnderAProgramsNameIsNotTrusted) {
     ProgramCache c(device(), dir);
     c.program("clear.cl", {});
     c.program("output.cl", {});
+    c.save_pending_binaries();
   }
   std::vector<fs::path> files = cache_files(dir);
   ASSERT_EQ(files.size(), 2u);
