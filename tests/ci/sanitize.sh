@@ -31,6 +31,8 @@ status=0
 for t in "$@"; do
   opts=halt_on_error=1:detect_leaks=1
   echo "sanitize: running $t (ASAN_OPTIONS=$opts)"
-  (cd "$src" && ASAN_OPTIONS=$opts "$work/$t" --gtest_brief=1) || status=1
+  # BuildLog.* compiles every planned program with PoCL, whose compiler
+  # ASan does not instrument (the normal run checks its log): 60 s less.
+  (cd "$src" && ASAN_OPTIONS=$opts GTEST_FILTER='-BuildLog.*' "$work/$t" --gtest_brief=1) || status=1
 done
 exit $status
