@@ -33,6 +33,13 @@ find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
 add_library(clraster_oiio INTERFACE)
 target_include_directories(clraster_oiio INTERFACE ${OIIO_INCLUDE_DIR})
 target_link_libraries(clraster_oiio INTERFACE ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})
+# xxHash (Debian libxxhash-dev): the digests of a sequence's manifest (the same
+# XXH64 that OpenImageIO carries, so older manifests still match).
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(XXHASH_LIBRARY xxhash REQUIRED)
+add_library(clraster_xxhash INTERFACE)
+target_include_directories(clraster_xxhash INTERFACE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(clraster_xxhash INTERFACE ${XXHASH_LIBRARY})
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # assimp (Debian libassimp-dev): glTF 2.0 and PLY meshes and scenes (docs/formats.md

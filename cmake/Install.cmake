@@ -1,6 +1,7 @@
 # The installed C++ package: `cmake --install build --prefix P` puts
 #   P/lib/libclraster.so.0.x (SONAME libclraster.so.0)  the renderer, kernels embedded
 #   P/lib/libclraster_compare.so.0.x                    image metrics (the CLI's compare)
+#   P/lib/libclraster_image_oiio.so                     image files (OpenImageIO), loaded on first use
 #   P/include/clraster/*.hpp                            the public interface
 #   P/bin/clraster                                      the command line
 #   P/lib/cmake/clraster/                               find_package(clraster CONFIG) -> clraster::clraster
@@ -12,7 +13,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(clraster_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/clraster")
-install(TARGETS clraster_renderer clraster_compare EXPORT clrasterTargets
+install(TARGETS clraster_renderer clraster_compare clraster_image_oiio EXPORT clrasterTargets
         LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT runtime NAMELINK_COMPONENT development)
 install(TARGETS clraster RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/clraster" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"

@@ -6,6 +6,9 @@
 #   clraster_reference the exact ray-cast reference renderer (Embree)
 #   clraster_compare   image comparison: RMSE, PSNR, SSIM, FLIP
 #   clraster           the command-line front end over the three
+#   clraster_image_oiio the image-file plugin (OpenImageIO), dlopen'ed by the
+#                      renderer on its first image read or write
+#                      (image/image_plugin.hpp says why)
 #   clraster_internal  the host/ and kernels/ headers with what they need, for
 #                      in-tree code that reaches inside (the CLI, tests, bench)
 add_library(clraster_internal INTERFACE)
@@ -14,7 +17,7 @@ target_compile_definitions(clraster_internal INTERFACE CL_HPP_TARGET_OPENCL_VERS
                            CL_HPP_MINIMUM_OPENCL_VERSION=200 CL_HPP_ENABLE_EXCEPTIONS
                            CLR_WITH_SHADOWS=$<BOOL:${CLRASTER_WITH_SHADOWS}>
                            CLR_WITH_TRANSPARENCY=$<BOOL:${CLRASTER_WITH_TRANSPARENCY}>)
-target_link_libraries(clraster_internal INTERFACE OpenCL::OpenCL glm::glm clraster_oiio nlohmann_json::nlohmann_json
+target_link_libraries(clraster_internal INTERFACE OpenCL::OpenCL glm::glm nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader Threads::Threads)
 
 file(GLOB_RECURSE renderer_sources CONFIGURE_DEPENDS scene/*.cpp cl/*.cpp render/*.cpp passes/*.cpp image/*.cpp)
@@ -41,6 +44,19 @@ target_include_directories(clraster_renderer PUBLIC "$<BUILD_INTERFACE:${PROJECT
                                                     "$<INSTALL_INTERFACE:include>")
 target_link_libraries(clraster_renderer PUBLIC glm::glm PRIVATE clraster_internal clraster_warnings assimp::assimp)
 
+# Beside the renderer library in every tree (build/host/, PREFIX/lib/, the
+# Python package), where image_plugin.cpp looks for it; not versioned: it is
+# loaded by the library of its own build only.
+add_library(clraster_image_oiio MODULE plugins/image_oiio.cpp)
+add_library(clraster::image_oiio ALIAS clraster_image_oiio)
+set_target_properties(clraster_image_oiio PROPERTIES EXPORT_NAME image_oiio LIBRARY_OUTPUT_DIRECTORY
+                      "$<TARGET_FILE_DIR:clraster_renderer>" CXX_VISIBILITY_PRESET hidden)
+target_include_directories(clraster_image_oiio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(clraster_image_oiio PRIVATE clraster_oiio clraster_warnings)
+target_link_libraries(clraster_renderer PRIVATE ${CMAKE_DL_LIBS})
+# Whatever links the renderer can read and write images as soon as it is built.
+add_dependencies(clraster_renderer clraster_image_oiio)
+
 file(GLOB_RECURSE reference_sources CONFIGURE_DEPENDS reference/*.cpp)
 add_library(clraster_reference STATIC ${reference_sources})
 target_link_libraries(clraster_reference PUBLIC clraster_renderer PRIVATE clraster_internal clraster_warnings embree)
@@ -58,6 +74,7 @@ add_executable(clraster cli/main.cpp cli/bench_command.cpp cli/sequence.cpp cli/
 set_target_properties(clraster PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(clraster PRIVATE clraster_renderer clraster_reference clraster_compare clraster_internal
                       clraster_warnings)
+target_link_libraries(clraster PRIVATE clraster_xxhash)
 target_compile_definitions(clraster PRIVATE CLRASTER_VERSION="${PROJECT_VERSION}")
 if(CLRASTER_MPI)
   target_link_libraries(clraster PRIVATE MPI::MPI_CXX)

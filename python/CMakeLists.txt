@@ -35,3 +35,5 @@ set_target_properties(_clraster PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS _clraster LIBRARY DESTINATION clraster)
 install(FILES "$<TARGET_FILE:clraster::clraster>" DESTINATION clraster RENAME libclraster.so.0)
 install(FILES "$<TARGET_FILE:clraster::compare>" DESTINATION clraster RENAME libclraster_compare.so.0)
+# Image files: the library loads this plugin from its own directory.
+install(FILES "$<TARGET_FILE:clraster::image_oiio>" DESTINATION clraster)

@@ -10,7 +10,7 @@ set -eu
 pkgs=(
   cmake make g++ clang git python3 python3-numpy python3-matplotlib python3-venv python3-dev
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
-  libglm-dev libopenimageio-dev openimageio-tools fonts-dejavu-core
+  libglm-dev libopenimageio-dev openimageio-tools libxxhash-dev fonts-dejavu-core
   nlohmann-json3-dev libtinyobjloader-dev libcli11-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libembree-dev assimp-testmodels libclang-rt-14-dev valgrind clang-format ffmpeg

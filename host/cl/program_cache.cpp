@@ -172,7 +172,13 @@ ProgramCache::~ProgramCache() {
   // destroyed at exit, after the runtime's compiler (LLVM, loaded with the
   // platform) has destroyed its own statics, and writing a binary compiles.
   const fs::path& pocl = runtime_cache_state().dir;
-  if (pocl.empty())
+  // The runtime writes new files only for programs built from source or
+  // unpacked from the shared cache (the user's own binaries carry their
+  // kernels, so loading them compiles nothing): otherwise the seal is as the
+  // start-up check left it, and walking the whole cache again (0.1-0.4 s
+  // for thousands of programs) is saved. A file the runtime does write in
+  // such a process is checked by its structure at the next start instead.
+  if (pocl.empty() || (stats_.built_from_source == 0 && stats_.loaded_from_shared == 0))
     return;
   try {
     check_pocl_cache(pocl, pocl.parent_path() / "pocl.seal");

@@ -14,6 +14,7 @@
 #include "clraster/clraster.hpp"
 #include "compare/compare_command.hpp"
 #include "image/atomic_file.hpp"
+#include "image/image_plugin.hpp"
 #include "image/message_text.hpp"
 #include "image/render_output.hpp"
 #include "reference/reference_command.hpp"
@@ -93,6 +94,9 @@ void check_video_request(const RenderArgs& a, const clr::sequence::SequenceOptio
 }
 
 int run_render(const RenderArgs& a) {
+  // Every render writes an image: the image plugin loads beside the scene
+  // parsing and the cache check instead of after the frame.
+  clr::image_plugin::start_loading();
   std::vector<std::string> overrides = a.overrides;
   if (a.width > 0) // 0: not given (the option itself refuses 0 and below)
     overrides.push_back("image.width=" + std::to_string(a.width));

@@ -5,7 +5,6 @@
 #include "image/message_text.hpp"
 #include "image/render_output.hpp"
 
-#include <OpenImageIO/hash.h>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -20,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
+#include <xxhash.h>
 
 namespace clr::sequence {
 namespace {
@@ -162,7 +162,7 @@ std::string file_hash(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   char hex[24];
-  std::snprintf(hex, sizeof hex, "%016llx", OIIO::xxhash::XXH64(bytes.data(), bytes.size(), 0));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH64(bytes.data(), bytes.size(), 0)));
   return std::string("xxh64:") + hex;
 }
 

@@ -1,15 +1,15 @@
 // Consumes float pixel arrays (or files) and produces image files (or
-// FloatImages) via OpenImageIO. Images are encoded in memory (OpenImageIO's
-// IOProxy) and written with write_file_atomically: OpenImageIO's own file
-// writers do not report every failed write (a PNG on a full disk "succeeded"
-// as a truncated file), so no OpenImageIO writer ever touches a file.
+// FloatImages) via the OpenImageIO plugin (image/image_plugin.hpp). Images
+// are encoded in memory (OpenImageIO's IOProxy) and written with
+// write_file_atomically: OpenImageIO's own file writers do not report every
+// failed write (a PNG on a full disk "succeeded" as a truncated file), so no
+// OpenImageIO writer ever touches a file.
 #include "image/image_write.hpp"
 
 #include "image/atomic_file.hpp"
 #include "image/message_text.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "image/image_plugin.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -52,34 +52,18 @@ std::vector<unsigned char> to_unorm8(const float* pixels, std::size_t count, int
 
 } // namespace
 
-static std::unique_ptr<OIIO::ImageOutput> memory_writer(const std::filesystem::path& path) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out)
-    fail(path, "no image format for extension '" + shorten_for_message(path.extension().string()) + "'");
-  if (!out->supports("ioproxy"))
-    fail(path, std::string("the ") + out->format_name() +
-                   " writer cannot encode in memory, so it cannot be written "
-                   "safely (use .png, .exr, .tif, .jpg, .bmp, .hdr, ...)");
-  return out;
-}
-
 void check_image_format(const std::filesystem::path& path) {
-  memory_writer(path);
+  if (const std::string why = image_plugin::image_codec().check_encodable(path.string()); !why.empty())
+    fail(path, shorten_for_message(why, kMaxMessageChars));
 }
 
 std::string encode_image(const std::filesystem::path& path, int width, int height, int channels, PixelType type,
                          const void* pixels) {
-  auto out = memory_writer(path);
-  const OIIO::TypeDesc format = type == PixelType::uint8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  out->set_ioproxy(&memory);
-  const OIIO::ImageSpec spec(width, height, channels, format);
-  const bool ok = out->open(path.string(), spec) && out->write_image(format, pixels);
-  const bool closed = out->close();
-  if (!ok || !closed)
-    fail(path, "encoding failed: " + out->geterror());
-  return std::string(bytes.begin(), bytes.end());
+  std::string bytes, error;
+  if (!image_plugin::image_codec().encode(path.string(), width, height, channels, type == PixelType::float32, pixels,
+                                          bytes, error))
+    fail(path, shorten_for_message(error, kMaxMessageChars));
+  return bytes;
 }
 
 bool is_float_format(const std::filesystem::path& path) {
@@ -120,15 +104,15 @@ FloatImage read_image(const std::filesystem::path& path) {
     fail_read(path, "it is " + kind + ", not an image file"); // a FIFO would block OpenImageIO forever
   if (::access(path.c_str(), R_OK) != 0)
     fail_read(path, std::strerror(errno));
-  auto in = OIIO::ImageInput::open(path.string());
+  std::string error;
+  std::unique_ptr<image_plugin::ImageReader> in = image_plugin::image_codec().open(path.string(), error);
   if (!in)
-    fail_read(path, "not an image OpenImageIO can read (" + OIIO::geterror() + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  FloatImage image{spec.width, spec.height, spec.nchannels, {}};
+    fail_read(path, "not an image OpenImageIO can read (" + error + ")");
+  const image_plugin::ImageHeader header = in->header();
+  FloatImage image{header.width, header.height, header.channels, {}};
   image.pixels.resize(image.pixel_count() * static_cast<std::size_t>(image.channels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    fail_read(path, in->geterror());
-  in->close();
+  if (!in->read_pixels(image.pixels.data()))
+    fail_read(path, in->error());
   return image;
 }
 

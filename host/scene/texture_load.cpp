@@ -1,9 +1,10 @@
 #include "scene/texture_load.hpp"
 
+#include "image/image_plugin.hpp"
+
 #include "scene/scene_error.hpp"
 #include "scene/scene_text.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -116,25 +117,32 @@ std::shared_ptr<const TextureImage> load_texture(const std::filesystem::path& fi
     fail(std::strerror(errno));
   if (std::filesystem::file_size(file, ec) == 0)
     fail("the file is empty");
-  auto in = OIIO::ImageInput::open(file.string());
+  const image_plugin::ImageCodec* codec = nullptr;
+  try {
+    codec = &image_plugin::image_codec();
+  } catch (const std::runtime_error& e) {
+    fail(e.what()); // named by the scene file and key like any texture fault
+  }
+  std::string error;
+  std::unique_ptr<image_plugin::ImageReader> in = codec->open(file.string(), error);
   if (!in)
-    fail("not an image OpenImageIO can read (" + one_line(OIIO::geterror()) + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    fail("not an image OpenImageIO can read (" + one_line(error) + ")");
+  const image_plugin::ImageHeader spec = in->header();
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
     fail("the image has no pixels");
   if (spec.width > kMaxTextureSide || spec.height > kMaxTextureSide || spec.depth > 1)
     fail(std::to_string(spec.width) + " x " + std::to_string(spec.height) + " is over the limit of " +
          std::to_string(kMaxTextureSide) + " texels per side");
-  const int channels = spec.nchannels;
+  const int channels = spec.channels;
   std::vector<float> pixels(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
   bool read = false;
   {
     QuietStderr quiet;
-    read = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
+    read = in->read_pixels(pixels.data());
   }
   if (!read)
-    fail("cannot read its pixels (" + one_line(in->geterror()) + ")");
-  const bool srgb = role == TextureRole::colour && spec.format.basetype == OIIO::TypeDesc::UINT8;
+    fail("cannot read its pixels (" + one_line(in->error()) + ")");
+  const bool srgb = role == TextureRole::colour && spec.eight_bit;
   TextureImage::Level base{spec.width, spec.height, {}};
   base.texels.resize(std::size_t(spec.width) * std::size_t(spec.height));
   for (std::size_t i = 0; i < base.texels.size(); ++i) {

@@ -5,10 +5,10 @@
 // "terms" scenes are free of NaN/Inf and the four single-term images add up
 // to the full model.
 #include "clraster/clraster.hpp"
+#include "image/image_write.hpp"
 #include "support/reference_compare.hpp"
 #include "support/test_paths.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,19 +36,12 @@ struct Pixels {
 };
 
 Pixels read_pixels(const fs::path& path) {
-  Pixels p;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in)
-    return p;
-  const OIIO::ImageSpec& spec = in->spec();
-  p.w = spec.width;
-  p.h = spec.height;
-  p.channels = spec.nchannels;
-  p.v.resize(std::size_t(p.w) * p.h * p.channels);
-  if (!in->read_image(0, 0, 0, p.channels, OIIO::TypeDesc::FLOAT, p.v.data()))
-    p = Pixels{};
-  in->close();
-  return p;
+  try {
+    FloatImage image = read_image(path);
+    return Pixels{image.width, image.height, image.channels, std::move(image.pixels)};
+  } catch (const std::runtime_error&) {
+    return Pixels{}; // the caller's size check fails and names the file
+  }
 }
 
 std::string quoted(const fs::path& p) {

@@ -3,13 +3,13 @@
 // metallic-roughness mapping, alpha modes, lights and cameras, PLY normals
 // and colours, and one-line errors for broken files. Every file is written
 // by the test (tests/support/model_files.hpp).
+#include "image/image_write.hpp"
 #include "scene/mesh_assimp.hpp"
 #include "scene/mesh_load.hpp"
 
 #include "scene_test_util.hpp"
 #include "support/model_files.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -196,13 +196,8 @@ TEST(SceneGltf, BaseColourMapIsReadAndAMissingOneIsAWarning) {
   EXPECT_FALSE(missing.materials.at(0).maps.kd);
   const fs::path dir = test::test_scratch("present");
   const fs::path gltf = write_gltf(dir, b);
-  {
-    auto out = OIIO::ImageOutput::create((dir / "tex.png").string());
-    const unsigned char grey = 255; // 1 x 1, 8-bit
-    ASSERT_TRUE(out && out->open((dir / "tex.png").string(), OIIO::ImageSpec(1, 1, 1, OIIO::TypeDesc::UINT8)) &&
-                out->write_image(OIIO::TypeDesc::UINT8, &grey));
-    out->close();
-  }
+  const float white = 1.0f;
+  write_image(dir / "tex.png", 1, 1, 1, &white); // 1 x 1, 8-bit grey 255
   const MeshData present = load(gltf);
   EXPECT_TRUE(present.warnings.empty()) << present.warnings.at(0);
   ASSERT_TRUE(present.materials.at(0).maps.kd);

@@ -2,6 +2,7 @@
 // "Textures"): the keys, the files they name (read with OpenImageIO, sRGB
 // decode of 8-bit colour maps, the mip pyramid) and every fault one line
 // naming the scene file, the key and the texture file.
+#include "image/image_write.hpp"
 #include "scene/mesh_data.hpp"
 #include "scene/mesh_mtl.hpp"
 #include "scene/mesh_obj.hpp"
@@ -9,7 +10,6 @@
 
 #include "scene_test_util.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -26,12 +26,8 @@ using ::testing::StartsWith;
 // Writes a w x h image of `channels` 8-bit (or float, for .exr) channels, every value `value`.
 fs::path write_image(const fs::path& path, int w, int h, int channels, float value) {
   fs::create_directories(path.parent_path());
-  auto out = OIIO::ImageOutput::create(path.string());
-  const bool exr = path.extension() == ".exr";
-  OIIO::ImageSpec spec(w, h, channels, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  std::vector<float> px(std::size_t(w) * h * channels, value);
-  EXPECT_TRUE(out && out->open(path.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
-  out->close();
+  const std::vector<float> px(std::size_t(w) * h * channels, value);
+  clr::write_image(path, w, h, channels, px.data()); // 8-bit round(255 v) for .png, float for .exr
   return path;
 }
 
