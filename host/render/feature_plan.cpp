@@ -84,14 +84,22 @@ void analyse_alpha_mask(const Scene& scene, FeaturePlan& p) {
     }
 }
 
+// The texture code a program needs: the texel format, and only the filters
+// and wrap modes some textured material uses (texture_sample.clh).
+void append_texture_defines(const FeaturePlan& p, std::vector<std::string>& d) {
+  d.push_back("CLR_HAS_TEXTURES");
+  if (p.texture_float)
+    d.push_back("CLR_TEX_FLOAT");
+  d.push_back("CLR_TEX_FILTERS=" + std::to_string(p.texture_filters));
+  d.push_back("CLR_TEX_WRAPS=" + std::to_string(p.texture_wraps));
+}
+
 // `camera`: the camera's texture coordinates follow the shading's
 // interpolation mode; a light view's are perspective-correct.
 std::vector<std::string> alpha_mask_defines(const FeaturePlan& p, bool camera) {
   std::vector<std::string> d = {"CLR_ALPHA_MASK"};
-  if (p.textures)
-    d.push_back("CLR_HAS_TEXTURES"); // masks sample map_d
-  if (p.texture_float)
-    d.push_back("CLR_TEX_FLOAT");
+  if (p.textures) // masks sample map_d
+    append_texture_defines(p, d);
   if (camera && !p.perspective_correct)
     d.push_back("CLR_SCREEN_LINEAR");
   return d;
@@ -127,9 +135,7 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
   if (!p.perspective_correct)
     d.push_back("CLR_SCREEN_LINEAR");
   if (p.textures) // before the return: the albedo AOV samples map_kd
-    d.push_back("CLR_HAS_TEXTURES");
-  if (p.texture_float)
-    d.push_back("CLR_TEX_FLOAT");
+    append_texture_defines(p, d);
   if (!p.lit)
     return d; // geometric AOVs read no shading model's code
   if (p.phong)
@@ -386,6 +392,8 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
                p.aov_code != CLR_AOV_SHADOW && p.aov_code != CLR_AOV_TRIANGLE_ID;
   p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
   p.texture_float = p.textures && texture_texels_are_float(scene);
+  p.texture_filters = p.textures ? texture_filter_mask(scene) : 0;
+  p.texture_wraps = p.textures ? texture_wrap_mask(scene) : 0;
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
   if (p.aov_code == CLR_AOV_TRIANGLE_ID)

@@ -44,8 +44,10 @@ struct FeaturePlan {
   bool perspective_correct = true;
   // Some material has a texture map (CLR_HAS_TEXTURES; untextured scenes compile no texture code).
   bool textures = false;
-  std::uint64_t texture_texels = 0; // the tiled pyramids' texels (render/texture_upload.hpp)
-  bool texture_float = false;       // texels as floats (an HDR texture), else 16-bit unorm
+  std::uint64_t texture_texels = 0;  // the tiled pyramids' texels (render/texture_upload.hpp)
+  bool texture_float = false;        // texels as floats (an HDR texture), else 16-bit unorm
+  std::uint32_t texture_filters = 0; // the filters (1 << CLR_FILTER_*) and wrap modes (1 << CLR_WRAP_*)
+  std::uint32_t texture_wraps = 0;   // of the textured materials: the only ones compiled
   // Some drawn material is a cut-out (alpha_mode mask): the camera's raster
   // runs the alpha test (CLR_ALPHA_MASK); the shadow maps' depth-only raster
   // too when a masked object casts a map shadow. Scenes without compile none.

@@ -76,6 +76,29 @@ std::vector<const TextureImage*> scene_textures(const Scene& scene) {
   return out;
 }
 
+namespace {
+
+// Bit (1 << code(material)) for each drawn material with some map.
+template <class Code> std::uint32_t textured_material_mask(const Scene& scene, Code code) {
+  std::uint32_t mask = 0;
+  const std::vector<bool> used = used_materials(scene);
+  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+    if (used[i] && scene.materials[i].maps.any())
+      mask |= 1u << code(scene.materials[i].maps);
+  return mask;
+}
+
+} // namespace
+
+std::uint32_t texture_filter_mask(const Scene& scene) {
+  return textured_material_mask(
+      scene, [&](const MaterialMaps& m) { return filter_code(m.filter.value_or(scene.render.texture_filter)); });
+}
+
+std::uint32_t texture_wrap_mask(const Scene& scene) {
+  return textured_material_mask(scene, [](const MaterialMaps& m) { return wrap_code(m.wrap); });
+}
+
 std::uint64_t texture_texel_count(const Scene& scene) {
   std::uint64_t n = 0;
   for (const TextureImage* t : scene_textures(scene))

@@ -34,6 +34,10 @@ inline std::uint32_t texture_texel_words(bool float_texels) {
 
 // True when a material some object uses has a texture map (the plan's CLR_HAS_TEXTURES).
 bool scene_has_textures(const Scene& scene);
+// The filters and wrap modes the drawn textured materials use, bit (1 << CLR_FILTER_*)
+// and (1 << CLR_WRAP_*): the shading kernel compiles only their code (CLR_TEX_FILTERS, CLR_TEX_WRAPS).
+std::uint32_t texture_filter_mask(const Scene& scene);
+std::uint32_t texture_wrap_mask(const Scene& scene);
 
 // The distinct images the materials objects use name, in first-use order.
 std::vector<const TextureImage*> scene_textures(const Scene& scene);

@@ -642,5 +642,44 @@ TEST(FeaturePlan, UnknownAovIsRejected) {
   EXPECT_THROW(make_feature_plan(base_scene(), PlanOptions{"colour"}), std::runtime_error);
 }
 
+// A textured scene's programs carry the code of its materials' filters and
+// wrap modes only (CLR_TEX_FILTERS, CLR_TEX_WRAPS: bits 1 << CLR_FILTER_* and
+// 1 << CLR_WRAP_*); an untextured one none of the texture defines.
+TEST(FeaturePlan, TexturedProgramsCompileOnlyTheFiltersAndWrapModesTheMaterialsUse) {
+  auto shade_defines = [](const Scene& s) {
+    for (const PlannedProgram& p : make_feature_plan(s).programs)
+      if (p.file == "shade.cl")
+        return p.defines;
+    ADD_FAILURE() << "no shade.cl planned";
+    return Strings{};
+  };
+  auto texture_defines = [&](const Scene& s) {
+    Strings d;
+    for (const std::string& x : shade_defines(s))
+      if (x.rfind("CLR_TEX", 0) == 0 || x == "CLR_HAS_TEXTURES")
+        d.push_back(x);
+    return sorted(d);
+  };
+  Scene s = base_scene();
+  EXPECT_EQ(texture_defines(s), Strings{});
+  auto image = std::make_shared<TextureImage>();
+  image->levels.push_back({1, 1, {glm::vec4(0.5f)}});
+  Material& floor = s.materials.at(std::size_t(s.objects[0].material_override));
+  floor.maps.kd = image; // the scene's filter (trilinear), repeat
+  EXPECT_EQ(texture_defines(s), sorted({"CLR_HAS_TEXTURES", "CLR_TEX_FILTERS=4", "CLR_TEX_WRAPS=1"}));
+  Material nearest = matte();
+  nearest.maps.ks = image;
+  nearest.maps.filter = TextureFilter::nearest;
+  nearest.maps.wrap = TextureWrap::mirror;
+  const int m = add_material(s, nearest);
+  EXPECT_EQ(texture_defines(s), sorted({"CLR_HAS_TEXTURES", "CLR_TEX_FILTERS=4", "CLR_TEX_WRAPS=1"}))
+      << "a material no object draws adds nothing";
+  s.objects[1].material_override = m;
+  EXPECT_EQ(texture_defines(s), sorted({"CLR_HAS_TEXTURES", "CLR_TEX_FILTERS=5", "CLR_TEX_WRAPS=5"}));
+  s.render.texture_filter = TextureFilter::anisotropic;
+  s.materials.at(std::size_t(s.objects[0].material_override)).maps.wrap = TextureWrap::clamp;
+  EXPECT_EQ(texture_defines(s), sorted({"CLR_HAS_TEXTURES", "CLR_TEX_FILTERS=9", "CLR_TEX_WRAPS=6"}));
+}
+
 } // namespace
 } // namespace clr::test
