@@ -270,6 +270,7 @@
   BUF(const int4, adjacency)                                                                                           \
   BUF(const uint, closed)                                                                                              \
   VAL(clr_f32, reach)                                                                                                  \
+  VAL(clr_f32x4, far_plane) /* view space (n, w): far points on n.x + w = 0; n = 0: at `reach` */                      \
   GROUP(generated_geometry, generated)
 
 /* ---- the kernel side: CLR_PARAMS(K) is K's parameter list ----------------- */

@@ -147,11 +147,20 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 /* Gouraud and flat colours are carried as colour sets: set 0 holds
  * ke + ka*I_a + the lights without shadows, set 1+k the light with shadow
  * slot k (unshadowed), so every sample can apply its own visibility.
- * Per vertex (vertex_light) and per triangle (face_light): component c of set
- * s for side f (0 front, 1 back) at colors[((f*sets + s)*3 + c) * stride + i]. */
+ * Per vertex (vertex_light) and per triangle (face_light): component c of
+ * part p of set s for side f (0 front, 1 back) at
+ * colors[CLR_COLOR_ROW(f, s, p, c) * stride + i].
+ * With one part (CLR_COLOR_PARTS 1) a set is the sum. Where a Gouraud or flat
+ * object has a colour map (CLR_COLOR_PARTS 2) part 0 is the diffuse sum
+ * (with ka*I_a in set 0), part 1 the specular sum, and ke is left out: the
+ * shading multiplies them by map_kd, map_ks and ke by map_ke per sample. */
 #ifndef CLR_COLOR_SETS
 #define CLR_COLOR_SETS 1
 #endif
+#ifndef CLR_COLOR_PARTS
+#define CLR_COLOR_PARTS 1
+#endif
+#define CLR_COLOR_ROW(f, s, p, c) ((((f)*CLR_COLOR_SETS + (s)) * CLR_COLOR_PARTS + (p)) * 3 + (c))
 
 #define CLR_RASTER_BACK 8u /* clr_RasterTri.bias: seen from behind */
 /* clr_RasterTri.bias: at most CLR_SMALL_TRI_SAMPLES across, so its edge

@@ -41,8 +41,15 @@ CLR_INLINE bool faces_away(float3 p0, float3 p1, float3 p2, float4 light) {
   return dot(n, to_light) < 0.0f;
 }
 
-/* The point beyond every receiver on the light's ray through p. */
-CLR_INLINE float3 extrude(float3 p, float4 light, float reach) {
+/* The point beyond every receiver on the light's ray through p: on the far
+ * plane where the host found one (every caster moves towards it, so the
+ * ray's parameter is positive; host/render/shadow_setup.cpp), else at
+ * distance `reach` from the light. */
+CLR_INLINE float3 extrude(float3 p, float4 light, float reach, float4 far_plane) {
+  if (any(far_plane.xyz != 0.0f)) {
+    float3 d = light.w != 0.0f ? p - light.xyz : light.xyz;
+    return p + d * (-(dot(far_plane.xyz, p) + far_plane.w) / dot(far_plane.xyz, d));
+  }
   if (light.w == 0.0f)
     return p + light.xyz * reach;
   float3 d = p - light.xyz;
@@ -81,7 +88,7 @@ __kernel void volume_extrude(CLR_PARAMS(volume_extrude)) {
   for (int k = 0; k < 3; ++k) {
     p[k] = view_pos(vtx, stride, vi[k]);
     near_v[k] = clip_vertex(vtx, stride, vi[k]); /* the camera's own copy: exact depth ties */
-    far_v[k] = to_sample_space(extrude(p[k], light, reach), &view);
+    far_v[k] = to_sample_space(extrude(p[k], light, reach, far_plane), &view);
   }
   bool flip = faces_away(p[0], p[1], p[2], light);
   bool one_sided = closed[t.w] != 0;

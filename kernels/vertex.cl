@@ -78,18 +78,30 @@ __kernel void vertex_transform(CLR_PARAMS(vertex_transform)) {
 #ifndef CLR_DEPTH_ONLY
 #include "lib/lighting.clh"
 
+CLR_INLINE void store_v3_block(clr_v3 c, uint block, __global float* dst, uint stride) {
+  vstore16(c.x, block, dst);
+  vstore16(c.y, block, dst + stride);
+  vstore16(c.z, block, dst + 2 * stride);
+}
+
 /* Writes the colour sets of one side for CLR_LANES items (vertices or triangles). */
 CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p, clr_v3 n,
                                  clr_v3 v, const clr_Mat16* m, uint side, uint block, __global float* colors,
                                  uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
+#if CLR_COLOR_PARTS == 2
+    clr_v3 diffuse, specular;
+    clr_light_sum_parts(lights, sp, s - 1, p, n, v, m, &diffuse, &specular);
+    if (s == 0)
+      diffuse = v3_add(diffuse, clr_ambient(m, sp));
+    store_v3_block(diffuse, block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+    store_v3_block(specular, block, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
+#else
     clr_v3 c = clr_light_sum(lights, sp, s - 1, p, n, v, m);
     if (s == 0)
       c = v3_add(c, clr_ambient_emissive(m, sp));
-    __global float* dst = colors + ((side * CLR_COLOR_SETS + s) * 3) * stride;
-    vstore16(c.x, block, dst);
-    vstore16(c.y, block, dst + stride);
-    vstore16(c.z, block, dst + 2 * stride);
+    store_v3_block(c, block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+#endif
   }
 }
 
@@ -99,16 +111,24 @@ CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, co
                                             clr_v3 n, clr_v3 v, const clr_Mat16* m, uint block, __global float* colors,
                                             uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
+#if CLR_COLOR_PARTS == 2
+    clr_v3 diffuse[2], specular[2];
+    clr_light_sum_parts_both_sides(lights, sp, s - 1, p, n, v, m, diffuse, specular);
+    for (uint side = 0; side < 2; ++side) {
+      if (s == 0)
+        diffuse[side] = v3_add(diffuse[side], clr_ambient(m, sp));
+      store_v3_block(diffuse[side], block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+      store_v3_block(specular[side], block, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
+    }
+#else
     clr_v3 c[2];
     clr_light_sum_both_sides(lights, sp, s - 1, p, n, v, m, c);
     for (uint side = 0; side < 2; ++side) {
       if (s == 0)
         c[side] = v3_add(c[side], clr_ambient_emissive(m, sp));
-      __global float* dst = colors + ((side * CLR_COLOR_SETS + s) * 3) * stride;
-      vstore16(c[side].x, block, dst);
-      vstore16(c[side].y, block, dst + stride);
-      vstore16(c[side].z, block, dst + 2 * stride);
+      store_v3_block(c[side], block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
     }
+#endif
   }
 }
 

@@ -27,6 +27,7 @@ void ShadowVolumePass::enqueue(Launcher& l, ClearPass& clear, BinPass& bin, cons
                           .adjacency = adjacency_,
                           .closed = closed_,
                           .reach = float(in.reach),
+                          .far_plane = to_f32x4(in.far_plane),
                           .generated = geometry_.outputs(params)}),
            cl::NDRange(geometry_.scene_tris()), cl::NDRange(launch::kShadowGeometryGroup));
   // Z-fail needs every volume face however far: no far plane in this view.

@@ -13,8 +13,9 @@
 namespace clr {
 
 struct VolumeSlotInputs {
-  glm::dvec4 light_view; // view-space position (w = 1) or travel direction (w = 0)
-  double reach = 1;      // extrusion distance beyond every receiver (world units)
+  glm::dvec4 light_view;     // view-space position (w = 1) or travel direction (w = 0)
+  double reach = 1;          // extrusion distance beyond every receiver (world units)
+  glm::dvec4 far_plane{0.0}; // view space: the plane the far points lie on instead (0: none; ShadowSlot)
 };
 
 class ShadowVolumePass {

@@ -51,6 +51,7 @@ private:
   bool opaque(const SurfaceHit& hit) const;
   glm::dvec3 sample_color(const Ray& ray, const SampleCell& cell, Scratch& scratch) const;
   glm::dvec3 sample_aov(const Ray& ray, const SampleCell& cell, Scratch& scratch) const;
+  void aov_surfaces(const Ray& ray, Scratch& scratch) const;
   glm::dvec3 triangle_id_at(double sx, double sy, Scratch& scratch) const;
 
   const Scene& scene_;
@@ -99,10 +100,19 @@ glm::dvec3 Frame::sample_color(const Ray& ray, const SampleCell& cell, Scratch& 
   return c;
 }
 
+// The surfaces an AOV sees along the ray, nearest first: cut-outs' holes
+// show what lies behind them here too (every object is drawn in the one
+// opaque pass, so a masked material of a transparent object is cut out as
+// well).
+void Frame::aov_surfaces(const Ray& ray, Scratch& scratch) const {
+  visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
+  std::erase_if(scratch.hits, [&](const SurfaceHit& h) { return shader_.cut_out(h, CutOutPass::every_object); });
+}
+
 // AOVs describe the nearest visible surface (transparent or not), unblended;
 // 0 where the ray sees no surface.
 glm::dvec3 Frame::sample_aov(const Ray& ray, const SampleCell& cell, Scratch& scratch) const {
-  visible_surfaces(world_, bvh_, camera_, ray, scratch.refs, scratch.hits);
+  aov_surfaces(ray, scratch);
   if (scratch.hits.empty())
     return glm::dvec3(0.0);
   const SurfaceHit& hit = scratch.hits.front();
@@ -132,7 +142,7 @@ glm::dvec3 Frame::sample_aov(const Ray& ray, const SampleCell& cell, Scratch& sc
 // id + 1 as three bytes, low byte in red (0 = background), so it survives
 // an 8-bit PNG exactly: ((id + 1) >> 8k & 255) / 255 in channel k.
 glm::dvec3 Frame::triangle_id_at(double sx, double sy, Scratch& scratch) const {
-  visible_surfaces(world_, bvh_, camera_, camera_.ray_through(sx, sy), scratch.refs, scratch.hits);
+  aov_surfaces(camera_.ray_through(sx, sy), scratch);
   if (scratch.hits.empty())
     return glm::dvec3(0.0);
   const std::uint32_t code = scratch.hits.front().id + 1u;

@@ -136,9 +136,9 @@ double SurfaceShader::visibility(const Emitter& e, const SurfaceHit& hit) const 
   return ctx_.bvh.occluded(origin, d / dist, t_max, hit.tri, see_through) ? 0.0 : 1.0;
 }
 
-bool SurfaceShader::cut_out_at(TriangleRef tri, const glm::dvec3& w) const {
+bool SurfaceShader::cut_out_at(TriangleRef tri, const glm::dvec3& w, CutOutPass pass) const {
   const WorldObject& wo = ctx_.world.objects[tri.object];
-  if (wo.object->transparent) // drawn by the transparency pass, which blends instead
+  if (wo.object->transparent && pass == CutOutPass::opaque_objects) // the transparency pass blends instead
     return false;
   const Material& m = ctx_.scene.materials[wo.object->material_of(tri.prim)];
   if (!m.masked())
@@ -150,8 +150,8 @@ bool SurfaceShader::cut_out_at(TriangleRef tri, const glm::dvec3& w) const {
   return ref::cut_out(m, uv);
 }
 
-bool SurfaceShader::cut_out(const SurfaceHit& hit) const {
-  return cut_out_at(hit.tri, weights(hit));
+bool SurfaceShader::cut_out(const SurfaceHit& hit, CutOutPass pass) const {
+  return cut_out_at(hit.tri, weights(hit), pass);
 }
 
 glm::dvec2 SurfaceShader::uv_at(const SurfaceHit& hit, const glm::dvec3& w) const {
@@ -163,13 +163,14 @@ glm::dvec2 SurfaceShader::uv_at(const SurfaceHit& hit, const glm::dvec3& w) cons
 }
 
 // The material's maps at the hit's texture coordinates (the interpolation
-// weights of the shading, so screen-linear mode matches too), in Phong
-// shading only, as the renderer samples them; with texture_samples, averaged
-// over the sample's footprint.
-MapValues SurfaceShader::map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w,
+// weights of the shading, so screen-linear mode matches too), in every
+// shading model (Gouraud and flat light per vertex or face; the maps multiply
+// the interpolated diffuse and specular terms per sample); with
+// texture_samples, averaged over the sample's footprint.
+MapValues SurfaceShader::map_values(const SurfaceHit& hit, const Material& m, const glm::dvec3& w,
                                     const SampleCell& cell) const {
   const WorldObject& wo = ctx_.world.objects[hit.tri.object];
-  if (!m.maps.any() || model != Shading::phong || wo.mesh->uvs.empty())
+  if (!m.maps.any() || wo.mesh->uvs.empty())
     return {};
   if (ctx_.options.texture_samples > 1)
     return footprint_map_values(hit, m.maps, cell);
@@ -220,7 +221,7 @@ Shaded SurfaceShader::shade(const SurfaceHit& hit, bool with_shadow_aov, const S
   const Material& m = ctx_.scene.materials[wo.object->material_of(hit.tri.prim)];
   const Shading model = model_of(hit);
   const glm::dvec3 w = weights(hit);
-  const MapValues maps = map_values(hit, m, model, w, cell);
+  const MapValues maps = map_values(hit, m, w, cell);
   const glm::dvec3 kd = glm::dvec3(m.kd) * maps.kd, ks = glm::dvec3(m.ks) * maps.ks;
   Shaded out;
   out.emission = glm::dvec3(m.ke) * maps.ke;

@@ -42,6 +42,9 @@ struct ShadeContext {
   const ReferenceOptions& options;
 };
 
+// Which objects' cut-outs a pass tests.
+enum class CutOutPass { opaque_objects, every_object };
+
 class SurfaceShader {
 public:
   explicit SurfaceShader(const ShadeContext& ctx);
@@ -51,8 +54,10 @@ public:
   // Exact visibility (0 or 1) of one emitter from the hit point.
   double visibility(const Emitter& e, const SurfaceHit& hit) const;
   // True where the hit lies in a hole of a cut-out (alpha_mode mask) that the
-  // renderer's opaque pass tests (an opaque object's masked material).
-  bool cut_out(const SurfaceHit& hit) const;
+  // renderer's opaque pass tests: an opaque object's masked material, or
+  // with CutOutPass::every_object (the AOVs, which draw every object in that pass) any
+  // object's.
+  bool cut_out(const SurfaceHit& hit, CutOutPass pass = CutOutPass::opaque_objects) const;
 
 private:
   struct Corner { // one evaluation point of the equation
@@ -60,10 +65,9 @@ private:
   };
   Shading model_of(const SurfaceHit& hit) const;
   // The alpha test at weights w of triangle tri.
-  bool cut_out_at(TriangleRef tri, const glm::dvec3& w) const;
+  bool cut_out_at(TriangleRef tri, const glm::dvec3& w, CutOutPass pass = CutOutPass::opaque_objects) const;
   glm::dvec3 weights(const SurfaceHit& hit) const;
-  MapValues map_values(const SurfaceHit& hit, const Material& m, Shading model, const glm::dvec3& w,
-                       const SampleCell& cell) const;
+  MapValues map_values(const SurfaceHit& hit, const Material& m, const glm::dvec3& w, const SampleCell& cell) const;
   glm::dvec2 uv_at(const SurfaceHit& hit, const glm::dvec3& w) const;
   MapValues footprint_map_values(const SurfaceHit& hit, const MaterialMaps& maps, const SampleCell& cell) const;
   glm::dvec3 vertex_normal(const SurfaceHit& hit, int corner) const;

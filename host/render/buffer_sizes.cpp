@@ -35,8 +35,8 @@ FrameBufferSizes frame_buffer_sizes(const FeaturePlan& plan, const GeometryLayou
   s.vtx = std::size_t(CLR_VTX_FLOATS) * layout.vertex_stride;
   s.setup_tris = caps.raster_tris;
   s.bin_tri_ids = caps.bin_entries;
-  // Colour sets for both sides, 3 components each (kernels/clr_shared.h).
-  std::size_t set_floats = 2 * std::size_t(plan.color_sets) * 3;
+  // Colour sets for both sides, in color_parts parts of 3 components each (kernels/clr_shared.h).
+  std::size_t set_floats = 2 * std::size_t(plan.color_sets) * std::size_t(plan.color_parts) * 3;
   if (plan.runs_vertex_light())
     s.vtx_colors = set_floats * layout.vertex_stride;
   if (plan.runs_face_light())

@@ -37,6 +37,26 @@ void analyse_objects(const Scene& scene, FeaturePlan& p) {
   p.specular &= any_light;
 }
 
+// A Gouraud or flat object whose material has a colour map: its colour sets
+// are stored in two parts (CLR_COLOR_PARTS=2) that the maps multiply per sample.
+void analyse_interpolated_maps(const Scene& scene, FeaturePlan& p) {
+  if (!p.textures || !p.lit)
+    return;
+  for (const Object& o : scene.objects) {
+    if (o.shading == Shading::phong)
+      continue;
+    for (std::size_t t = 0; t < o.mesh->triangles.size(); ++t) {
+      const MaterialMaps& m = scene.materials[o.material_of(t)].maps;
+      if (m.kd || m.ks || m.ke) {
+        p.color_parts = 2;
+        return;
+      }
+      if (o.material_override >= 0)
+        break; // one material for every triangle
+    }
+  }
+}
+
 std::vector<std::string> lighting_defines(const FeaturePlan& p) {
   std::vector<std::string> d;
   if (p.point)
@@ -62,11 +82,12 @@ void analyse_transparency(const Scene& scene, FeaturePlan& p) {
   p.max_layers = scene.render.max_layers;
 }
 
-// Cut-outs (alpha_mode mask) in the colour image: the alpha test runs in the
-// rasterizer. Transparent objects are not drawn in the opaque pass, so only
-// opaque objects' masks count; geometric AOVs show the surfaces unmasked.
-bool object_masked(const Scene& scene, const Object& o) {
-  if (o.transparent)
+// Cut-outs (alpha_mode mask): the alpha test runs in the rasterizer, for the
+// colour image and every AOV (their holes show what lies behind). Transparent
+// objects are not drawn in the opaque pass of the colour image, so there only
+// opaque objects' masks count; an AOV draws every object in that pass.
+bool object_masked(const Scene& scene, const Object& o, bool every_object) {
+  if (o.transparent && !every_object)
     return false;
   if (o.material_override >= 0)
     return scene.materials[std::size_t(o.material_override)].masked();
@@ -75,13 +96,24 @@ bool object_masked(const Scene& scene, const Object& o) {
 }
 
 void analyse_alpha_mask(const Scene& scene, FeaturePlan& p) {
-  if (p.aov_code != CLR_AOV_COLOR)
-    return;
   for (const Object& o : scene.objects)
-    if (object_masked(scene, o)) {
+    if (object_masked(scene, o, p.aov_code != CLR_AOV_COLOR)) {
       p.alpha_mask = true;
       p.shadow_alpha_mask |= o.casts_shadows && p.shadow_maps;
     }
+}
+
+// The texture buffers exist where the shading samples maps or a cut-out's
+// alpha test reads map_d (in every AOV: the normal AOV of a cut-out shows
+// its holes).
+void analyse_texture_buffers(const Scene& scene, FeaturePlan& p) {
+  p.texture_buffers = p.textures || (p.alpha_mask && scene_has_textures(scene));
+  if (!p.texture_buffers)
+    return;
+  p.texture_texels = texture_texel_count(scene);
+  p.texture_float = texture_texels_are_float(scene);
+  p.texture_filters = texture_filter_mask(scene);
+  p.texture_wraps = texture_wrap_mask(scene);
 }
 
 // The texture code a program needs: the texel format, and only the filters
@@ -98,7 +130,7 @@ void append_texture_defines(const FeaturePlan& p, std::vector<std::string>& d) {
 // interpolation mode; a light view's are perspective-correct.
 std::vector<std::string> alpha_mask_defines(const FeaturePlan& p, bool camera) {
   std::vector<std::string> d = {"CLR_ALPHA_MASK"};
-  if (p.textures) // masks sample map_d
+  if (p.texture_buffers) // masks sample map_d
     append_texture_defines(p, d);
   if (camera && !p.perspective_correct)
     d.push_back("CLR_SCREEN_LINEAR");
@@ -147,6 +179,8 @@ std::vector<std::string> shading_defines(const FeaturePlan& p) {
   // Colour sets are stored only by vertex_light / face_light.
   if (p.color_sets != 1 && (p.gouraud || p.flat))
     d.push_back("CLR_COLOR_SETS=" + std::to_string(p.color_sets));
+  if (p.color_parts != 1)
+    d.push_back("CLR_COLOR_PARTS=" + std::to_string(p.color_parts));
   return d;
 }
 
@@ -297,17 +331,22 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   add_buffer<clr_RasterTri>(p, "setup_tris", n.setup_tris, "raster triangles (grown on overflow)", kMeshKnob);
   add_buffer<std::uint32_t>(p, "bin_tri_ids", n.bin_tri_ids, "the tiles' triangle lists (grown on overflow)",
                             kMeshKnob);
-  if (p.textures)
+  if (p.texture_buffers)
     add_buffer<std::uint32_t>(p, "tex_texels", std::size_t(p.texture_texels) * texture_texel_words(p.texture_float),
                               p.texture_float
                                   ? "the textures' mip pyramids, linear RGBA float in 4x4-texel tiles"
                                   : "the textures' mip pyramids, linear RGBA 16-bit unorm in 4x4-texel tiles",
                               "the texture files' sizes (materials' map_kd, map_ks, map_ke, map_d)");
+  const bool parts = p.color_parts == 2; // diffuse and specular apart, for a textured object's maps
   if (n.vtx_colors)
-    add_buffer<float>(p, "vtx_colors", n.vtx_colors, "Gouraud colour sets per vertex (both sides)",
+    add_buffer<float>(p, "vtx_colors", n.vtx_colors,
+                      parts ? "Gouraud colour sets per vertex (both sides), diffuse and specular parts"
+                            : "Gouraud colour sets per vertex (both sides)",
                       std::string(kMeshKnob) + " x shadowed lights");
   if (n.tri_colors)
-    add_buffer<float>(p, "tri_colors", n.tri_colors, "flat colour sets per triangle (both sides)",
+    add_buffer<float>(p, "tri_colors", n.tri_colors,
+                      parts ? "flat colour sets per triangle (both sides), diffuse and specular parts"
+                            : "flat colour sets per triangle (both sides)",
                       std::string(kMeshKnob) + " x shadowed lights");
   // Counted for the budget, not allocated under these names: the scene's
   // arrays (several buffers, mesh_pos to materials) and the image at its
@@ -318,7 +357,7 @@ void plan_buffers(const Scene& scene, FeaturePlan& p, const GeometryLayout& layo
   const std::uint64_t geometry = std::max<std::uint64_t>(padded_verts, layout.vertex_stride) * (6 * 4 + 4) +
                                  std::uint64_t(layout.tri_stride) * (sizeof(cl_uint4) + 4 + sizeof(cl_float4));
   const std::uint64_t image = std::uint64_t(n.output) * sizeof(float);
-  if (p.textures) {
+  if (p.texture_buffers) {
     // The pyramids stay with the scene on the host; the texel array is built
     // beside them once, for the upload.
     std::uint64_t pyramids = 0;
@@ -390,10 +429,6 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   // Every AOV the maps change (the colour, its terms, the albedo) samples them.
   p.textures = scene_has_textures(scene) && p.aov_code != CLR_AOV_NORMAL && p.aov_code != CLR_AOV_DEPTH &&
                p.aov_code != CLR_AOV_SHADOW && p.aov_code != CLR_AOV_TRIANGLE_ID;
-  p.texture_texels = p.textures ? texture_texel_count(scene) : 0;
-  p.texture_float = p.textures && texture_texels_are_float(scene);
-  p.texture_filters = p.textures ? texture_filter_mask(scene) : 0;
-  p.texture_wraps = p.textures ? texture_wrap_mask(scene) : 0;
   p.samples = scene.render.samples;
   p.samples_log2 = p.samples == 16 ? 2 : p.samples == 4 ? 1 : 0;
   if (p.aov_code == CLR_AOV_TRIANGLE_ID)
@@ -408,10 +443,12 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, co
   if (p.lit)
     analyse_lights(scene, p);
   analyse_objects(scene, p);
+  analyse_interpolated_maps(scene, p);
   analyse_transparency(scene, p);
   reject_compiled_out(scene, p);
   analyse_shadows(scene, p);
   analyse_alpha_mask(scene, p);
+  analyse_texture_buffers(scene, p);
   plan_programs(p);
   plan_passes(scene, p);
   CapacityPolicy policy(options.oit_memory_cap, p.transparency == Transparency::linked_list);

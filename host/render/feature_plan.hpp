@@ -42,8 +42,12 @@ struct FeaturePlan {
   bool specular = false, attenuation = false, blinn = false;
   bool phong = false, gouraud = false, flat = false;
   bool perspective_correct = true;
-  // Some material has a texture map (CLR_HAS_TEXTURES; untextured scenes compile no texture code).
+  // Some material has a texture map the shading samples (CLR_HAS_TEXTURES in
+  // the shading programs; untextured scenes compile no texture code).
   bool textures = false;
+  // The texture buffers are uploaded: for the shading, or for the alpha test
+  // of cut-outs (their map_d), which the geometric AOVs run too.
+  bool texture_buffers = false;
   std::uint64_t texture_texels = 0;  // the tiled pyramids' texels (render/texture_upload.hpp)
   bool texture_float = false;        // texels as floats (an HDR texture), else 16-bit unorm
   std::uint32_t texture_filters = 0; // the filters (1 << CLR_FILTER_*) and wrap modes (1 << CLR_WRAP_*)
@@ -60,7 +64,12 @@ struct FeaturePlan {
   std::uint32_t width = 0, height = 0;               // output pixels
   std::uint32_t sample_width = 0, sample_height = 0; // sample grid
   int color_sets = 1;                                // 1 + shadow slots (Gouraud/flat carry each shadowed light apart)
-  int shadow_slots = 0;                              // emitters with a shadow method
+  // 2 where a drawn Gouraud or flat object has a colour map (map_kd, map_ks,
+  // map_ke): each colour set keeps its diffuse (with ambient) and specular
+  // parts apart, so the shading multiplies each by its map per sample
+  // (CLR_COLOR_PARTS); else 1, the sum alone.
+  int color_parts = 1;
+  int shadow_slots = 0; // emitters with a shadow method
   bool shadow_maps = false;
   int shadow_volumes = 0; // volume slots (one camera-view pass each)
   int planar_shadows = 0; // planar slots (one camera-view pass each)

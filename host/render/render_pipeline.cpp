@@ -77,7 +77,7 @@ void RenderPipeline::prepare(const Scene& s) {
   cl::Context& ctx = device_.context();
   cl::CommandQueue& q = device_.queue();
   upload_scene_buffers(ctx, q, geometry_, scene_buffers_);
-  upload_texture_buffers(ctx, q, s, plan_.textures, scene_buffers_);
+  upload_texture_buffers(ctx, q, s, plan_.texture_buffers, scene_buffers_);
   lights_.reset(); // a new scene's records are written whatever the buffers hold
   xforms_.reset();
   passes_ = std::make_unique<CameraPasses>(cache_, plan_);

@@ -193,6 +193,9 @@ void ShadowPasses::enqueue_volumes(const ShadowFrame& f, const clr_ViewParams& c
     VolumeSlotInputs in;
     in.light_view = emitter_in_view(s.emitter, camera_view);
     in.reach = s.volume_reach;
+    // A plane transforms by the inverse transpose of the point transform.
+    if (s.volume_far_plane != glm::dvec4(0.0))
+      in.far_plane = glm::transpose(glm::inverse(camera_view)) * s.volume_far_plane;
     cl::Buffer plane = buffers_.volume_stencil.sub(std::size_t(s.volume_plane) * grid.count(), grid.count());
     Launcher::Scope scope(f.l, light_stage_name("shadow volume", s));
     volume_->enqueue(f.l, f.clear, f.bin, in, f.scene, f.views, camera, plane, camera_vis, grid.pitch);

@@ -23,6 +23,56 @@ void box_distances(const Bounds& b, const glm::dvec3& p, double& nearest, double
   }
 }
 
+// The plane a shadow volume's far points are extruded onto (n.x + w = 0, n
+// an outward face normal of the receivers' box moved out by `margin`), or 0
+// when no face plane serves. A face serves when the light lies inside its
+// half-space and every caster vertex moves towards it along the light's ray
+// (for a point light: the casters' box lies strictly between the light and
+// the face along its normal). Every receiver then lies on the light's side of
+// the plane, and the far cap and far edges lie in it, so a volume ending there
+// encloses every receiver point its caster shadows (a far cap on a sphere
+// would be a chord and could cut a receiver off; a plane cannot). The face
+// with the shortest extrusion bound is taken, if that bound is under `reach`:
+// the volume's faces then end just beyond the receivers instead of far below
+// them, where z-fail still had to count them.
+glm::dvec4 volume_far_plane(const Emitter& e, const Bounds& receivers, const Bounds& casters, double margin,
+                            double reach) {
+  const glm::dvec4 none(0.0);
+  if (receivers.empty || casters.empty)
+    return none;
+  double best = reach;
+  glm::dvec4 plane = none;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-1.0, 1.0}) {
+      glm::dvec3 n(0.0);
+      n[axis] = side;
+      const double far = side > 0 ? receivers.hi[axis] + margin : margin - receivers.lo[axis]; // n.x at the plane
+      const double casters_near = side > 0 ? casters.lo[axis] : -casters.hi[axis];             // min of n.x
+      double bound = 0;
+      if (e.type == LightType::directional) {
+        const double toward = glm::dot(n, e.direction);
+        if (toward < 1e-3)
+          continue;
+        bound = (far - casters_near) / toward;
+      } else {
+        const double light = glm::dot(n, e.position);
+        const double gap = casters_near - light; // how far every caster lies beyond the light along n
+        if (gap < margin || light >= far)
+          continue;
+        double farthest = 0, nearest = 0;
+        box_distances(casters, e.position, nearest, farthest);
+        // A caster vertex's ray meets the plane after (far - light) / cos(angle to n),
+        // and cos >= gap / farthest.
+        bound = (far - light) * farthest / gap;
+      }
+      if (bound < best) {
+        best = bound;
+        plane = glm::dvec4(n, -far);
+      }
+    }
+  return plane;
+}
+
 glm::dvec3 up_for(const glm::dvec3& dir) {
   return std::abs(dir.y) > 0.99 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
 }
@@ -107,7 +157,7 @@ std::size_t ShadowPlan::face_count() const {
 
 ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters, std::uint32_t tile_h_log2) {
   ShadowPlan plan;
-  Bounds bounds = scene_bounds(scene, false);
+  Bounds bounds = scene_bounds(scene, false), caster_bounds = scene_bounds(scene, true);
   int slot_count = 0, planar_bits = 0, volume_planes = 0;
   for (const Emitter& e : emitters)
     slot_count = std::max(slot_count, e.slot + 1);
@@ -134,6 +184,7 @@ ShadowPlan plan_shadows(const Scene& scene, const std::vector<Emitter>& emitters
       // Far enough that even a large triangle's back cap (a chord, nearer to
       // the light than its corners) lies beyond every receiver.
       s.volume_reach = e.type == LightType::directional ? 4.0 * diag + 1.0 : 4.0 * farthest + diag + 1.0;
+      s.volume_far_plane = volume_far_plane(e, bounds, caster_bounds, 1e-2 * diag + 1e-6, s.volume_reach);
     }
     if (s.method != ShadowMethod::map)
       continue;

@@ -26,12 +26,16 @@ struct ShadowFace {
 struct ShadowSlot {
   Emitter emitter;
   ShadowMethod method = ShadowMethod::none;
-  int resolution = 0, pcf = 1;   // map
-  double bias = -1;              // map: world units; < 0: default
-  glm::dvec4 plane{0, 1, 0, 0};  // planar (unit normal)
-  int planar_bit = -1;           // planar: bit in planar_mask (< 32)
-  int volume_plane = -1;         // volume: plane of volume_stencil
-  double volume_reach = 0;       // volume: extrusion distance beyond every receiver
+  int resolution = 0, pcf = 1;  // map
+  double bias = -1;             // map: world units; < 0: default
+  glm::dvec4 plane{0, 1, 0, 0}; // planar (unit normal)
+  int planar_bit = -1;          // planar: bit in planar_mask (< 32)
+  int volume_plane = -1;        // volume: plane of volume_stencil
+  double volume_reach = 0;      // volume: extrusion distance beyond every receiver
+  // volume: world-space plane (n, w; n.x + w = 0) beyond every receiver that
+  // the far points are extruded onto instead (shadow_setup.cpp,
+  // volume_far_plane); 0 where no face of the receivers' box serves.
+  glm::dvec4 volume_far_plane{0.0};
   std::vector<int> receivers;    // planar: objects lying in the plane (only they show the shadow)
   std::vector<ShadowFace> faces; // map: 1 or 6
 };

@@ -220,9 +220,7 @@ std::shared_ptr<const Mesh> SceneBuilder::final_mesh(const PendingObject& p) {
   return shared;
 }
 
-// Texture maps that will not show: on a mesh without texture coordinates, or
-// on a Gouraud or flat object (lit per vertex or face: maps are sampled in
-// Phong shading only).
+// Texture maps that will not show: on a mesh without texture coordinates.
 void SceneBuilder::warn_unsampled_maps(const PendingObject& p) {
   const Object& o = p.object;
   bool maps = false;
@@ -234,10 +232,6 @@ void SceneBuilder::warn_unsampled_maps(const PendingObject& p) {
     scene_.warnings.push_back(file_ + ": " + p.path +
                               ": its material has texture maps but its mesh has no texture coordinates (the maps "
                               "are sampled at u = v = 0)");
-  else if (o.shading != Shading::phong)
-    scene_.warnings.push_back(file_ + ": " + p.path +
-                              ": texture maps are sampled in Phong shading only; this Gouraud or flat object shows "
-                              "its material's factors");
 }
 
 void SceneBuilder::warn_unknown_materials(const PendingObject& p) {

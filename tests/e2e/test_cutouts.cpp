@@ -9,7 +9,9 @@
 //    the exact shadow rays pass;
 //  - the holes show in the panel (the floor behind it) and in its shadow
 //    (lit floor), as counted against the same scene with the panel opaque;
-//  - shadow volumes treat the masked caster as opaque (docs/scene-format-extensions.md).
+//  - shadow volumes treat the masked caster as opaque (docs/scene-format-extensions.md);
+//  - the AOVs show the holes too: normal, depth, albedo, shadow and
+//    triangle-id match the reference, which cuts the same holes.
 #include "render/feature_plan.hpp"
 #include "support/reference_compare.hpp"
 #include "support/test_paths.hpp"
@@ -146,6 +148,42 @@ TEST(Cutouts, ShadowVolumesTreatMaskedCastersAsOpaque) {
     }
   EXPECT_GT(floor, kW * kH / 4);
   EXPECT_GT(panel_holes, 100); // the panel itself still has its holes
+}
+
+// Every AOV runs the alpha test: through the holes it shows the floor (its
+// normal, depth, albedo, id), as the reference does; with the panel opaque
+// the same pixels show the panel.
+TEST(Cutouts, AovsShowWhatLiesBehindTheHoles) {
+  const Scene s = cutout_scene();
+  for (const char* aov : {"normal", "depth", "albedo", "shadow", "triangle-id"}) {
+    EXPECT_TRUE(make_feature_plan(s, {.aov = aov}).alpha_mask) << aov;
+    ref::ReferenceOptions o;
+    o.samples = 1;
+    o.aov = ref::parse_aov(aov).value();
+    const ref::FloatImage want = ref::render_reference(s, o);
+    o.samples = 4;
+    const std::vector<std::uint8_t> smooth =
+        std::string(aov) == "triangle-id" ? std::vector<std::uint8_t>{}
+                                          : away_from_edges(image_of(want), image_of(ref::render_reference(s, o)));
+    const Image got = render(s, aov);
+    const MaskedError e = masked_error(got, want, smooth);
+    const Image solid = render(opaque_panel(s), aov);
+    int holes = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        holes += max_channel_difference(got, solid, x, y) > 1e-3f;
+    std::printf("%s AOV: max %.2g over %d pixels, %d over 1.5/255; %d pixels differ from the opaque panel's\n", aov,
+                e.max_abs, e.pixels, e.over, holes);
+    // A triangle-id pixel is one id or another (no edge mask): only a few
+    // samples on a hole's rim may go either way.
+    if (std::string(aov) == "triangle-id")
+      EXPECT_LT(e.over, kW * kH / 200) << aov;
+    else // depth: float against double at depths up to ~10 (as Aov.DepthMatchesTheReference)
+      EXPECT_LT(e.max_abs, std::string(aov) == "depth" ? 5e-4f : 1e-4f) << aov;
+    // The holes: 135 pixels of the panel in the colour image; the shadow AOV
+    // also shows the light through the shadow's holes.
+    EXPECT_GT(holes, 100) << aov;
+  }
 }
 
 } // namespace

@@ -3,6 +3,7 @@
 // reference renderer at pixel centres, plus the failure modes that must be
 // handled: acne at grazing light, peter-panning at contact, passes that must
 // not run, maps that must not be rebuilt.
+#include "render/feature_plan.hpp"
 #include "support/reference_compare.hpp"
 #include "support/scene_builder.hpp"
 
@@ -327,6 +328,35 @@ TEST(ShadowVolumes, ExactExceptOnTheShadowBoundary) {
   s.lights.push_back(point_with(volume_shadow(), {0.4, 4.0, 0.8}));
   MaskCompare r = compare_mask(s, 0, 1);
   EXPECT_GT(r.shadowed, 100);
+  EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
+}
+
+// The volumes' far points lie on a face plane of the receivers' box, just
+// beyond it, where every caster moves towards that face along the light's
+// rays (host/render/shadow_setup.cpp): for a light above the scene, the
+// plane under the floor; a light with casters on both sides of it keeps the
+// far reach. The tests above and below check the images with the plane.
+TEST(ShadowVolumes, VolumesEndOnAPlaneJustBeyondTheReceivers) {
+  Light sun = directional_light({-0.4, -1.0, -0.3}, 0.8f);
+  sun.shadow = volume_shadow();
+  for (const Light& l : {point_with(volume_shadow()), sun}) {
+    const Scene s = box_over_plane(l);
+    const glm::dvec4 plane = make_feature_plan(s).shadows.slots.at(0).volume_far_plane;
+    EXPECT_EQ(glm::dvec3(plane), glm::dvec3(0, -1, 0)); // the bottom face, outward
+    // n.x + w = 0 at y = -w along -y: just under the floor (y = 0), within
+    // 2 % of the scene's diagonal.
+    EXPECT_LT(plane.w, 0.0);
+    EXPECT_GT(plane.w, -0.02 * 12.0);
+  }
+  // A point light between the floor and the box lies inside the casters' box:
+  // no face has every caster beyond the light, so the far reach stays.
+  const Scene inside = box_over_plane(point_with(volume_shadow(), {0.0, 0.3, 0.0}));
+  EXPECT_EQ(make_feature_plan(inside).shadows.slots.at(0).volume_far_plane, glm::dvec4(0.0));
+  // A light just above the box: the bottom face serves again.
+  const Scene above = box_over_plane(point_with(volume_shadow(), {0.0, 1.5, 0.0}));
+  EXPECT_EQ(glm::dvec3(make_feature_plan(above).shadows.slots.at(0).volume_far_plane), glm::dvec3(0, -1, 0));
+  MaskCompare r = compare_mask(above, 0, 1);
+  EXPECT_GT(r.shadowed, 200);
   EXPECT_EQ(r.far_mismatches, 0) << r.mismatches << " mismatches";
 }
 

@@ -8,6 +8,9 @@
 //    anisotropic filtering is closest to it, then trilinear (blurred), and
 //    nearest and bilinear (aliased) are furthest (the accuracy knob's order).
 //  - the albedo and diffuse AOVs carry the texture as the reference's do;
+//  - Gouraud and flat objects multiply their interpolated (or per-face)
+//    diffuse and specular terms and their emission by the maps per sample,
+//    shadowed lights included, as the reference does;
 //  - the footprint-integrated reference (texture_samples) equals the
 //    supersampled one inside a surface.
 #include "render/feature_plan.hpp"
@@ -92,6 +95,70 @@ TEST(Textures, AlbedoAndDiffuseAovsCarryTheTexture) {
     EXPECT_GT(e.pixels, 8000) << aov;
     EXPECT_LT(e.max_abs, 2e-4f) << aov;
   }
+}
+
+// The magnified plane lit per vertex or per face, with map_kd, map_ks and
+// map_ke, a point light near it (a highlight the vertices interpolate) and a
+// directional light with a shadow map (a second colour set).
+Scene mapped_plane(Shading shading) {
+  Scene s = magnified_plane();
+  Material& m = s.materials.back();
+  m.ks = glm::vec3(0.6f, 0.5f, 0.4f);
+  m.ns = 12.0f;
+  m.ke = glm::vec3(0.15f, 0.1f, 0.05f);
+  m.maps.ks = random_colours(8, 5);
+  m.maps.ke = random_colours(8, 7);
+  s.objects.back().shading = shading;
+  s.lights.push_back(point_light({0.4, 0.9, 0.6}, 0.8f));
+  s.lights[1].shadow.method = ShadowMethod::map;
+  return s;
+}
+
+TEST(Textures, GouraudAndFlatObjectsMultiplyTheirLightingByTheMaps) {
+  for (Shading shading : {Shading::gouraud, Shading::flat}) {
+    const Scene s = mapped_plane(shading);
+    ASSERT_EQ(make_feature_plan(s).color_parts, 2);
+    ref::ReferenceOptions o;
+    o.samples = 1;
+    const ref::FloatImage want = ref::render_reference(s, o);
+    const MaskedError e = masked_error(render(s), want, interior_pixels(s));
+    // Float lighting and lookups against double (measured 8e-6 and 9e-6).
+    std::printf("%s with maps: max %.2g over %d pixels\n", shading == Shading::flat ? "flat" : "gouraud", e.max_abs,
+                e.pixels);
+    EXPECT_GT(e.pixels, 8000);
+    EXPECT_LT(e.max_abs, 5e-5f) << "PSNR " << e.psnr;
+    // What the test tells apart: the same object without its maps is far off.
+    Scene plain = s;
+    plain.materials.back().maps = {};
+    const ref::FloatImage unmapped = ref::render_reference(plain, o);
+    const auto as_image = [](const ref::FloatImage& f) { return Image{f.width, f.height, f.pixels}; };
+    EXPECT_GT(masked_error(as_image(unmapped), want, interior_pixels(s)).max_abs, 0.1f);
+    // The albedo AOV is kd times map_kd in every model.
+    ref::ReferenceOptions a = o;
+    a.aov = ref::parse_aov("albedo").value();
+    EXPECT_LT(masked_error(render(s, "albedo"), ref::render_reference(s, a), interior_pixels(s)).max_abs, 2e-4f);
+  }
+  // Phong objects sample the maps themselves: their colour sets stay whole.
+  EXPECT_EQ(make_feature_plan(mapped_plane(Shading::phong)).color_parts, 1);
+}
+
+// A Gouraud object without maps shades the same whether or not the program
+// splits the colour sets for another, textured one.
+TEST(Textures, UntexturedGouraudObjectIsUnchangedBesideATexturedOne) {
+  Scene alone = mapped_plane(Shading::gouraud);
+  alone.materials.back().maps = {};
+  Scene beside = alone;
+  Material textured = mapped_plane(Shading::gouraud).materials.back();
+  add_object(beside, make_plane(0.2, 0.2), add_material(beside, textured), glm::translate(glm::dmat4(1.0), {0, -5, 0}),
+             Shading::gouraud);
+  ASSERT_EQ(make_feature_plan(alone).color_parts, 1);
+  ASSERT_EQ(make_feature_plan(beside).color_parts, 2);
+  const Image b = render(alone);
+  ref::FloatImage want;
+  want.width = b.w, want.height = b.h, want.pixels = b.rgb;
+  const MaskedError e = masked_error(render(beside), want, interior_pixels(alone));
+  EXPECT_GT(e.pixels, 8000);
+  EXPECT_LT(e.max_abs, 1e-6f); // the sum's order changes, not its terms
 }
 
 // A 200 x 200 floor whose coordinates run 0..16 over it, under a camera 1
