@@ -70,11 +70,53 @@ void SceneBuilder::parse_object(const jr::Node& node) {
   const std::vector<std::string_view> params = keys::primitive_parameters(kind);
   for (const jr::KeySpec& key : keys::any_primitive_parameter)
     if (std::find(params.begin(), params.end(), key.name) == params.end())
-      jr::reject_key(node, key.name, has_mesh ? "applies only to primitives" : "does not apply to a " + kind);
+      jr::reject_key(node, key.name,
+                     has_mesh                           ? "applies only to primitives"
+                     : key.name.rfind("alpha_", 0) == 0 ? "applies only to mesh objects (it sets the alpha mode of "
+                                                          "the mesh file's materials; a primitive's is its "
+                                                          "material's alpha_mode)"
+                                                        : "does not apply to a " + kind);
   const jr::Object o(node, keys::object(kind));
   PendingObject p = parse_object_settings(o);
   p.geometry = has_mesh ? mesh_geometry(o, p.normals) : primitive_geometry(o, kind, p.normals);
+  apply_file_alpha_mode(o, p);
   pending_.push_back(std::move(p));
+}
+
+// `alpha_mode` (and `alpha_cutoff`) on a mesh object: the alpha mode of the
+// materials its file defines (an MTL has no statement for it, so a `map_d`
+// there blends unless the scene says "mask"; a glTF's own modes are
+// replaced). Each file and mode gets one set of material copies, named
+// `<material> [alpha_mode <mode>]`; objects of the same file without the key
+// keep the originals.
+void SceneBuilder::apply_file_alpha_mode(const jr::Object& o, PendingObject& p) {
+  const auto mode_node = o.get("alpha_mode");
+  const auto cutoff_node = o.get("alpha_cutoff");
+  if (!mode_node) {
+    if (cutoff_node)
+      cutoff_node->fail("alpha_cutoff needs alpha_mode \"mask\"");
+    return;
+  }
+  const Geometry& g = geometry_.at(p.geometry); // a mesh file's (primitives reject the key)
+  if (p.material)
+    mode_node->fail("applies to the mesh file's own materials, which `material` replaces: set alpha_mode on "
+                    "that material instead");
+  const std::string mode = mode_node->string();
+  const AlphaMode alpha_mode = mode_node->choose<AlphaMode>(
+      {{"blend", AlphaMode::blend}, {"opaque", AlphaMode::opaque}, {"mask", AlphaMode::mask}});
+  if (cutoff_node && alpha_mode != AlphaMode::mask)
+    cutoff_node->fail("alpha_cutoff needs alpha_mode \"mask\"");
+  const float cutoff = cutoff_node ? static_cast<float>(cutoff_node->number()) : Material{}.alpha_cutoff;
+  const std::string key = p.geometry + " alpha_mode=" + mode + " alpha_cutoff=" + std::to_string(cutoff);
+  auto [it, added] = alpha_variants_.try_emplace(key, static_cast<std::uint32_t>(scene_.materials.size()));
+  if (added)
+    for (Material m : g.file->materials) {
+      m.alpha_mode = alpha_mode;
+      m.alpha_cutoff = alpha_mode == AlphaMode::mask ? cutoff : Material{}.alpha_cutoff;
+      m.name += " [alpha_mode " + mode + "]";
+      scene_.materials.push_back(std::move(m));
+    }
+  p.file_material_base = it->second;
 }
 
 void SceneBuilder::finish() {
@@ -206,15 +248,18 @@ std::string SceneBuilder::primitive_geometry(const jr::Object& o, const std::str
 // Scene::materials indices; a scene-level `material` is the object's
 // material_override and leaves the shared mesh alone.
 std::shared_ptr<const Mesh> SceneBuilder::final_mesh(const PendingObject& p) {
-  const std::string key = p.geometry + " normals=" + normals_name(p.normals);
+  std::string key = p.geometry + " normals=" + normals_name(p.normals);
+  if (p.file_material_base)
+    key += " materials=" + std::to_string(*p.file_material_base);
   if (const auto it = meshes_.find(key); it != meshes_.end())
     return it->second;
   const Geometry& g = geometry_.at(p.geometry);
   const bool textured =
       std::any_of(scene_.materials.begin(), scene_.materials.end(), [](const Material& m) { return m.maps.any(); });
   Mesh mesh = g.file ? build_mesh(*g.file, p.normals, textured) : *g.primitive;
+  const std::uint32_t base = p.file_material_base.value_or(g.material_base);
   for (std::uint32_t& m : mesh.tri_material)
-    m = m == MeshData::kDefaultMaterial ? default_material_ : g.material_base + m;
+    m = m == MeshData::kDefaultMaterial ? default_material_ : base + m;
   auto shared = std::make_shared<const Mesh>(std::move(mesh));
   meshes_.emplace(key, shared);
   return shared;

@@ -46,6 +46,9 @@ private:
     std::string geometry; // key into geometry_
     NormalSource normals = NormalSource::file_or_area;
     std::optional<std::uint32_t> material; // scene-level override
+    // `alpha_mode` on a mesh object: its faces use copies of the file's
+    // materials with that mode, starting here in Scene::materials.
+    std::optional<std::uint32_t> file_material_base;
     std::optional<Cull> cull;
     std::optional<bool> casts_shadows;
     Object object;
@@ -74,6 +77,7 @@ private:
                      const std::string& key);
   std::string primitive_geometry(const json_reader::Object& o, const std::string& kind, NormalSource normals);
   std::shared_ptr<const Mesh> final_mesh(const PendingObject& p);
+  void apply_file_alpha_mode(const json_reader::Object& o, PendingObject& p);
   void warn_unknown_materials(const PendingObject& p);
   void warn_unsampled_maps(const PendingObject& p);
   bool is_transparent(const Object& object) const;
@@ -87,6 +91,7 @@ private:
   std::map<std::string, Geometry> geometry_;
   std::map<std::string, std::vector<std::string>> unknown_materials_;
   std::map<std::string, std::shared_ptr<const Mesh>> meshes_;
+  std::map<std::string, std::uint32_t> alpha_variants_;            // geometry + alpha mode -> its materials' base
   std::map<std::string, std::shared_ptr<const ModelFile>> models_; // imported files, meshes moved to geometry_
   std::map<std::string, std::vector<std::string>> mesh_keys_;      // per imported file: its meshes' geometry keys
   std::set<std::string> warned_;

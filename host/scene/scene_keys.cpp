@@ -167,6 +167,10 @@ template <std::size_t N> constexpr std::array<KeySpec, kObjectKeyCount + N> with
   return out;
 }
 
+// A mesh object's own parameters: the alpha mode of the mesh file's materials.
+const KeySpec mesh_alpha_mode{"alpha_mode", K::text};
+const KeySpec mesh_alpha_cutoff{"alpha_cutoff", K::number, jr::in_float(jr::left_open(0, 1))};
+const auto mesh_keys = with_parameters<2>({{mesh_alpha_mode, mesh_alpha_cutoff}});
 const auto plane_keys = with_parameters<1>({{{"size", K::number_or_numbers, length, 2}}});
 const auto cube_keys = with_parameters<1>({{{"size", K::number_or_numbers, length, 3}}});
 const auto sphere_keys = with_parameters<3>({{{"radius", K::number, length}, segments(3), rings(2)}});
@@ -180,7 +184,9 @@ const KeySpec all_parameters[] = {{"size", K::number_or_numbers, length, 3},
                                   {"tube", K::number, length},
                                   {"height", K::number, length},
                                   segments(3),
-                                  rings(2)};
+                                  rings(2),
+                                  mesh_alpha_mode,
+                                  mesh_alpha_cutoff};
 
 // The key table of a named light type or primitive kind.
 struct NamedKeys {
@@ -193,7 +199,7 @@ const NamedKeys light_types[] = {{"ambient", {"lights[] ambient", ambient_keys}}
                                  {"directional", {"lights[] directional", directional_keys}},
                                  {"spot", {"lights[] spot", light_keys}}};
 const NamedKeys object_kinds[] = {
-    {"mesh", {"objects[] mesh", kObjectKeys}},  {"plane", {"objects[] plane", plane_keys}},
+    {"mesh", {"objects[] mesh", mesh_keys}},    {"plane", {"objects[] plane", plane_keys}},
     {"cube", {"objects[] cube", cube_keys}},    {"sphere", {"objects[] sphere", sphere_keys}},
     {"torus", {"objects[] torus", torus_keys}}, {"cylinder", {"objects[] cylinder", cylinder_keys}}};
 

@@ -16,6 +16,7 @@
 #include "support/reference_compare.hpp"
 #include "support/test_paths.hpp"
 
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace clr::test {
@@ -148,6 +149,44 @@ TEST(Cutouts, ShadowVolumesTreatMaskedCastersAsOpaque) {
     }
   EXPECT_GT(floor, kW * kH / 4);
   EXPECT_GT(panel_holes, 100); // the panel itself still has its holes
+}
+
+// A mesh object's `alpha_mode` makes its MTL's map_d a cut-out: the image is
+// bit-identical to the same quad under a scene material with the same
+// factors, map and mode.
+TEST(Cutouts, MtlMapDWithTheObjectsAlphaModeCutsTheSameHoles) {
+  const std::filesystem::path dir = scratch_dir("cutouts/mtl-alpha-mode");
+  const std::string mask = (source_dir() / "scenes/textures/holes-mask.png").string();
+  std::ofstream(dir / "panel.mtl") << "newmtl panel\nKa 0.5 0.5 0.5\nKd 0.85 0.45 0.15\nKs 0.2 0.2 0.2\nNs 20\n"
+                                   << "map_d " << mask << "\n";
+  std::ofstream(dir / "panel.obj") << "mtllib panel.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\n"
+                                   << "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\nvn 0 1 0\nusemtl panel\n"
+                                   << "f 1/1/1 4/4/1 3/3/1\nf 1/1/1 3/3/1 2/2/1\n";
+  const auto scene = [&](const std::string& object) {
+    return load_scene_text(R"({"format": "clraster-scene/1",
+      "image": {"width": 96, "height": 64, "background": [0.5, 0.6, 0.8]},
+      "camera": {"eye": [0, 2.5, 1.5], "target": [0, 0, 0]},
+      "materials": {"floor": {"kd": 0.7},
+                    "panel": {"ka": 0.5, "kd": [0.85, 0.45, 0.15], "ks": 0.2, "ns": 20, "map_d": ")" +
+                               mask + R"(", "alpha_mode": "mask"}},
+      "lights": [{"type": "ambient", "color": 0.3}, {"type": "directional", "direction": [-0.3, -1, -0.2]}],
+      "objects": [{"primitive": "plane", "size": [6, 6], "material": "floor", "transform": {"translate": [0, -0.5, 0]}},
+                  )" + object + R"(]})",
+                           dir, "scene.json");
+  };
+  const Scene from_mtl = scene(R"({"mesh": "panel.obj", "alpha_mode": "mask", "alpha_cutoff": 0.5})");
+  const Scene from_scene = scene(R"({"mesh": "panel.obj", "material": "panel"})");
+  const Scene blended = scene(R"({"mesh": "panel.obj"})");
+  ASSERT_TRUE(make_feature_plan(from_mtl).alpha_mask);
+  EXPECT_FALSE(make_feature_plan(blended).alpha_mask); // the MTL's map_d alone blends
+  const Image a = render(from_mtl), b = render(from_scene);
+  EXPECT_EQ(a.rgb, b.rgb);
+  int holes = 0; // pixels where the floor shows through the panel
+  const Image solid = render(scene(R"({"mesh": "panel.obj", "alpha_mode": "opaque"})"));
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x)
+      holes += max_channel_difference(a, solid, x, y) > 0.05f;
+  EXPECT_GT(holes, 50);
 }
 
 // Every AOV runs the alpha test: through the holes it shows the floor (its

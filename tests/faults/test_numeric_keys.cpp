@@ -106,6 +106,7 @@ const std::map<std::string, std::vector<Context>>& contexts() {
       {"objects[] cylinder", {{"/objects/2"}}},
       {"objects[] cube", {{"/objects/3"}}},
       {"objects[] plane", {{"/objects/4"}}},
+      {"objects[] mesh", {{"/objects/5", {"objects[5].alpha_mode=mask"}}}},
       {"objects[].transform", {{"/objects/1/transform"}, {"/objects/2/transform"}}},
       // Animation keys at time 0, so the values are the ones rendered.
       {"animation", {{"/animation"}}},

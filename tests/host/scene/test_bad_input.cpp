@@ -147,6 +147,8 @@ const Case cases[] = {
     {"alpha_cutoff_nan",
      [](json& d) { d["materials"]["red"]["alpha_mode"] = "mask", d["materials"]["red"]["alpha_cutoff"] = NAN; },
      "materials.red.alpha_cutoff", "nan is not a finite number"},
+    {"object_alpha_mode_on_primitive", set("objects[1].alpha_mode=mask"), "objects[1].alpha_mode",
+     "applies only to mesh objects"},
     {"alpha_mask_typo", set("materials.red.alpha_cutof=0.5"), "materials.red.alpha_cutof",
      "unknown key (did you mean 'alpha_cutoff'?)"},
     {"material_string", set("materials.red=shiny"), "materials.red", "expected an object, got string 'shiny'"},

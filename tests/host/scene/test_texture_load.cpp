@@ -65,6 +65,58 @@ TEST(TextureLoad, SceneKeysLoadTheirFilesRelativeToTheSceneFile) {
   EXPECT_NE(std::find(s.source_files.begin(), s.source_files.end(), dir / "tex/kd.png"), s.source_files.end());
 }
 
+// An MTL has no alpha-mode statement: its map_d blends, and a mesh object's
+// `alpha_mode` (with `alpha_cutoff`) makes the file's materials cut-outs (or
+// opaque) for that object only; another object of the same file keeps them.
+TEST(TextureLoad, MeshObjectAlphaModeMakesAnMtlMapDACutOut) {
+  const fs::path dir = test::test_scratch();
+  write_image(dir / "leaf.png", 4, 4, 1, 0.75f);
+  write_file(dir / "leaf.mtl", "newmtl leaf\nKd 0.2 0.6 0.1\nmap_d leaf.png\nnewmtl bark\nKd 0.4 0.3 0.2\n");
+  write_file(dir / "leaf.obj", "mtllib leaf.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                               "usemtl leaf\nf 1/1 2/2 3/3\nusemtl bark\nf 2/2 4/1 3/3\n");
+  json doc = test::minimal_scene();
+  doc["objects"] = json::array({{{"mesh", "leaf.obj"}, {"alpha_mode", "mask"}, {"alpha_cutoff", 0.6}},
+                                {{"mesh", "leaf.obj"}},
+                                {{"mesh", "leaf.obj"}, {"alpha_mode", "mask"}, {"alpha_cutoff", 0.6}},
+                                {{"mesh", "leaf.obj"}, {"alpha_mode", "opaque"}}});
+  const Scene s = test::load_json(doc, dir);
+  ASSERT_EQ(s.objects.size(), 4u);
+  const Material& masked = s.materials.at(s.objects[0].material_of(0));
+  EXPECT_EQ(masked.alpha_mode, AlphaMode::mask);
+  EXPECT_FLOAT_EQ(masked.alpha_cutoff, 0.6f);
+  EXPECT_TRUE(masked.maps.d);
+  EXPECT_THAT(masked.name, HasSubstr("leaf [alpha_mode mask]"));
+  EXPECT_EQ(s.materials.at(s.objects[0].material_of(1)).alpha_mode, AlphaMode::mask); // every file material
+  EXPECT_FALSE(s.objects[0].transparent);                                             // a cut-out is drawn opaque
+  EXPECT_TRUE(s.objects[0].casts_shadows);
+  // The same file without the key: its map_d blends.
+  EXPECT_EQ(s.materials.at(s.objects[1].material_of(0)).alpha_mode, AlphaMode::blend);
+  EXPECT_TRUE(s.objects[1].transparent);
+  // One set of copies per file and mode; the geometry is shared.
+  EXPECT_EQ(s.objects[2].mesh, s.objects[0].mesh);
+  EXPECT_EQ(s.objects[0].mesh->positions, s.objects[1].mesh->positions);
+  EXPECT_EQ(s.materials.at(s.objects[3].material_of(0)).alpha_mode, AlphaMode::opaque);
+  EXPECT_FALSE(s.objects[3].transparent);
+  // Errors name the key.
+  auto error = [&](const json& object) {
+    json d = test::minimal_scene();
+    d["materials"] = {{"red", {{"kd", 0.5}}}};
+    d["objects"] = json::array({object});
+    return error_of([&] { test::load_json(d, dir); });
+  };
+  EXPECT_THAT(error({{"mesh", "leaf.obj"}, {"alpha_cutoff", 0.5}}),
+              StartsWith("test.json: objects[0].alpha_cutoff: alpha_cutoff needs alpha_mode \"mask\""));
+  EXPECT_THAT(error({{"mesh", "leaf.obj"}, {"alpha_mode", "opaque"}, {"alpha_cutoff", 0.5}}),
+              StartsWith("test.json: objects[0].alpha_cutoff: alpha_cutoff needs alpha_mode \"mask\""));
+  EXPECT_THAT(error({{"mesh", "leaf.obj"}, {"alpha_mode", "cutout"}}), StartsWith("test.json: objects[0].alpha_mode:"));
+  EXPECT_THAT(error({{"mesh", "leaf.obj"}, {"alpha_mode", "mask"}, {"alpha_cutoff", 0}}),
+              HasSubstr("objects[0].alpha_cutoff: 0 is out of range (0, 1]"));
+  EXPECT_THAT(error({{"mesh", "leaf.obj"}, {"material", "red"}, {"alpha_mode", "mask"}}),
+              StartsWith("test.json: objects[0].alpha_mode: applies to the mesh file's own materials"));
+  EXPECT_THAT(error({{"primitive", "plane"}, {"alpha_mode", "mask"}}),
+              StartsWith("test.json: objects[0].alpha_mode: applies only to mesh objects"));
+}
+
 TEST(TextureLoad, FloatFilesAreLinearAndRenderKeysSetTheDefault) {
   const fs::path dir = test::test_scratch();
   write_image(dir / "kd.exr", 2, 2, 4, 0.5f);
