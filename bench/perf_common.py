@@ -76,6 +76,30 @@ def bench_scene(name):
     return os.path.join(BENCH_SCENES, name + ".json")
 
 
+def _calibration_work(n):
+    x = 1.0
+    for _ in range(n):
+        x = x * 1.0000001 + 1e-9
+    return x
+
+
+def calibration_ratio(n=3_000_000):
+    """The host's calibration ratio (pocl-notes): wall time of a fixed scalar loop in two
+    processes at once over one process alone; about 1.0 with two free cores, about 2.0
+    when other load leaves one (the same measure as bench/limits.cpp's, in processes)."""
+    import concurrent.futures
+    import time
+    with concurrent.futures.ProcessPoolExecutor(max_workers=2) as ex:
+        list(ex.map(_calibration_work, [1000, 1000]))  # start both workers first
+        t0 = time.monotonic()
+        ex.submit(_calibration_work, n).result()
+        one = time.monotonic() - t0
+        t0 = time.monotonic()
+        list(ex.map(_calibration_work, [n, n]))
+        two = time.monotonic() - t0
+    return two / one
+
+
 def median(v):
     return statistics.median(v) if v else float("nan")
 

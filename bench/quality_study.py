@@ -51,7 +51,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # and every transparent layer whatever the method, so "ideal" references set
 # per-pixel Phong and perspective-correct explicitly where the file does not.
 
-FRAME_BUDGET_MS = 12000  # timed frames per setting: at most --frames, at least 3, about this long
+FRAME_BUDGET_MS = 12000  # timed frames per setting, all rounds together: at most --frames a round, at least 3
 FINE = 512      # segments of the "ideal" lowpoly primitives (quick: 256)
 TESS = [8, 16, 32, 64, 128]
 
@@ -237,7 +237,9 @@ def main():
     ap.add_argument("--quick", action="store_true", help="smoke run: 320x180, fewer settings, 2 frames")
     ap.add_argument("--out", help="tables (default docs/accuracy; --quick: <work>/out)")
     ap.add_argument("--work", help="images and logs (default build/quality-study[-quick])")
-    ap.add_argument("--frames", type=int, help="timed frames per setting (default 7; --quick 2)")
+    ap.add_argument("--frames", type=int, help="timed frames per setting and round (default 7; --quick 2)")
+    ap.add_argument("--rounds", type=int, help="interleaved timing rounds: every setting is timed once a round and "
+                                               "ms/frame is the median of its rounds' medians (default 3; --quick 1)")
     ap.add_argument("--scenes", help="comma-separated subset of bunny,glass,lowpoly,checker,spot")
     ap.add_argument("--jobs", type=int, default=2, help="image comparisons run at a time (after all timings)")
     ap.add_argument("--doc", help="markdown file whose <!-- BEGIN study:... --> blocks get the tables "
@@ -258,6 +260,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     os.makedirs(out, exist_ok=True)
     frames = a.frames or (2 if a.quick else 7)
+    rounds = max(1, a.rounds or (1 if a.quick else 3))
     warmup = 1 if a.quick else 2
     size = ["image.width=320", "image.height=180"] if a.quick else []
     clr = os.path.abspath(a.clraster)
@@ -266,6 +269,7 @@ def main():
         scenes = {k: v for k, v in scenes.items() if k in a.scenes.split(",")}
     log = open(os.path.join(work, "study.log"), "w")
     t_start = time.monotonic()
+    calibration = [perf_common.calibration_ratio()]
 
     # 1. Ground truth, once per distinct (scene, overrides, spp).
     refs = {}
@@ -300,21 +304,40 @@ def main():
                     img = os.path.join(work, f"{sname}-{k}.exr")
                     stats = run([clr, "render", sc["file"], "-o", img, "--stats"] + q + sets(size + ov), log)
                     map_ms, first_ms, pool = parse_stats(stats)
-                    # Slow settings get fewer timed frames (at least 3): about FRAME_BUDGET_MS in all.
-                    n = max(min(3, frames), min(frames, int(FRAME_BUDGET_MS / max(first_ms, 1.0))))
-                    bench = run([clr, "bench", sc["file"], "--frames", str(n), "--warmup", str(warmup)]
-                                + q + sets(size + ov), log)
-                    ms, ms_min, dev_ms = parse_bench(bench)
+                    # Slow settings get fewer timed frames (at least 3): about FRAME_BUDGET_MS in all rounds.
+                    n = max(min(3, frames), min(frames, int(FRAME_BUDGET_MS / rounds / max(first_ms, 1.0))))
+                    bench_cmd = [clr, "bench", sc["file"], "--frames", str(n), "--warmup", str(warmup)] + q + sets(
+                        size + ov)
+                    ms, ms_min, dev_ms = parse_bench(run(bench_cmd, log))
                     plan_mib, nodes_mib, tex_mib = parse_plan_mib(
                         run([clr, "plan", sc["file"]] + q + sets(size + ov), log))
                     mem = plan_mib - nodes_mib + max(nodes_mib, pool)
                     measured[k] = {"ms_frame": ms, "ms_min": ms_min, "device_ms": dev_ms, "map_ms": map_ms,
-                                   "memory_mb": mem, "tex_mb": tex_mib, "frames": n, "image": img}
+                                   "memory_mb": mem, "tex_mb": tex_mib, "frames": n, "image": img,
+                                   "bench_cmd": bench_cmd, "round_ms": [ms], "round_dev": [dev_ms]}
                     print(f"{sname:8s} {sw['name']:13s} {label:22s} {ms:9.2f} ms/frame  +{map_ms:8.1f} ms maps  "
                           f"{mem:8.1f} MiB", flush=True)
-                rows.append({"scene": sname, "sweep": sw["name"], "setting": label,
+                rows.append({"scene": sname, "sweep": sw["name"], "setting": label, "key": k,
                              "overrides": " ".join(["--quality " + preset] if preset else ov),
                              "reference": sw["ref_key"], "ref_samples": sw["ref"][1], **measured[k]})
+
+    # 2b. Rounds 2..R time every setting again in the same order, so slow and
+    #     fast phases of a shared machine fall on every setting alike; a
+    #     setting's ms/frame is the median of its rounds' medians.
+    for r in range(1, rounds):
+        for k, m in measured.items():
+            ms, ms_min, dev_ms = parse_bench(run(m["bench_cmd"], log))
+            m["round_ms"].append(ms)
+            m["round_dev"].append(dev_ms)
+            m["ms_min"] = min(m["ms_min"], ms_min)
+        print(f"timing round {r + 1} of {rounds} done", flush=True)
+    for m in measured.values():
+        m["ms_frame"] = perf_common.median(m["round_ms"])
+        m["device_ms"] = perf_common.median(m["round_dev"])
+        m["ms_rounds"] = " ".join(f"{x:.2f}" for x in m["round_ms"])
+    for row in rows:
+        row.update({c: measured[row["key"]][c] for c in ("ms_frame", "device_ms", "ms_min", "ms_rounds")})
+    calibration.append(perf_common.calibration_ratio())
 
     # 3. Error metrics (two at a time: FLIP is a python process per pair).
     def compare(row):
@@ -327,6 +350,7 @@ def main():
     meta = {
         "mode": "quick" if a.quick else "full", "seconds": round(elapsed, 1),
         "frames": frames, "warmup": warmup, "image": "320x180" if a.quick else "scene size (960x540 or 640x360)",
+        "rounds": rounds, "calibration": [round(c, 2) for c in calibration],
         "date": datetime.datetime.now().isoformat(timespec="seconds"),
         "machine": f"{platform.node()} {platform.machine()} {os.cpu_count()} cpus",
         "device": device_line(clr, log),
@@ -361,7 +385,7 @@ def device_line(clr, log):
 
 
 COLUMNS = ["scene", "sweep", "setting", "ms_frame", "map_ms", "memory_mb", "tex_mb", "rmse", "psnr", "ssim", "flip",
-           "max_abs", "over", "ref_samples", "reference", "ms_min", "device_ms", "frames", "overrides"]
+           "max_abs", "over", "ref_samples", "reference", "ms_min", "device_ms", "frames", "overrides", "ms_rounds"]
 
 
 def fmt(v, nd):
@@ -396,7 +420,7 @@ def read_outputs(out):
         rows = list(csv.DictReader(f))
     for r in rows:
         for c in COLUMNS:
-            if c not in ("scene", "sweep", "setting", "reference", "overrides"):
+            if c not in ("scene", "sweep", "setting", "reference", "overrides", "ms_rounds"):
                 try:
                     r[c] = float(r[c])
                 except (KeyError, ValueError):
@@ -434,10 +458,20 @@ def sweep_table(scene_file, sw, rows):
 
 def write_markdown(out, scenes, rows, ref_rows, meta, doc):
     def measured(m, what):
+        rounds = m.get("rounds", 1)
+        timing = (f"{min(3, m['frames'])} to {m['frames']} timed frames per setting "
+                  f"(about {FRAME_BUDGET_MS / 1000:.0f} s in all) after {m['warmup']} warm-up")
+        if rounds > 1:
+            timing = (f"{rounds} interleaved rounds of {min(3, m['frames'])} to {m['frames']} timed frames per "
+                      f"setting after {m['warmup']} warm-up (about {FRAME_BUDGET_MS / 1000:.0f} s per setting in "
+                      f"all; ms/frame the median of the rounds' medians)")
+        calib = ""
+        if m.get("calibration"):
+            calib = (" Host calibration ratio (fixed scalar work in two processes / in one; 1.0 = two free "
+                     f"cores): {m['calibration'][0]:.2f} before the timings, {m['calibration'][-1]:.2f} after.")
         return (f"{what} {m['date'][:10]} at commit {m['commit']} ({m['mode']} run, "
-                f"{m['seconds'] / 60:.1f} min): {min(3, m['frames'])} to {m['frames']} timed frames per setting "
-                f"(about {FRAME_BUDGET_MS / 1000:.0f} s in all) after {m['warmup']} warm-up; images "
-                f"{m['image']}; {m['machine']}; {m['device']}.")
+                f"{m['seconds'] / 60:.1f} min): {timing}; images "
+                f"{m['image']}; {m['machine']}; {m['device']}.{calib}")
     meta_line = measured(meta, "Measured")
     for u in meta.get("updates", []):
         meta_line += " " + measured(u, f"Scenes {', '.join(u['scenes'])} measured")
