@@ -374,19 +374,23 @@ __attribute__((noinline)) void setup_clipped(int16 to_clip, uint first, __global
 
 /* ---- the kernel ---------------------------------------------------------- */
 
-__kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
-  __local GroupCounts group;
-  uint first = get_global_id(0) * CLR_LANES;
-  /* Items past the last triangle (the grid is whole work-groups) take part
-     in the group's counting with no lanes. */
+/* The fast path of one work-item's CLR_LANES triangles: their records in r
+ * and their counts. A block whose lanes are all skipped (e.g. casters a
+ * cube-map face does not see, view_layout.cpp) gathers no vertex and counts
+ * nothing. */
+CLR_INLINE void setup_block(uint first, __global const uint4* tris, __global const clr_ObjectXform* xforms,
+                            __global const float* vtx, uint stride, const clr_ViewParams* view, RasterTri16* r,
+                            int16* outside, int16* culled, int16* to_clip) {
   uint16 tid = first + convert_uint16(CLR_LANE_INDEX);
-  int16 valid = tid < (uint16)view.tri_count;
-  uint16 tc = min(tid, (uint16)(max(view.tri_count, 1u) - 1));
-  uint16 i0 = CLR_GATHER16_U(tris, tc, x), i1 = CLR_GATHER16_U(tris, tc, y), i2 = CLR_GATHER16_U(tris, tc, z);
+  int16 valid = tid < (uint16)view->tri_count;
+  uint16 tc = min(tid, (uint16)(max(view->tri_count, 1u) - 1));
   uint16 obj = CLR_GATHER16_U(tris, tc, w);
-  int16 skip = CLR_GATHER16_U(xforms, obj, skip) != 0u;
+  int16 active = valid & (CLR_GATHER16_U(xforms, obj, skip) == 0u);
+  *outside = *culled = *to_clip = r->emit = 0;
+  if (!clr_any(active))
+    return;
+  uint16 vi[3] = {CLR_GATHER16_U(tris, tc, x), CLR_GATHER16_U(tris, tc, y), CLR_GATHER16_U(tris, tc, z)};
   int16 cull_back = CLR_GATHER16_U(xforms, obj, cull_back) != 0u;
-  uint16 vi[3] = {i0, i1, i2};
   Verts16 v;
   for (int k = 0; k < 3; ++k) {
     v.X[k] = gather_component(vtx, stride, CLR_VTX_X, vi[k]);
@@ -394,21 +398,30 @@ __kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
     v.W[k] = gather_component(vtx, stride, CLR_VTX_W, vi[k]);
     v.D[k] = gather_component(vtx, stride, CLR_VTX_D, vi[k]);
   }
-  int16 active = valid & !skip;
-  int16 outside = active & outside_view16(&v, &view);
-  active &= !outside;
-  int16 inside = inside_guard(&v, 0, &view) & inside_guard(&v, 1, &view) & inside_guard(&v, 2, &view);
-  int16 to_clip = active & !inside;
+  *outside = active & outside_view16(&v, view);
+  active &= !*outside;
+  int16 inside = inside_guard(&v, 0, view) & inside_guard(&v, 1, view) & inside_guard(&v, 2, view);
+  *to_clip = active & !inside;
   int16 fast = active & inside;
   /* Unclipped: the snapped area decides facing and degeneracy (as on GPUs),
      so facing agrees with the coverage the rasterizer computes. */
   Snapped16 s;
   snap16(&v, &s);
   int16 back = convert_int16(s.area2 > 0);
-  int16 culled = fast & (convert_int16(s.area2 == 0) | (back & cull_back));
+  *culled = fast & (convert_int16(s.area2 == 0) | (back & cull_back));
   float16 sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
+  raster_tris16(&v, &s, fast & !*culled, (int16)-1, tid, sort_depth, view, r);
+}
+
+__kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
+  __local GroupCounts group;
+  uint first = get_global_id(0) * CLR_LANES;
+  /* Items past the last triangle (the grid is whole work-groups) take part
+     in the group's counting with no lanes; every item reaches group_slots'
+     barriers at the one call. */
   RasterTri16 r;
-  raster_tris16(&v, &s, fast & !culled, (int16)-1, tid, sort_depth, &view, &r);
+  int16 outside, culled, to_clip;
+  setup_block(first, tris, xforms, vtx, stride, &view, &r, &outside, &culled, &to_clip);
   uint n_emit = popcount16(r.emit);
   uint slot = group_slots(&group, popcount16(outside), popcount16(culled), n_emit, counters);
   if (n_emit)

@@ -91,6 +91,11 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
   for (std::size_t i = 0; i < ov.source.size(); ++i) {
     auto [v, mat] = ov.source[i];
     pos.push_back(mesh.positions[v]);
+    range.box_lo = glm::min(range.box_lo, mesh.positions[v]);
+    range.box_hi = glm::max(range.box_hi, mesh.positions[v]);
+    if (glm::any(glm::isnan(mesh.positions[v]))) // setup's own tests decide about NaN vertices
+      range.box_lo = glm::vec3(-std::numeric_limits<float>::infinity()),
+      range.box_hi = glm::vec3(std::numeric_limits<float>::infinity());
     glm::vec3 n = v < mesh.normals.size() ? mesh.normals[v] : glm::vec3(0.0f);
     if (i < ov.face_of.size() && ov.face_of[i] >= 0) {
       glm::uvec3 f = mesh.triangles[std::size_t(ov.face_of[i])];

@@ -10,6 +10,8 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
+#include <limits>
 #include <vector>
 
 namespace clr {
@@ -18,6 +20,9 @@ struct ObjectRange {
   std::uint32_t first_vertex = 0, vertex_count = 0; // padded range in the vertex arrays
   std::uint32_t first_tri = 0, tri_count = 0;
   bool transparent = false;
+  // The object-space box of its vertices (box_lo > box_hi: none): a view whose
+  // frustum the box misses skips the whole object (box_outside_view).
+  glm::vec3 box_lo{std::numeric_limits<float>::infinity()}, box_hi{-std::numeric_limits<float>::infinity()};
 };
 
 struct SceneGeometry {

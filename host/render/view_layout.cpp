@@ -22,10 +22,15 @@ std::vector<clr_ObjectXform> ViewLayout::object_records(const Scene& scene, cons
       out[o].skip = scene.objects[o].transparent ? 1 : 0;
   for (const ShadowSlot& s : shadows.slots)
     for (const ShadowFace& f : s.faces) {
-      // Shadow views: no culling (open meshes and back faces cast), casters only.
+      // Shadow views: no back-face culling (open meshes and back faces cast);
+      // casters only, and of those only the ones whose box meets the face's
+      // frustum (a cube map's face sees a part of the scene).
       std::vector<clr_ObjectXform> face = object_xforms(scene, geometry, f.light_view, false);
-      for (std::size_t o = 0; o < objects; ++o)
-        face[o].skip = scene.objects[o].casts_shadows ? 0 : 1;
+      for (std::size_t o = 0; o < objects; ++o) {
+        const ObjectRange& r = geometry.objects[o];
+        bool seen = !box_outside_view(r.box_lo, r.box_hi, f.light_view * scene.objects[o].model, f.params);
+        face[o].skip = scene.objects[o].casts_shadows && seen ? 0 : 1;
+      }
       out.insert(out.end(), face.begin(), face.end());
     }
   // Planar and volume views rasterise their own triangles as object 0: no culling.

@@ -74,6 +74,33 @@ std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeomet
   return out;
 }
 
+bool box_outside_view(const glm::vec3& lo, const glm::vec3& hi, const glm::dmat4& mv, const clr_ViewParams& view) {
+  if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z)
+    return true; // no vertices, no triangles
+  // The six planes of setup's test as f(p) = a + b < 0 (outside), with the
+  // scale |a| + |b| for the margin: X < 0, X > width W, Y < 0, Y > height W
+  // in sample space (vertex.cl), D < near, D > far.
+  constexpr int planes = 6;
+  bool outside[planes] = {true, true, true, true, true, true};
+  for (int corner = 0; corner < 8; ++corner) {
+    glm::dvec3 c((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+    glm::dvec4 p = mv * glm::dvec4(c, 1.0);
+    double d = -p.z, w = view.orthographic ? 1.0 : d;
+    double xc = p.x * double(view.proj_x), yc = p.y * double(view.proj_y);
+    const double a[planes] = {xc, w, w, yc, d, double(view.far)};
+    const double b[planes] = {w, -xc, -yc, w, -double(view.near), -d};
+    for (int k = 0; k < planes; ++k) {
+      double f = a[k] + b[k], margin = 1e-5 * (std::abs(a[k]) + std::abs(b[k]));
+      if (!(f < -margin) || !std::isfinite(margin))
+        outside[k] = false;
+    }
+  }
+  for (bool o : outside)
+    if (o)
+      return true;
+  return false;
+}
+
 glm::dvec4 emitter_in_view(const Emitter& e, const glm::dmat4& view) {
   if (e.type == LightType::directional)
     return glm::dvec4(glm::normalize(glm::dmat3(view) * e.direction), 0.0);

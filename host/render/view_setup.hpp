@@ -25,6 +25,14 @@ clr_ViewParams camera_view_params(const Camera& camera, std::uint32_t width, std
 std::vector<clr_ObjectXform> object_xforms(const Scene& scene, const SceneGeometry& geometry, const glm::dmat4& view,
                                            bool cull_back_faces);
 
+// True when the object-space box [lo, hi] (lo > hi: empty) lies, whole, outside
+// one plane of the view's frustum (mv: object -> view space): then setup finds
+// every triangle of the object outside (kernels/setup.cl, outside_view16), so
+// the view may skip the object and the image stays the same. Conservative: a
+// box within a relative 1e-5 of a plane, or with an infinite or NaN corner
+// value, is kept.
+bool box_outside_view(const glm::vec3& lo, const glm::vec3& hi, const glm::dmat4& mv, const clr_ViewParams& view);
+
 // A light as the device sees it: an area light becomes its N point (or spot)
 // samples, each with I_l / N and its own shadow slot (docs/scene-format-extensions.md).
 struct Emitter {
