@@ -131,12 +131,14 @@ void RenderPipeline::reserve_frame_buffers(const clr_ViewParams& camera) {
 
 // Every view's object records, the lights and the shadow records for this
 // camera, written before the frame is enqueued.
-void RenderPipeline::upload_view_records(const glm::dmat4& camera_view, const LightSetup& lights) {
+void RenderPipeline::upload_view_records(const glm::dmat4& camera_view, const LightSetup& lights,
+                                         const clr_ViewParams& camera) {
   cl::Context& ctx = device_.context();
   cl::CommandQueue& q = device_.queue();
   lights_.send(ctx, q, scene_buffers_.lights, lights.lights);
   shadows_->upload_records(ctx, q, camera_view);
-  xforms_.send(ctx, q, view_buffers_.xforms, views_.object_records(*scene_, geometry_, plan_.shadows, camera_view));
+  xforms_.send(ctx, q, view_buffers_.xforms,
+               views_.object_records(*scene_, geometry_, plan_.shadows, camera_view, &camera));
 }
 
 void RenderPipeline::enqueue_frame(Launcher& l, const clr_ViewParams& camera, const LightSetup& lights,
@@ -279,7 +281,7 @@ RenderResult RenderPipeline::render_frame(const Camera& camera, const Renderer::
   auto frame_start = std::chrono::steady_clock::now();
   glm::dmat4 view = look_at(camera.eye, camera.target, camera.up);
   LightSetup lights = light_setup(*scene_, view);
-  upload_view_records(view, lights);
+  upload_view_records(view, lights, camera_params(camera));
   stats_.retries = 0;
   RenderResult result;
   result.width = int(plan_.width);

@@ -53,7 +53,7 @@ public:
 private:
   clr_ViewParams camera_params(const Camera& camera) const;
   void reserve_frame_buffers(const clr_ViewParams& camera);
-  void upload_view_records(const glm::dmat4& camera_view, const LightSetup& lights);
+  void upload_view_records(const glm::dmat4& camera_view, const LightSetup& lights, const clr_ViewParams& camera);
   void enqueue_frame(Launcher& l, const clr_ViewParams& camera, const LightSetup& lights,
                      const glm::dmat4& camera_view);
   void enqueue_transparent(Launcher& l, const clr_ViewParams& camera, const LightSetup& lights);

@@ -9,17 +9,20 @@ ViewLayout::ViewLayout(const FeaturePlan& plan)
       volumes_(std::size_t(plan.shadow_volumes)), transparent_(plan.transparency != Transparency::none) {}
 
 std::vector<clr_ObjectXform> ViewLayout::object_records(const Scene& scene, const SceneGeometry& geometry,
-                                                        const ShadowPlan& shadows,
-                                                        const glm::dmat4& camera_view) const {
+                                                        const ShadowPlan& shadows, const glm::dmat4& camera_view,
+                                                        const clr_ViewParams* camera_params) const {
   std::size_t objects = scene.objects.size();
   std::vector<clr_ObjectXform> camera = object_xforms(scene, geometry, camera_view, true);
+  std::vector<bool> unseen(objects, false); // by the camera: skipped by its opaque and transparent views
+  for (std::size_t o = 0; camera_params && o < objects; ++o)
+    unseen[o] = box_outside_view(geometry.objects[o].box_lo, geometry.objects[o].box_hi,
+                                 camera_view * scene.objects[o].model, *camera_params);
   std::vector<clr_ObjectXform> out;
   out.reserve(count() * objects);
   // The opaque pass skips the transparent objects; the transparent pass the others.
   out.insert(out.end(), camera.begin(), camera.end());
-  if (transparent_)
-    for (std::size_t o = 0; o < objects; ++o)
-      out[o].skip = scene.objects[o].transparent ? 1 : 0;
+  for (std::size_t o = 0; o < objects; ++o)
+    out[o].skip = unseen[o] || (transparent_ && scene.objects[o].transparent) ? 1 : 0;
   for (const ShadowSlot& s : shadows.slots)
     for (const ShadowFace& f : s.faces) {
       // Shadow views: no back-face culling (open meshes and back faces cast);
@@ -37,7 +40,7 @@ std::vector<clr_ObjectXform> ViewLayout::object_records(const Scene& scene, cons
   out.resize(transparent() * objects, clr_ObjectXform{});
   if (transparent_) {
     for (std::size_t o = 0; o < objects; ++o)
-      camera[o].skip = scene.objects[o].transparent ? 0 : 1;
+      camera[o].skip = scene.objects[o].transparent && !unseen[o] ? 0 : 1;
     out.insert(out.end(), camera.begin(), camera.end());
   }
   return out;

@@ -29,8 +29,11 @@ public:
 
   // Every view's object records for a camera whose world -> view matrix is
   // `camera_view`, view after view in this order, objects_per_view apart.
+  // With `camera` (its view parameters), the camera's views also skip the
+  // objects whose box misses its frustum.
   std::vector<clr_ObjectXform> object_records(const Scene& scene, const SceneGeometry& geometry,
-                                              const ShadowPlan& shadows, const glm::dmat4& camera_view) const;
+                                              const ShadowPlan& shadows, const glm::dmat4& camera_view,
+                                              const clr_ViewParams* camera = nullptr) const;
 
 private:
   std::size_t faces_ = 0, planar_ = 0, volumes_ = 0;

@@ -67,7 +67,8 @@ TEST(ViewSetup, EveryCulledBoxIsOutsideOneOfSetupsPlanesAtEachOfItsPoints) {
       ++culled;
       unsigned common = 63;
       for (int k = 0; k < 8 + 64; ++k) {
-        glm::dvec3 t = k < 8 ? glm::dvec3(k & 1, (k >> 1) & 1, (k >> 2) & 1) : glm::dvec3(unit(rng), unit(rng), unit(rng));
+        glm::dvec3 t =
+            k < 8 ? glm::dvec3(k & 1, (k >> 1) & 1, (k >> 2) & 1) : glm::dvec3(unit(rng), unit(rng), unit(rng));
         common &= outside_planes(glm::dvec3(lo) + t * glm::dvec3(hi - lo), mv, view);
       }
       ASSERT_NE(common, 0u) << "box " << i << (orthographic ? " (orthographic)" : " (perspective)")
@@ -107,8 +108,7 @@ TEST(ViewSetup, ShadowFacesSkipTheCastersTheirFrustumMisses) {
   Scene scene = empty_scene(8, 8);
   add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {5.0, 0.0, 0.0}));
   add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {-5.0, 0.0, 0.0}));
-  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {5.0, 0.5, 0.0}))
-      .casts_shadows = false;
+  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {5.0, 0.5, 0.0})).casts_shadows = false;
   const SceneGeometry geometry = build_scene_geometry(scene);
   ASSERT_EQ(geometry.objects[0].box_lo, glm::vec3(-0.5f));
   ASSERT_EQ(geometry.objects[0].box_hi, glm::vec3(0.5f));
@@ -133,6 +133,22 @@ TEST(ViewSetup, ShadowFacesSkipTheCastersTheirFrustumMisses) {
   EXPECT_EQ(skip(1, 0), 1u) << "-x face, sphere at +x";
   EXPECT_EQ(skip(1, 1), 0u) << "-x face, sphere at -x";
   EXPECT_EQ(skip(0, 2), 1u) << "not a caster";
+}
+
+// The camera's view skips what its frustum misses when given its parameters.
+TEST(ViewSetup, CameraSkipsTheObjectsItsFrustumMisses) {
+  Scene scene = empty_scene(8, 8);
+  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {0.0, 0.0, -5.0})); // in front
+  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {0.0, 0.0, 5.0}));  // behind
+  const SceneGeometry geometry = build_scene_geometry(scene);
+  const ViewLayout layout{FeaturePlan{}};
+  const clr_ViewParams camera = test_view(false);
+  const std::vector<clr_ObjectXform> culled =
+      layout.object_records(scene, geometry, ShadowPlan{}, glm::dmat4(1.0), &camera);
+  EXPECT_EQ(culled[layout.camera() + 0].skip, 0u);
+  EXPECT_EQ(culled[layout.camera() + 1].skip, 1u);
+  const std::vector<clr_ObjectXform> all = layout.object_records(scene, geometry, ShadowPlan{}, glm::dmat4(1.0));
+  EXPECT_EQ(all[layout.camera() + 1].skip, 0u) << "without the camera's parameters nothing is culled";
 }
 
 } // namespace
