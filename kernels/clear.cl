@@ -6,12 +6,12 @@
 
 __kernel void clear_u64(CLR_PARAMS(clear_u64)) {
   uint i = get_global_id(0);
-  if (i < count16)
-    vstore16((ulong16)value, i, dst);
+  if (i < items)
+    vstoreL((ulongL)value, i, dst);
 }
 
 __kernel void clear_u32(CLR_PARAMS(clear_u32)) {
   uint i = get_global_id(0);
-  if (i < count16)
-    vstore16((uint16)value, i, dst);
+  if (i < items)
+    vstoreL((uintL)value, i, dst);
 }

@@ -235,12 +235,12 @@
 #define CLR_ARGS_clear_u32(BUF, VAL, GROUP)                                                                            \
   BUF(uint, dst)                                                                                                       \
   VAL(clr_u32, value)                                                                                                  \
-  VAL(clr_u32, count16) /* CLR_LANES elements each */
+  VAL(clr_u32, items) /* work-items: CLR_LANES elements each */
 
 #define CLR_ARGS_clear_u64(BUF, VAL, GROUP)                                                                            \
   BUF(ulong, dst)                                                                                                      \
   VAL(clr_u64, value)                                                                                                  \
-  VAL(clr_u32, count16)
+  VAL(clr_u32, items)
 
 /* ---- shadow geometry ------------------------------------------------------ */
 /* Where a shadow technique writes the clip records of the triangles it

@@ -35,6 +35,50 @@ typedef float4 clr_f32x4;
  * (raster_row, the light loop, the shading helpers) as calls, and a call
  * passes every float16 and long16 argument through the stack. */
 #define CLR_INLINE inline __attribute__((always_inline))
+/* Lanes of the vector types every per-sample, per-vertex and per-triangle
+ * kernel works in (floatL, intL, longL ...): samples of a row, vertices or
+ * triangles of a work-item. 16 or 8: a render option (RenderOptions::lanes,
+ * -DCLR_LANES_LOG2=3 for 8), measured per kind of CPU (16 won on AVX2 too,
+ * docs/performance.md). A block is CLR_BLOCK / CLR_LANES work-items; the
+ * image does not depend on the width (ci.tile_size_lanes). Kernel-side only:
+ * the host sizes launches by ProgramCache::lanes(). */
+#ifndef CLR_LANES_LOG2
+#define CLR_LANES_LOG2 4
+#endif
+#define CLR_LANES (1 << CLR_LANES_LOG2)
+#define CLR_BLOCK_PARTS (CLR_BLOCK / CLR_LANES) /* work-items (lane groups) per block */
+#define CLR_CAT_(a, b) a##b
+#define CLR_CAT(a, b) CLR_CAT_(a, b)
+#if CLR_LANES_LOG2 == 4
+#define CLR_LANES_SUFFIX 16
+#elif CLR_LANES_LOG2 == 3
+#define CLR_LANES_SUFFIX 8
+#else
+#error "CLR_LANES_LOG2 must be 3 (8 lanes) or 4 (16 lanes)"
+#endif
+#define CLR_VEC(T) CLR_CAT(T, CLR_LANES_SUFFIX)
+typedef CLR_VEC(float) floatL;
+typedef CLR_VEC(int) intL;
+typedef CLR_VEC(uint) uintL;
+typedef CLR_VEC(long) longL;
+typedef CLR_VEC(ulong) ulongL;
+typedef CLR_VEC(uchar) ucharL;
+#define vloadL CLR_VEC(vload)
+#define vstoreL CLR_VEC(vstore)
+#define convert_floatL CLR_VEC(convert_float)
+#define convert_intL CLR_VEC(convert_int)
+#define convert_uintL CLR_VEC(convert_uint)
+#define convert_longL CLR_VEC(convert_long)
+#define convert_ulongL CLR_VEC(convert_ulong)
+#define convert_intL_rte CLR_CAT(CLR_VEC(convert_int), _rte)
+#define convert_longL_rte CLR_CAT(CLR_VEC(convert_long), _rte)
+#define convert_uintL_sat_rte CLR_CAT(CLR_VEC(convert_uint), _sat_rte)
+#define convert_ucharL_sat_rte CLR_CAT(CLR_VEC(convert_uchar), _sat_rte)
+#define as_floatL CLR_VEC(as_float)
+#define as_intL CLR_VEC(as_int)
+#define as_uintL CLR_VEC(as_uint)
+#define as_longL CLR_VEC(as_long)
+#define as_ulongL CLR_VEC(as_ulong)
 /* On a CPU without AVX-512 (PoCL's haswell/znver targets), clang warns at every
  * call that passes a 16-lane vector by value: "AVX vector argument of type
  * float16 without 'avx512f' enabled changes the ABI" (-Wpsabi; hundreds per
@@ -75,11 +119,13 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 /* ---- constants: LOG2 plus derived values ------------------------------ */
 #define CLR_SUBPIXEL_LOG2 8 /* fraction bits of snapped vertex coordinates (1/256 pixel) */
 #define CLR_SUBPIXEL_SIZE (1 << CLR_SUBPIXEL_LOG2)
-/* Lanes of the vector types every per-sample and per-triangle kernel works in
- * (float16, int16, long16): samples of a row, triangles of a setup work-item. */
-#define CLR_LANES_LOG2 4
-#define CLR_LANES (1 << CLR_LANES_LOG2)
-#define CLR_TILE_W_LOG2 CLR_LANES_LOG2 /* tile width in pixels = lanes of one raster work-item */
+/* The data layout's block: sample-grid rows are padded to whole blocks,
+ * vertices and triangles to whole blocks per object, a screen tile is one
+ * block wide, a texel tile holds one block of texels. Fixed, so buffers,
+ * tiles and images are the same whatever lane width the kernels run at. */
+#define CLR_BLOCK_LOG2 4
+#define CLR_BLOCK (1 << CLR_BLOCK_LOG2)
+#define CLR_TILE_W_LOG2 CLR_BLOCK_LOG2 /* tile width in pixels */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
 #define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
 /* Tile height: rows of one raster work-item, work-items of one transparency
@@ -142,7 +188,7 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 #define CLR_VTX_REC(k) ((k) < 4 ? 0 : (k) < 7 ? 1 : 2)
 #define CLR_VTX_SUB(k) ((k) < 4 ? (k) : (k) < 7 ? (k)-4 : (k)-7)
 #define CLR_VTX_AT(k, v, stride) ((size_t)CLR_VTX_REC(k) * 4 * (stride) + 4 * (size_t)(v) + CLR_VTX_SUB(k))
-#define CLR_VERTEX_BLOCK CLR_LANES /* vertices per work-item (in lanes); object ranges are padded to it */
+#define CLR_VERTEX_BLOCK CLR_BLOCK /* object ranges of vertices (and triangles) are padded to it */
 
 /* Gouraud and flat colours are carried as colour sets: set 0 holds
  * ke + ka*I_a + the lights without shadows, set 1+k the light with shadow
@@ -316,14 +362,12 @@ typedef struct clr_OitNode {
 } clr_OitNode; /* 32 bytes */
 
 /* ---- textures (docs/scene-format-extensions.md, "Textures") ------------ */
-/* Texels are linear RGBA in square tiles of CLR_LANES texels (4 x 4 for 16
- * lanes), row-major inside a tile and tiles row-major in a level, so the
- * footprint of a block of neighbouring samples touches few cache lines.
- * Levels are padded to whole tiles. A texel is 16-bit unsigned normalised
- * per channel (r, g, b, a in the low to high halves of two 32-bit words:
- * value = code / 65535, within 7.7e-6 of the loaded float), or, in scenes
- * with a texel outside [0, 1] (CLR_TEX_FLOAT), 4 floats (4 words). */
-#define CLR_TEX_TILE_LOG2 (CLR_LANES_LOG2 / 2)
+/* Texels are linear RGBA in square tiles of CLR_BLOCK texels (4 x 4), row-major inside a tile and tiles row-major in a
+ * level, so the footprint of a block of neighbouring samples touches few cache lines. Levels are padded to whole tiles.
+ * A texel is 16-bit unsigned normalised per channel (r, g, b, a in the low to high halves of two 32-bit words: value =
+ * code / 65535, within 7.7e-6 of the loaded float), or, in scenes with a texel outside [0, 1] (CLR_TEX_FLOAT), 4 floats
+ * (4 words). */
+#define CLR_TEX_TILE_LOG2 (CLR_BLOCK_LOG2 / 2)
 #define CLR_TEX_TILE (1 << CLR_TEX_TILE_LOG2)
 #define CLR_TEX_MAX_LEVELS 14 /* 8192 texels per side at most */
 #define CLR_TEX_MAX_PROBES 16 /* anisotropic filtering */

@@ -19,12 +19,12 @@ __kernel void oit_insert(CLR_PARAMS(oit_insert)) {
     int keep[CLR_LANES];
     float r[CLR_LANES], g[CLR_LANES], b[CLR_LANES], a[CLR_LANES];
     uint h[CLR_LANES];
-    vstore16(f.keep, 0, keep);
-    vstore16(c.x, 0, r);
-    vstore16(c.y, 0, g);
-    vstore16(c.z, 0, b);
-    vstore16(f.alpha, 0, a);
-    vstore16(f.hi, 0, h);
+    vstoreL(f.keep, 0, keep);
+    vstoreL(c.x, 0, r);
+    vstoreL(c.y, 0, g);
+    vstoreL(c.z, 0, b);
+    vstoreL(f.alpha, 0, a);
+    vstoreL(f.hi, 0, h);
     uint n = 0;
     for (int k = 0; k < CLR_LANES; ++k)
       n += keep[k] ? 1u : 0u;

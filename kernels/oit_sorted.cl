@@ -56,19 +56,19 @@ __kernel void sorted_blend(CLR_PARAMS(sorted_blend)) {
   ShadeInputs in;
   CLR_SHADE_INPUTS_INIT(in, row.offset);
   size_t offset = row.offset;
-  clr_v3 dst = v3(vload16(0, color + offset), vload16(0, color + plane_stride + offset),
-                  vload16(0, color + 2 * plane_stride + offset));
+  clr_v3 dst = v3(vloadL(0, color + offset), vloadL(0, color + plane_stride + offset),
+                  vloadL(0, color + 2 * plane_stride + offset));
   bool changed = false;
   TransparentFragments f;
   while (next_transparent(&row, setup_tris, bin_tri_ids, &view, &f)) {
     clr_v3 c = shade_transparent(&row, &f, &view, &sp, &in);
-    float16 alpha = select((float16)0.0f, f.alpha, f.keep);
+    floatL alpha = select((floatL)0.0f, f.alpha, f.keep);
     dst = v3_add(v3_scale(c, alpha), v3_scale(dst, 1.0f - alpha));
     changed = true;
   }
   if (!changed)
     return;
-  vstore16(dst.x, 0, color + offset);
-  vstore16(dst.y, 0, color + plane_stride + offset);
-  vstore16(dst.z, 0, color + 2 * plane_stride + offset);
+  vstoreL(dst.x, 0, color + offset);
+  vstoreL(dst.y, 0, color + plane_stride + offset);
+  vstoreL(dst.z, 0, color + 2 * plane_stride + offset);
 }

@@ -12,9 +12,9 @@
 
 #define WB_ONE 1048576.0f /* 2^20: fixed-point scale */
 
-CLR_INLINE float16 wb_weight(float16 z, float16 alpha) {
-  float16 a = z * 0.2f, b = z * (1.0f / 200.0f);
-  float16 b3 = b * b * b;
+CLR_INLINE floatL wb_weight(floatL z, floatL alpha) {
+  floatL a = z * 0.2f, b = z * (1.0f / 200.0f);
+  floatL b3 = b * b * b;
   return alpha * clamp(10.0f / (1e-5f + a * a + b3 * b3), 1e-2f, 3e3f);
 }
 
@@ -22,18 +22,18 @@ __kernel void weighted_accumulate(CLR_PARAMS(weighted_accumulate)) {
   TransparentRow row = transparent_row(tile_offsets, vis, pitch, &view);
   ShadeInputs in;
   CLR_SHADE_INPUTS_INIT(in, row.offset);
-  long16 acc[CLR_WEIGHTED_CHANNELS] = {0, 0, 0, 0, 0};
+  longL acc[CLR_WEIGHTED_CHANNELS] = {0, 0, 0, 0, 0};
   TransparentFragments f;
   while (next_transparent(&row, setup_tris, bin_tri_ids, &view, &f)) {
     clr_v3 c = shade_transparent(&row, &f, &view, &sp, &in);
-    float16 alpha = clamp(f.alpha, 0.0f, 1.0f);
-    float16 w = wb_weight(view_depth_from_z(f.z, view.orthographic), alpha);
-    float16 v[CLR_WEIGHTED_CHANNELS] = {c.x * w, c.y * w, c.z * w, w, fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
+    floatL alpha = clamp(f.alpha, 0.0f, 1.0f);
+    floatL w = wb_weight(view_depth_from_z(f.z, view.orthographic), alpha);
+    floatL v[CLR_WEIGHTED_CHANNELS] = {c.x * w, c.y * w, c.z * w, w, fmax(log2(fmax(1.0f - alpha, 1e-30f)), -100.0f)};
     for (int k = 0; k < CLR_WEIGHTED_CHANNELS; ++k)
-      acc[k] += select((long16)0, convert_long16_rte(v[k] * WB_ONE), convert_long16(f.keep));
+      acc[k] += select((longL)0, convert_longL_rte(v[k] * WB_ONE), convert_longL(f.keep));
   }
   for (int k = 0; k < CLR_WEIGHTED_CHANNELS; ++k)
-    vstore16(acc[k], 0, accum + (size_t)k * plane_stride + row.offset);
+    vstoreL(acc[k], 0, accum + (size_t)k * plane_stride + row.offset);
 }
 
 __kernel void weighted_composite(CLR_PARAMS(weighted_composite)) {

@@ -48,8 +48,8 @@ __kernel void output_float(CLR_PARAMS(output_float)) {
   vstore3(c, (size_t)y * width + x, out);
 }
 
-CLR_INLINE float16 srgb_encode16(float16 c) {
-  return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c, c <= (float16)0.0031308f);
+CLR_INLINE floatL srgb_encode_lanes(floatL c) {
+  return select(1.055f * exp2(log2(fmax(c, 1e-30f)) * (1.0f / 2.4f)) - 0.055f, 12.92f * c, c <= (floatL)0.0031308f);
 }
 
 /* The row's pixels x0.. (at most CLR_LANES, within the width) from the
@@ -71,18 +71,18 @@ __kernel void output_rgb8_row(CLR_PARAMS(output_rgb8_row)) {
   if (x0 >= width || y >= height)
     return;
   size_t in = (size_t)y * pitch + x0;
-  float16 c[3];
+  floatL c[3];
   for (int k = 0; k < 3; ++k) {
-    c[k] = clamp(vload16(0, color + k * (size_t)plane_stride + in), 0.0f, 1.0f);
+    c[k] = clamp(vloadL(0, color + k * (size_t)plane_stride + in), 0.0f, 1.0f);
     if (srgb)
-      c[k] = srgb_encode16(c[k]);
+      c[k] = srgb_encode_lanes(c[k]);
   }
-  uchar16 r = convert_uchar16_sat_rte(c[0] * 255.0f), g = convert_uchar16_sat_rte(c[1] * 255.0f),
-          b = convert_uchar16_sat_rte(c[2] * 255.0f);
+  ucharL r = convert_ucharL_sat_rte(c[0] * 255.0f), g = convert_ucharL_sat_rte(c[1] * 255.0f),
+         b = convert_ucharL_sat_rte(c[2] * 255.0f);
   uchar rr[CLR_LANES], gg[CLR_LANES], bb[CLR_LANES];
-  vstore16(r, 0, rr);
-  vstore16(g, 0, gg);
-  vstore16(b, 0, bb);
+  vstoreL(r, 0, rr);
+  vstoreL(g, 0, gg);
+  vstoreL(b, 0, bb);
   STORE_RGB_ROW(out, rr, gg, bb);
 }
 
@@ -92,8 +92,8 @@ __kernel void output_float_row(CLR_PARAMS(output_float_row)) {
     return;
   size_t in = (size_t)y * pitch + x0;
   float r[CLR_LANES], g[CLR_LANES], b[CLR_LANES];
-  vstore16(vload16(0, color + in), 0, r);
-  vstore16(vload16(0, color + plane_stride + in), 0, g);
-  vstore16(vload16(0, color + 2 * (size_t)plane_stride + in), 0, b);
+  vstoreL(vloadL(0, color + in), 0, r);
+  vstoreL(vloadL(0, color + plane_stride + in), 0, g);
+  vstoreL(vloadL(0, color + 2 * (size_t)plane_stride + in), 0, b);
   STORE_RGB_ROW(out, r, g, b);
 }

@@ -1,6 +1,6 @@
 /* raster.cl - coverage and depth per tile.
  * One work-item per tile, CLR_LANES samples of a row in vector lanes
- * (pocl-notes), the tile's rows in private arrays. Each
+ * (pocl-notes; a row is one or two such parts), the tile's rows in private arrays. Each
  * work-item walks the tile's triangle list (bin.cl), each triangle over the
  * rows of its bounding box only, keeping the minimum 64-bit depth|id key per
  * sample, so the nearest fragment wins, equal depths go to the lower triangle
@@ -55,14 +55,14 @@ typedef ulong clr_raster_target;
 /* The nearest-key modes' keys: 32-bit depth (shadow maps) or 64-bit depth|id. */
 #if defined(CLR_DEPTH_ONLY)
 typedef uint clr_key;
-typedef uint16 key16;
-#define KEY_CLEAR ((uint16)CLR_DEPTH_CLEAR)
-#define KEY_TAKE(m) convert_int16(m)
+typedef uintL keyL;
+#define KEY_CLEAR ((uintL)CLR_DEPTH_CLEAR)
+#define KEY_TAKE(m) convert_intL(m)
 #define key_atomic_min atomic_min
 #else
 typedef ulong clr_key;
-typedef ulong16 key16;
-#define KEY_CLEAR ((ulong16)CLR_KEY_CLEAR)
+typedef ulongL keyL;
+#define KEY_CLEAR ((ulongL)CLR_KEY_CLEAR)
 #define KEY_TAKE(m) (m)
 #define key_atomic_min atom_min
 #endif
@@ -70,19 +70,25 @@ typedef ulong16 key16;
 /* Writes one row's nearest keys into the target: for tiles owned by one
  * work-item, a plain store; for shared tiles, a merge (test first, atomic
  * only where nearer). */
-CLR_INLINE void raster_store_row(__global clr_key* dst, key16 best) {
-  vstore16(best, 0, dst);
+CLR_INLINE void raster_store_row(__global clr_key* dst, keyL best) {
+  vstoreL(best, 0, dst);
 }
-CLR_INLINE void raster_merge_row(volatile __global clr_key* dst, key16 best) {
-  key16 cur = vload16(0, (__global clr_key*)dst);
+CLR_INLINE void raster_merge_row(volatile __global clr_key* dst, keyL best) {
+  keyL cur = vloadL(0, (__global clr_key*)dst);
   if (!clr_any(best < cur))
     return;
   clr_key b[CLR_LANES];
-  vstore16(best, 0, b);
+  vstoreL(best, 0, b);
   for (int k = 0; k < CLR_LANES; ++k)
     if (b[k] < dst[k])
       key_atomic_min(dst + k, b[k]);
 }
+
+/* A tile row is CLR_BLOCK_PARTS parts of CLR_LANES samples (one part at 16
+ * lanes, two at 8); the tile's parts are its rows' parts in order. */
+#define CLR_TILE_PARTS (CLR_TILE_H * CLR_BLOCK_PARTS)
+#define PART_ROW(q) ((q) / CLR_BLOCK_PARTS)
+#define PART_X(q) (((q) % CLR_BLOCK_PARTS) * CLR_LANES)
 
 /* Rasterises tile `tile`: its rows stored whole (or merged, counted,
  * masked); returns how many covered samples were tested. */
@@ -93,7 +99,6 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
   int tx = (int)(tile % view.tiles_x), ty = (int)(tile / view.tiles_x);
   int y0 = ty << CLR_TILE_H_LOG2;
   int x0 = tx << CLR_TILE_W_LOG2;
-  long16 xs = row_sample_x(x0);
   uint begin = tile_offsets[tile];
   uint end = min(tile_offsets[tile + 1], view.bin_capacity);
 #ifdef CLR_TILE_STATE
@@ -104,97 +109,107 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
   if (begin >= end && tile_state[tile] == 0u)
     return 0u;
 #endif
-  int16 covered = 0;
-  /* One work-item per tile, its rows in private arrays: a triangle visits
-     only the rows of its bounding box (small triangles span a few). */
+  intL covered = 0;
+  /* One work-item per tile, its row parts in private arrays: a triangle
+     visits only the rows of its bounding box (small triangles span a few). */
 #if defined(CLR_RASTER_MASK)
-  int16 any_cover[CLR_TILE_H];
-  for (int r = 0; r < CLR_TILE_H; ++r)
-    any_cover[r] = 0;
+  intL any_cover[CLR_TILE_PARTS];
+  for (int q = 0; q < CLR_TILE_PARTS; ++q)
+    any_cover[q] = 0;
 #elif defined(CLR_RASTER_STENCIL)
-  int16 count[CLR_TILE_H];
+  intL count[CLR_TILE_PARTS];
   /* The visible surface's distance key per lane; volume faces at or behind it count. */
-  uint16 scene_hi[CLR_TILE_H];
-  for (int r = 0; r < CLR_TILE_H; ++r) {
-    count[r] = 0;
-    scene_hi[r] = convert_uint16(vload16(0, scene_vis + (size_t)(y0 + r) * pitch + x0) >> 32);
+  uintL scene_hi[CLR_TILE_PARTS];
+  for (int q = 0; q < CLR_TILE_PARTS; ++q) {
+    count[q] = 0;
+    scene_hi[q] = convert_uintL(vloadL(0, scene_vis + (size_t)(y0 + PART_ROW(q)) * pitch + x0 + PART_X(q)) >> 32);
   }
 #elif !defined(CLR_RASTER_COUNT)
-  key16 best[CLR_TILE_H];
-  for (int r = 0; r < CLR_TILE_H; ++r)
-    best[r] = KEY_CLEAR;
+  keyL best[CLR_TILE_PARTS];
+  for (int q = 0; q < CLR_TILE_PARTS; ++q)
+    best[q] = KEY_CLEAR;
 #endif
   for (uint i = begin; i < end; ++i) {
     prefetch_ahead(setup_tris, bin_tri_ids, i, end);
     __global const clr_RasterTri* t = setup_tris + bin_tri_ids[i];
     int r0 = max(t->min_y - y0, 0), r1 = min(t->max_y - y0, CLR_TILE_H - 1);
+#if CLR_BLOCK_PARTS > 1
+    /* The parts of a row the triangle's bounding box reaches. */
+    int p0 = max(t->min_x - x0, 0) / CLR_LANES, p1 = min(t->max_x - x0, CLR_TILE_W - 1) / CLR_LANES;
+#else
+    const int p0 = 0, p1 = 0;
+#endif
 #if !defined(CLR_RASTER_COUNT) && !defined(CLR_RASTER_MASK) && !defined(CLR_RASTER_STENCIL) && !defined(CLR_DEPTH_ONLY)
     ulong id = (ulong)(t->tri_id | ((t->bias & CLR_RASTER_BACK) ? CLR_KEY_BACK_BIT : 0u));
 #endif
 #ifdef CLR_ALPHA_MASK
     AlphaMaskTri alpha_tri = alpha_mask_tri(alpha_in, t->tri_id);
-    float16 sample_x = convert_float16((int16)x0 + CLR_LANE_INDEX) + 0.5f;
 #endif
     for (int r = r0; r <= r1; ++r) {
       int y = y0 + r;
-      float16 z_row = 0.0f;
-      long16 mask = raster_row(t, x0, xs, sample_subpixel(y), &z_row);
-      if (!clr_any(mask))
-        continue;
+      for (int p = p0; p <= p1; ++p) {
+        int q = r * CLR_BLOCK_PARTS + p, xp = x0 + p * CLR_LANES;
+        floatL z_row = 0.0f;
+        longL mask = raster_row(t, xp, row_sample_x(xp), sample_subpixel(y), &z_row);
+        if (!clr_any(mask))
+          continue;
 #if defined(CLR_RASTER_COUNT)
-      int c[CLR_LANES];
-      vstore16(convert_int16(mask), 0, c);
-      for (int k = 0; k < CLR_LANES; ++k)
-        if (c[k])
-          atomic_inc(target + (size_t)y * pitch + x0 + k);
+        int c[CLR_LANES];
+        vstoreL(convert_intL(mask), 0, c);
+        for (int k = 0; k < CLR_LANES; ++k)
+          if (c[k])
+            atomic_inc(target + (size_t)y * pitch + xp + k);
 #elif defined(CLR_RASTER_MASK)
-      any_cover[r] |= convert_int16(mask);
+        any_cover[q] |= convert_intL(mask);
 #elif defined(CLR_RASTER_STENCIL)
-      /* No far plane here: back caps lie beyond everything by construction. */
-      uint16 hi = depth_key_hi(z_row, view.orthographic);
-      int16 counted = convert_int16(mask) & (hi >= scene_hi[r]);
-      count[r] += select((int16)0, (t->bias & CLR_RASTER_BACK) ? (int16)1 : (int16)-1, counted);
+        /* No far plane here: back caps lie beyond everything by construction. */
+        uintL hi = depth_key_hi(z_row, view.orthographic);
+        intL counted = convert_intL(mask) & (hi >= scene_hi[q]);
+        count[q] += select((intL)0, (t->bias & CLR_RASTER_BACK) ? (intL)1 : (intL)-1, counted);
 #else
-      float16 z = z_row;
-      mask &= depth_within_far(z, &view);
+        floatL z = z_row;
+        mask &= depth_within_far(z, &view);
 #ifdef CLR_ALPHA_MASK
-      if (alpha_tri.cutoff > 0.0f && clr_any(mask))
-        mask &= alpha_mask_keep(alpha_in, &alpha_tri, sample_x, (float)y + 0.5f);
+        if (alpha_tri.cutoff > 0.0f && clr_any(mask)) {
+          floatL sample_x = convert_floatL((intL)xp + CLR_LANE_INDEX) + 0.5f;
+          mask &= alpha_mask_keep(alpha_in, &alpha_tri, sample_x, (float)y + 0.5f);
+        }
 #endif
 #ifdef CLR_DEPTH_ONLY
-      key16 key = depth_key_hi(z, view.orthographic);
+        keyL key = depth_key_hi(z, view.orthographic);
 #else
-      key16 key = (convert_ulong16(depth_key_hi(z, view.orthographic)) << 32) | (ulong16)id;
+        keyL key = (convert_ulongL(depth_key_hi(z, view.orthographic)) << 32) | (ulongL)id;
 #endif
-      best[r] = select(best[r], key, KEY_TAKE(mask & convert_long16(key < best[r])));
+        best[q] = select(best[q], key, KEY_TAKE(mask & convert_longL(key < best[q])));
 #endif
-      covered -= convert_int16(mask);
+        covered -= convert_intL(mask);
+      }
     }
   }
-  for (int r = 0; r < CLR_TILE_H; ++r) {
-    size_t row = (size_t)(y0 + r) * pitch + x0;
+  for (int q = 0; q < CLR_TILE_PARTS; ++q) {
+    size_t row = (size_t)(y0 + PART_ROW(q)) * pitch + x0 + PART_X(q);
 #if defined(CLR_RASTER_STENCIL)
     /* The tile belongs to this work-item: a plain add (integer, so the count
        is the same in any order). */
-    if (clr_any(count[r] != 0)) {
+    if (clr_any(count[q] != 0)) {
       __global int* dst = (__global int*)(target + row);
-      vstore16(vload16(0, dst) + count[r], 0, dst);
+      vstoreL(vloadL(0, dst) + count[q], 0, dst);
     }
 #elif defined(CLR_RASTER_MASK)
-    if (clr_any(any_cover[r])) {
+    if (clr_any(any_cover[q])) {
       __global uint* dst = (__global uint*)(target + row);
-      vstore16(vload16(0, dst) | (as_uint16(any_cover[r]) & (uint16)view.mask_bit), 0, dst);
+      vstoreL(vloadL(0, dst) | (as_uintL(any_cover[q]) & (uintL)view.mask_bit), 0, dst);
     }
 #elif defined(CLR_RASTER_SHARED_TILES)
-    raster_merge_row(target + row, best[r]);
+    raster_merge_row(target + row, best[q]);
 #elif !defined(CLR_RASTER_COUNT)
-    raster_store_row((__global clr_key*)(target + row), best[r]);
+    raster_store_row((__global clr_key*)(target + row), best[q]);
 #endif
   }
 #ifdef CLR_TILE_STATE
   tile_state[tile] = clr_any(covered != 0) ? 1u : 0u; /* 0: every row stored CLEAR */
 #endif
-  return (uint)clr_hsum16(covered);
+  return (uint)clr_hsum(covered);
 }
 
 /* Fragments tested: one atomic per work-group. A locked add waits until every

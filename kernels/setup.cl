@@ -5,7 +5,7 @@
  * its slots with one atomic, overflow counted). Triangles that cross the near
  * plane or the guard band are clipped (clip.clh) one at a time, their pieces
  * gathered into lanes again: every record is built by the same lane code
- * (raster_tris16). Nothing for shading: shading recomputes what it needs per
+ * (raster_tris_lanes). Nothing for shading: shading recomputes what it needs per
  * sample from the triangle id (shade.cl), so the many triangles that end up
  * hidden cost no attribute setup.
  */
@@ -17,46 +17,46 @@
 
 /* Clip-space vertices (X, Y, W, D) of CLR_LANES triangles, vertex k of lane j
  * in lane j of X[k] ... D[k]. */
-typedef struct Verts16 {
-  float16 X[3], Y[3], W[3], D[3];
-} Verts16;
+typedef struct VertsL {
+  floatL X[3], Y[3], W[3], D[3];
+} VertsL;
 
 /* Vertices snapped to subpixels (as GPUs do) and the exact doubled area:
  * negative for a front face (counter-clockwise in y-up NDC is clockwise in
  * y-down sample space). */
-typedef struct Snapped16 {
-  int16 sx[3], sy[3];
-  long16 area2;
-} Snapped16;
+typedef struct SnappedL {
+  intL sx[3], sy[3];
+  longL area2;
+} SnappedL;
 
 /* (Results by pointer, not by value: a returned struct of vectors is copied.) */
-CLR_INLINE void snap16(const Verts16* v, Snapped16* s) {
+CLR_INLINE void snap_lanes(const VertsL* v, SnappedL* s) {
   for (int k = 0; k < 3; ++k) {
-    s->sx[k] = convert_int16_rte(v->X[k] / v->W[k] * (float)CLR_SUBPIXEL_SIZE);
-    s->sy[k] = convert_int16_rte(v->Y[k] / v->W[k] * (float)CLR_SUBPIXEL_SIZE);
+    s->sx[k] = convert_intL_rte(v->X[k] / v->W[k] * (float)CLR_SUBPIXEL_SIZE);
+    s->sy[k] = convert_intL_rte(v->Y[k] / v->W[k] * (float)CLR_SUBPIXEL_SIZE);
   }
-  s->area2 = convert_long16(s->sx[1] - s->sx[0]) * convert_long16(s->sy[2] - s->sy[0]) -
-             convert_long16(s->sx[2] - s->sx[0]) * convert_long16(s->sy[1] - s->sy[0]);
+  s->area2 = convert_longL(s->sx[1] - s->sx[0]) * convert_longL(s->sy[2] - s->sy[0]) -
+             convert_longL(s->sx[2] - s->sx[0]) * convert_longL(s->sy[1] - s->sy[0]);
 }
 
 /* clr_RasterTri records of CLR_LANES triangles, field by field in lanes. */
-typedef struct RasterTri16 {
-  int16 a[3], b[3];
-  long16 c[3];
-  float16 z[3], inv_area;
-  int16 min_x, min_y, max_x, max_y;
-  uint16 tri_id, bias;
-  float16 sort_depth;
-  int16 emit; /* lanes that cover a sample centre */
-} RasterTri16;
+typedef struct RasterTriL {
+  intL a[3], b[3];
+  longL c[3];
+  floatL z[3], inv_area;
+  intL min_x, min_y, max_x, max_y;
+  uintL tri_id, bias;
+  floatL sort_depth;
+  intL emit; /* lanes that cover a sample centre */
+} RasterTriL;
 
 /* Edge i from vertex `from` to `to`: a = -dy, b = dx, c = dy*from.x - dx*from.y;
  * returns -1 where it is not top-left (the rule: lib/fixed_point.clh). */
-CLR_INLINE int16 edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16* b, long16* c) {
-  int16 dx = tx - fx, dy = ty - fy;
+CLR_INLINE intL edge_lanes(intL fx, intL fy, intL tx, intL ty, intL* a, intL* b, longL* c) {
+  intL dx = tx - fx, dy = ty - fy;
   *a = -dy;
   *b = dx;
-  *c = convert_long16(dy) * convert_long16(fx) - convert_long16(dx) * convert_long16(fy);
+  *c = convert_longL(dy) * convert_longL(fx) - convert_longL(dx) * convert_longL(fy);
   return !(*a > 0 || (*a == 0 && *b > 0));
 }
 
@@ -65,15 +65,15 @@ CLR_INLINE int16 edge16(int16 fx, int16 fy, int16 tx, int16 ty, int16* a, int16*
  * target, CLR_RASTER_BACK where the snapped area is positive (seen from
  * behind) and CLR_RASTER_SMALL where `small_ok` and the triangle is at most
  * CLR_SMALL_TRI_SAMPLES across. */
-CLR_INLINE void raster_tris16(const Verts16* v, const Snapped16* s, int16 drawn, int16 small_ok, uint16 tri_id,
-                              float16 sort_depth, const clr_ViewParams* view, RasterTri16* r) {
-  const int16 *sx = s->sx, *sy = s->sy;
+CLR_INLINE void raster_tris_lanes(const VertsL* v, const SnappedL* s, intL drawn, intL small_ok, uintL tri_id,
+                                  floatL sort_depth, const clr_ViewParams* view, RasterTriL* r) {
+  const intL *sx = s->sx, *sy = s->sy;
   /* Orient: swap vertices 1 and 2 where the area is negative. */
-  int16 neg = convert_int16(s->area2 < 0);
-  int16 ox1 = select(sx[1], sx[2], neg), oy1 = select(sy[1], sy[2], neg);
-  int16 ox2 = select(sx[2], sx[1], neg), oy2 = select(sy[2], sy[1], neg);
-  long16 area = select(s->area2, -s->area2, convert_long16(neg));
-  float16 z[3];
+  intL neg = convert_intL(s->area2 < 0);
+  intL ox1 = select(sx[1], sx[2], neg), oy1 = select(sy[1], sy[2], neg);
+  intL ox2 = select(sx[2], sx[1], neg), oy2 = select(sy[2], sy[1], neg);
+  longL area = select(s->area2, -s->area2, convert_longL(neg));
+  floatL z[3];
   for (int k = 0; k < 3; ++k)
     z[k] = view->orthographic ? v->D[k] : 1.0f / v->W[k];
   r->z[0] = z[0];
@@ -88,19 +88,19 @@ CLR_INLINE void raster_tris16(const Verts16* v, const Snapped16* s, int16 drawn,
   r->max_x = min(r->max_x, (int)view->width - 1);
   r->max_y = min(r->max_y, (int)view->height - 1);
   r->emit = drawn & (r->min_x <= r->max_x) & (r->min_y <= r->max_y);
-  int16 ntl[3];
-  ntl[0] = edge16(ox1, oy1, ox2, oy2, &r->a[0], &r->b[0], &r->c[0]);
-  ntl[1] = edge16(ox2, oy2, sx[0], sy[0], &r->a[1], &r->b[1], &r->c[1]);
-  ntl[2] = edge16(sx[0], sy[0], ox1, oy1, &r->a[2], &r->b[2], &r->c[2]);
+  intL ntl[3];
+  ntl[0] = edge_lanes(ox1, oy1, ox2, oy2, &r->a[0], &r->b[0], &r->c[0]);
+  ntl[1] = edge_lanes(ox2, oy2, sx[0], sy[0], &r->a[1], &r->b[1], &r->c[1]);
+  ntl[2] = edge_lanes(sx[0], sy[0], ox1, oy1, &r->a[2], &r->b[2], &r->c[2]);
   /* Small: |E| <= 2 * 256^2 * S * (S + 16) < 2^31 over the triangle's bounding
      box widened by a tile, for S = CLR_SMALL_TRI_SAMPLES. */
-  int16 extent = max(max(max(sx[0], sx[1]), sx[2]) - min(min(sx[0], sx[1]), sx[2]),
-                     max(max(sy[0], sy[1]), sy[2]) - min(min(sy[0], sy[1]), sy[2]));
-  int16 small = small_ok & (extent <= (int16)(CLR_SMALL_TRI_SAMPLES * CLR_SUBPIXEL_SIZE));
-  int16 back = convert_int16(s->area2 > 0);
-  r->bias = (as_uint16(ntl[0]) & 1u) | ((as_uint16(ntl[1]) & 1u) << 1) | ((as_uint16(ntl[2]) & 1u) << 2) |
-            (as_uint16(back) & CLR_RASTER_BACK) | (as_uint16(small) & CLR_RASTER_SMALL);
-  r->inv_area = 1.0f / convert_float16(area);
+  intL extent = max(max(max(sx[0], sx[1]), sx[2]) - min(min(sx[0], sx[1]), sx[2]),
+                    max(max(sy[0], sy[1]), sy[2]) - min(min(sy[0], sy[1]), sy[2]));
+  intL small = small_ok & (extent <= (intL)(CLR_SMALL_TRI_SAMPLES * CLR_SUBPIXEL_SIZE));
+  intL back = convert_intL(s->area2 > 0);
+  r->bias = (as_uintL(ntl[0]) & 1u) | ((as_uintL(ntl[1]) & 1u) << 1) | ((as_uintL(ntl[2]) & 1u) << 2) |
+            (as_uintL(back) & CLR_RASTER_BACK) | (as_uintL(small) & CLR_RASTER_SMALL);
+  r->inv_area = 1.0f / convert_floatL(area);
   r->tri_id = tri_id;
   r->sort_depth = fmax(sort_depth, 0.0f);
 }
@@ -108,29 +108,29 @@ CLR_INLINE void raster_tris16(const Verts16* v, const Snapped16* s, int16 drawn,
 /* Writes the emitted lanes' records from setup_tris[slot] on, in lane order;
  * records past the capacity are dropped (counted by the caller: the host
  * grows setup_tris and renders again). */
-CLR_INLINE void store_raster_tris16(const RasterTri16* r, uint slot, __global clr_RasterTri* setup_tris,
-                                    uint capacity) {
+CLR_INLINE void store_raster_tris_lanes(const RasterTriL* r, uint slot, __global clr_RasterTri* setup_tris,
+                                        uint capacity) {
   int emit[CLR_LANES], a[3][CLR_LANES], b[3][CLR_LANES], c_hi[3][CLR_LANES];
   uint c_lo[3][CLR_LANES];
   float z[3][CLR_LANES], inv_area[CLR_LANES], sort_depth[CLR_LANES];
   int min_x[CLR_LANES], min_y[CLR_LANES], max_x[CLR_LANES], max_y[CLR_LANES];
   uint tri_id[CLR_LANES], bias[CLR_LANES];
-  vstore16(r->emit, 0, emit);
+  vstoreL(r->emit, 0, emit);
   for (int e = 0; e < 3; ++e) {
-    vstore16(r->a[e], 0, a[e]);
-    vstore16(r->b[e], 0, b[e]);
-    vstore16(convert_uint16(as_ulong16(r->c[e]) & 0xffffffffUL), 0, c_lo[e]);
-    vstore16(convert_int16(r->c[e] >> 32), 0, c_hi[e]);
-    vstore16(r->z[e], 0, z[e]);
+    vstoreL(r->a[e], 0, a[e]);
+    vstoreL(r->b[e], 0, b[e]);
+    vstoreL(convert_uintL(as_ulongL(r->c[e]) & 0xffffffffUL), 0, c_lo[e]);
+    vstoreL(convert_intL(r->c[e] >> 32), 0, c_hi[e]);
+    vstoreL(r->z[e], 0, z[e]);
   }
-  vstore16(r->inv_area, 0, inv_area);
-  vstore16(r->min_x, 0, min_x);
-  vstore16(r->min_y, 0, min_y);
-  vstore16(r->max_x, 0, max_x);
-  vstore16(r->max_y, 0, max_y);
-  vstore16(r->tri_id, 0, tri_id);
-  vstore16(r->bias, 0, bias);
-  vstore16(r->sort_depth, 0, sort_depth);
+  vstoreL(r->inv_area, 0, inv_area);
+  vstoreL(r->min_x, 0, min_x);
+  vstoreL(r->min_y, 0, min_y);
+  vstoreL(r->max_x, 0, max_x);
+  vstoreL(r->max_y, 0, max_y);
+  vstoreL(r->tri_id, 0, tri_id);
+  vstoreL(r->bias, 0, bias);
+  vstoreL(r->sort_depth, 0, sort_depth);
   for (int k = 0; k < CLR_LANES; ++k) {
     if (!emit[k])
       continue;
@@ -160,19 +160,19 @@ CLR_INLINE void store_raster_tris16(const RasterTri16* r, uint slot, __global cl
   }
 }
 
-CLR_INLINE uint popcount16(int16 m) {
-  return (uint)clr_hsum16(m & 1);
+CLR_INLINE uint popcount_lanes(intL m) {
+  return (uint)clr_hsum(m & 1);
 }
 
 /* ---- the common case: triangles inside the guard band, in lanes ---------- */
 
-CLR_INLINE float16 gather_component(__global const float* vtx, uint stride, int comp, uint16 v) {
+CLR_INLINE floatL gather_component(__global const float* vtx, uint stride, int comp, uintL v) {
   __global const float* a = vtx + CLR_VTX_AT(comp, 0, stride);
-  uint16 idx = v * 4u;
-  return CLR_GATHER16_ARRAY(a, idx);
+  uintL idx = v * 4u;
+  return CLR_GATHER_ARRAY(a, idx);
 }
 
-CLR_INLINE int16 inside_guard(const Verts16* v, int k, const clr_ViewParams* view) {
+CLR_INLINE intL inside_guard(const VertsL* v, int k, const clr_ViewParams* view) {
   float w = (float)view->width, h = (float)view->height;
   return v->D[k] >= view->near && v->X[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
          (w + CLR_GUARD_PIXELS) * v->W[k] - v->X[k] >= 0.0f && v->Y[k] + CLR_GUARD_PIXELS * v->W[k] >= 0.0f &&
@@ -180,9 +180,9 @@ CLR_INLINE int16 inside_guard(const Verts16* v, int k, const clr_ViewParams* vie
 }
 
 /* True where all three vertices are outside one of the view's planes. */
-CLR_INLINE int16 outside_view16(const Verts16* v, const clr_ViewParams* view) {
+CLR_INLINE intL outside_view_lanes(const VertsL* v, const clr_ViewParams* view) {
   float w = (float)view->width, h = (float)view->height;
-  int16 o = v->D[0] < view->near && v->D[1] < view->near && v->D[2] < view->near;
+  intL o = v->D[0] < view->near && v->D[1] < view->near && v->D[2] < view->near;
   o |= v->D[0] > view->far && v->D[1] > view->far && v->D[2] > view->far;
   o |= v->X[0] < 0.0f && v->X[1] < 0.0f && v->X[2] < 0.0f;
   o |= v->X[0] > w * v->W[0] && v->X[1] > w * v->W[1] && v->X[2] > w * v->W[2];
@@ -240,7 +240,7 @@ CLR_INLINE real homogeneous_det(float4 v0, float4 v1, float4 v2) {
   return dot(c0, cross(c1, c2));
 }
 
-/* Pieces of clipped triangles, CLR_LANES at a time, for raster_tris16: each
+/* Pieces of clipped triangles, CLR_LANES at a time, for raster_tris_lanes: each
  * with its triangle's id, centroid depth and facing (the sign its snapped
  * area must have: a piece with the other sign or none vanished in snapping). */
 typedef struct ClipPieces {
@@ -251,12 +251,12 @@ typedef struct ClipPieces {
   int n;
 } ClipPieces;
 
-CLR_INLINE void piece_lanes(const ClipPieces* p, Verts16* v) {
+CLR_INLINE void piece_lanes(const ClipPieces* p, VertsL* v) {
   for (int k = 0; k < 3; ++k) {
-    v->X[k] = vload16(0, p->X[k]);
-    v->Y[k] = vload16(0, p->Y[k]);
-    v->W[k] = vload16(0, p->W[k]);
-    v->D[k] = vload16(0, p->D[k]);
+    v->X[k] = vloadL(0, p->X[k]);
+    v->Y[k] = vloadL(0, p->Y[k]);
+    v->W[k] = vloadL(0, p->W[k]);
+    v->D[k] = vloadL(0, p->D[k]);
   }
 }
 
@@ -276,37 +276,37 @@ CLR_INLINE void add_piece(ClipPieces* p, float4 v0, float4 v1, float4 v2, uint t
 }
 
 /* Sets up and writes the pieces (their slots taken with one atomic). Out of
- * line: the rare path's one copy of raster_tris16, whatever calls it. */
+ * line: the rare path's one copy of raster_tris_lanes, whatever calls it. */
 __attribute__((noinline)) void emit_pieces(ClipPieces* p, const clr_ViewParams* view,
                                            __global clr_RasterTri* setup_tris,
                                            volatile __global clr_Counters* counters) {
-  Verts16 v;
-  Snapped16 s;
+  VertsL v;
+  SnappedL s;
   piece_lanes(p, &v);
-  snap16(&v, &s);
-  int16 valid = CLR_LANE_INDEX < (int16)p->n;
-  int16 back = vload16(0, p->front_sign) > 0;
-  int16 drawn = valid & convert_int16(s.area2 != 0) & (convert_int16(s.area2 > 0) == back);
-  RasterTri16 r;
-  raster_tris16(&v, &s, drawn, (int16)0, vload16(0, p->tri_id), vload16(0, p->sort_depth), view, &r);
-  uint n = popcount16(r.emit);
+  snap_lanes(&v, &s);
+  intL valid = CLR_LANE_INDEX < (intL)p->n;
+  intL back = vloadL(0, p->front_sign) > 0;
+  intL drawn = valid & convert_intL(s.area2 != 0) & (convert_intL(s.area2 > 0) == back);
+  RasterTriL r;
+  raster_tris_lanes(&v, &s, drawn, (intL)0, vloadL(0, p->tri_id), vloadL(0, p->sort_depth), view, &r);
+  uint n = popcount_lanes(r.emit);
   if (n)
-    store_raster_tris16(&r, atomic_add(&counters->raster_tris, n), setup_tris, view->raster_capacity);
+    store_raster_tris_lanes(&r, atomic_add(&counters->raster_tris, n), setup_tris, view->raster_capacity);
   p->n = 0;
 }
 
-/* The snapped doubled area of one triangle (snap16's, in every lane). */
+/* The snapped doubled area of one triangle (snap_lanes's, in every lane). */
 CLR_INLINE long snapped_area(float4 v0, float4 v1, float4 v2) {
   float4 c[3] = {v0, v1, v2};
-  Verts16 v;
+  VertsL v;
   for (int k = 0; k < 3; ++k) {
-    v.X[k] = (float16)c[k].x;
-    v.Y[k] = (float16)c[k].y;
-    v.W[k] = (float16)c[k].z;
-    v.D[k] = (float16)c[k].w;
+    v.X[k] = (floatL)c[k].x;
+    v.Y[k] = (floatL)c[k].y;
+    v.W[k] = (floatL)c[k].z;
+    v.D[k] = (floatL)c[k].w;
   }
-  Snapped16 s;
-  snap16(&v, &s);
+  SnappedL s;
+  snap_lanes(&v, &s);
   return s.area2.s0;
 }
 
@@ -351,13 +351,13 @@ CLR_INLINE void clip_triangle_pieces(uint tri, __global const uint4* tris, __glo
 
 /* The lanes of `to_clip`, triangles first + k: out of line, so the rare path
  * keeps its memory and code out of the kernel's common one. */
-__attribute__((noinline)) void setup_clipped(int16 to_clip, uint first, __global const uint4* tris,
+__attribute__((noinline)) void setup_clipped(intL to_clip, uint first, __global const uint4* tris,
                                              __global const clr_ObjectXform* xforms, __global const float* vtx,
                                              uint stride, const clr_ViewParams* view,
                                              __global clr_RasterTri* setup_tris,
                                              volatile __global clr_Counters* counters) {
   int c[CLR_LANES];
-  vstore16(to_clip, 0, c);
+  vstoreL(to_clip, 0, c);
   ClipPieces pieces = {0}; /* lanes past the last piece are set up too (masked off) */
   uint n_culled = 0, n_clipped = 0;
   for (int k = 0; k < CLR_LANES; ++k)
@@ -379,38 +379,38 @@ __attribute__((noinline)) void setup_clipped(int16 to_clip, uint first, __global
  * cube-map face does not see, view_layout.cpp) gathers no vertex and counts
  * nothing. */
 CLR_INLINE void setup_block(uint first, __global const uint4* tris, __global const clr_ObjectXform* xforms,
-                            __global const float* vtx, uint stride, const clr_ViewParams* view, RasterTri16* r,
-                            int16* outside, int16* culled, int16* to_clip) {
-  uint16 tid = first + convert_uint16(CLR_LANE_INDEX);
-  int16 valid = tid < (uint16)view->tri_count;
-  uint16 tc = min(tid, (uint16)(max(view->tri_count, 1u) - 1));
-  uint16 obj = CLR_GATHER16_U(tris, tc, w);
-  int16 active = valid & (CLR_GATHER16_U(xforms, obj, skip) == 0u);
+                            __global const float* vtx, uint stride, const clr_ViewParams* view, RasterTriL* r,
+                            intL* outside, intL* culled, intL* to_clip) {
+  uintL tid = first + convert_uintL(CLR_LANE_INDEX);
+  intL valid = tid < (uintL)view->tri_count;
+  uintL tc = min(tid, (uintL)(max(view->tri_count, 1u) - 1));
+  uintL obj = CLR_GATHER_U(tris, tc, w);
+  intL active = valid & (CLR_GATHER_U(xforms, obj, skip) == 0u);
   *outside = *culled = *to_clip = r->emit = 0;
   if (!clr_any(active))
     return;
-  uint16 vi[3] = {CLR_GATHER16_U(tris, tc, x), CLR_GATHER16_U(tris, tc, y), CLR_GATHER16_U(tris, tc, z)};
-  int16 cull_back = CLR_GATHER16_U(xforms, obj, cull_back) != 0u;
-  Verts16 v;
+  uintL vi[3] = {CLR_GATHER_U(tris, tc, x), CLR_GATHER_U(tris, tc, y), CLR_GATHER_U(tris, tc, z)};
+  intL cull_back = CLR_GATHER_U(xforms, obj, cull_back) != 0u;
+  VertsL v;
   for (int k = 0; k < 3; ++k) {
     v.X[k] = gather_component(vtx, stride, CLR_VTX_X, vi[k]);
     v.Y[k] = gather_component(vtx, stride, CLR_VTX_Y, vi[k]);
     v.W[k] = gather_component(vtx, stride, CLR_VTX_W, vi[k]);
     v.D[k] = gather_component(vtx, stride, CLR_VTX_D, vi[k]);
   }
-  *outside = active & outside_view16(&v, view);
+  *outside = active & outside_view_lanes(&v, view);
   active &= !*outside;
-  int16 inside = inside_guard(&v, 0, view) & inside_guard(&v, 1, view) & inside_guard(&v, 2, view);
+  intL inside = inside_guard(&v, 0, view) & inside_guard(&v, 1, view) & inside_guard(&v, 2, view);
   *to_clip = active & !inside;
-  int16 fast = active & inside;
+  intL fast = active & inside;
   /* Unclipped: the snapped area decides facing and degeneracy (as on GPUs),
      so facing agrees with the coverage the rasterizer computes. */
-  Snapped16 s;
-  snap16(&v, &s);
-  int16 back = convert_int16(s.area2 > 0);
-  *culled = fast & (convert_int16(s.area2 == 0) | (back & cull_back));
-  float16 sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
-  raster_tris16(&v, &s, fast & !*culled, (int16)-1, tid, sort_depth, view, r);
+  SnappedL s;
+  snap_lanes(&v, &s);
+  intL back = convert_intL(s.area2 > 0);
+  *culled = fast & (convert_intL(s.area2 == 0) | (back & cull_back));
+  floatL sort_depth = (v.D[0] + v.D[1] + v.D[2]) * (1.0f / 3.0f);
+  raster_tris_lanes(&v, &s, fast & !*culled, (intL)-1, tid, sort_depth, view, r);
 }
 
 __kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
@@ -419,13 +419,13 @@ __kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
   /* Items past the last triangle (the grid is whole work-groups) take part
      in the group's counting with no lanes; every item reaches group_slots'
      barriers at the one call. */
-  RasterTri16 r;
-  int16 outside, culled, to_clip;
+  RasterTriL r;
+  intL outside, culled, to_clip;
   setup_block(first, tris, xforms, vtx, stride, &view, &r, &outside, &culled, &to_clip);
-  uint n_emit = popcount16(r.emit);
-  uint slot = group_slots(&group, popcount16(outside), popcount16(culled), n_emit, counters);
+  uint n_emit = popcount_lanes(r.emit);
+  uint slot = group_slots(&group, popcount_lanes(outside), popcount_lanes(culled), n_emit, counters);
   if (n_emit)
-    store_raster_tris16(&r, slot, setup_tris, view.raster_capacity);
+    store_raster_tris_lanes(&r, slot, setup_tris, view.raster_capacity);
   if (clr_any(to_clip))
     setup_clipped(to_clip, first, tris, xforms, vtx, stride, &view, setup_tris, counters);
 }

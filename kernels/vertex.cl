@@ -2,8 +2,8 @@
  * view space and homogeneous sample space for one view (camera or light).
  * Consumes mesh_pos/mesh_nrm (SoA, 3 arrays each), block_object (the object of
  * each CLR_VERTEX_BLOCK-vertex block) and one clr_ObjectXform per object;
- * produces vtx (CLR_VTX_* records). CLR_VERTEX_BLOCK (= CLR_LANES) vertices
- * per work-item in float16 lanes.
+ * produces vtx (CLR_VTX_* records). CLR_LANES vertices per work-item in
+ * floatL lanes (CLR_BLOCK_PARTS work-items per block of block_object).
  */
 #include "clr_shared.h"
 #include "lib/vec16.clh"
@@ -18,75 +18,88 @@ CLR_INLINE clr_v3 xform_dir(__global const float* m, clr_v3 d) {
             mad(m[8], d.x, mad(m[9], d.y, m[10] * d.z)));
 }
 
-/* 16 records of 4 floats (lanes a, b, c, d) for block `block`: the 64 floats
- * are contiguous, so four 16-float stores after a 4-way interleave. */
-CLR_INLINE void store_records(__global float* dst, uint block, float16 a, float16 b, float16 c, float16 d) {
-  float16 ab_lo = shuffle2(a, b, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
-  float16 ab_hi = shuffle2(a, b, (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
-  float16 cd_lo = shuffle2(c, d, (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
-  float16 cd_hi = shuffle2(c, d, (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+/* CLR_LANES records of 4 floats (lanes a, b, c, d) for work-item `item`: the
+ * floats are contiguous, so four CLR_LANES-float stores after a 4-way interleave. */
+CLR_INLINE void store_records(__global float* dst, uint item, floatL a, floatL b, floatL c, floatL d) {
+#if CLR_LANES == 16
+  floatL ab_lo = shuffle2(a, b, (uintL)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  floatL ab_hi = shuffle2(a, b, (uintL)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+  floatL cd_lo = shuffle2(c, d, (uintL)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  floatL cd_hi = shuffle2(c, d, (uintL)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
   /* (a0 b0 a1 b1 ...) and (c0 d0 c1 d1 ...) -> (a0 b0 c0 d0 a1 b1 c1 d1 ...) */
-  uint16 m_lo = (uint16)(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
-  uint16 m_hi = (uint16)(8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
-  __global float* out = dst + (size_t)block * 64;
-  vstore16(shuffle2(ab_lo, cd_lo, m_lo), 0, out);
-  vstore16(shuffle2(ab_lo, cd_lo, m_hi), 1, out);
-  vstore16(shuffle2(ab_hi, cd_hi, m_lo), 2, out);
-  vstore16(shuffle2(ab_hi, cd_hi, m_hi), 3, out);
+  uintL m_lo = (uintL)(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+  uintL m_hi = (uintL)(8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
+#else
+  floatL ab_lo = shuffle2(a, b, (uintL)(0, 8, 1, 9, 2, 10, 3, 11));
+  floatL ab_hi = shuffle2(a, b, (uintL)(4, 12, 5, 13, 6, 14, 7, 15));
+  floatL cd_lo = shuffle2(c, d, (uintL)(0, 8, 1, 9, 2, 10, 3, 11));
+  floatL cd_hi = shuffle2(c, d, (uintL)(4, 12, 5, 13, 6, 14, 7, 15));
+  uintL m_lo = (uintL)(0, 1, 8, 9, 2, 3, 10, 11);
+  uintL m_hi = (uintL)(4, 5, 12, 13, 6, 7, 14, 15);
+#endif
+  __global float* out = dst + (size_t)item * (4 * CLR_LANES);
+  vstoreL(shuffle2(ab_lo, cd_lo, m_lo), 0, out);
+  vstoreL(shuffle2(ab_lo, cd_lo, m_hi), 1, out);
+  vstoreL(shuffle2(ab_hi, cd_hi, m_lo), 2, out);
+  vstoreL(shuffle2(ab_hi, cd_hi, m_hi), 3, out);
 }
 
-/* Lanes of 16 consecutive records (component `k` of each). */
-CLR_INLINE float16 load_record_lane(__global const float* src, uint block, int k) {
-  float16 r0 = vload16(0, src + (size_t)block * 64), r1 = vload16(1, src + (size_t)block * 64);
-  float16 r2 = vload16(2, src + (size_t)block * 64), r3 = vload16(3, src + (size_t)block * 64);
-  uint16 m = (uint16)(0, 4, 8, 12, 16, 20, 24, 28, 0, 4, 8, 12, 16, 20, 24, 28) + (uint)k;
-  float16 lo = shuffle2(r0, r1, m), hi = shuffle2(r2, r3, m);
-  return shuffle2(lo, hi, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
+/* Lanes of CLR_LANES consecutive records (component `k` of each). */
+CLR_INLINE floatL load_record_lane(__global const float* src, uint item, int k) {
+  __global const float* rec = src + (size_t)item * (4 * CLR_LANES);
+  floatL r0 = vloadL(0, rec), r1 = vloadL(1, rec), r2 = vloadL(2, rec), r3 = vloadL(3, rec);
+#if CLR_LANES == 16
+  uintL m = (uintL)(0, 4, 8, 12, 16, 20, 24, 28, 0, 4, 8, 12, 16, 20, 24, 28) + (uint)k;
+  floatL lo = shuffle2(r0, r1, m), hi = shuffle2(r2, r3, m);
+  return shuffle2(lo, hi, (uintL)(0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23));
+#else
+  uintL m = (uintL)(0, 4, 8, 12, 0, 4, 8, 12) + (uint)k;
+  floatL lo = shuffle2(r0, r1, m), hi = shuffle2(r2, r3, m);
+  return shuffle2(lo, hi, (uintL)(0, 1, 2, 3, 8, 9, 10, 11));
+#endif
 }
 
-CLR_INLINE void vertex_transform_impl(uint block, __global const float* mesh_pos, __global const float* mesh_nrm,
+CLR_INLINE void vertex_transform_impl(uint item, __global const float* mesh_pos, __global const float* mesh_nrm,
                                       uint mesh_stride, __global const uint* block_object,
                                       __global const clr_ObjectXform* xforms, clr_ViewParams view, __global float* vtx,
                                       uint vtx_stride) {
-  __global const clr_ObjectXform* x = xforms + block_object[block];
-  clr_v3 p =
-      v3(vload16(block, mesh_pos), vload16(block, mesh_pos + mesh_stride), vload16(block, mesh_pos + 2 * mesh_stride));
+  __global const clr_ObjectXform* x = xforms + block_object[item / CLR_BLOCK_PARTS];
+  clr_v3 p = v3(vloadL(item, mesh_pos), vloadL(item, mesh_pos + mesh_stride), vloadL(item, mesh_pos + 2 * mesh_stride));
   clr_v3 vp = xform_point(x->mv, p);
-  float16 d = -vp.z;
-  float16 w = view.orthographic ? (float16)1.0f : d;
+  floatL d = -vp.z;
+  floatL w = view.orthographic ? (floatL)1.0f : d;
   /* clip x, y -> homogeneous sample space: x_sample = (x_ndc + 1)/2 * width,
      y_sample = (1 - y_ndc)/2 * height, each multiplied by w */
-  float16 xc = vp.x * view.proj_x, yc = vp.y * view.proj_y;
-  float16 X = (xc + w) * (0.5f * (float)view.width);
-  float16 Y = (w - yc) * (0.5f * (float)view.height);
-  store_records(vtx + CLR_VTX_AT(CLR_VTX_X, 0, vtx_stride), block, X, Y, w, d);
+  floatL xc = vp.x * view.proj_x, yc = vp.y * view.proj_y;
+  floatL X = (xc + w) * (0.5f * (float)view.width);
+  floatL Y = (w - yc) * (0.5f * (float)view.height);
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_X, 0, vtx_stride), item, X, Y, w, d);
 #ifndef CLR_DEPTH_ONLY
-  store_records(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, vtx_stride), block, vp.x, vp.y, vp.z, (float16)0.0f);
-  clr_v3 n =
-      v3(vload16(block, mesh_nrm), vload16(block, mesh_nrm + mesh_stride), vload16(block, mesh_nrm + 2 * mesh_stride));
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, vtx_stride), item, vp.x, vp.y, vp.z, (floatL)0.0f);
+  clr_v3 n = v3(vloadL(item, mesh_nrm), vloadL(item, mesh_nrm + mesh_stride), vloadL(item, mesh_nrm + 2 * mesh_stride));
   clr_v3 vn = v3_safe_normalize(xform_dir(x->normal, n));
-  store_records(vtx + CLR_VTX_AT(CLR_VTX_NX, 0, vtx_stride), block, vn.x, vn.y, vn.z, (float16)0.0f);
+  store_records(vtx + CLR_VTX_AT(CLR_VTX_NX, 0, vtx_stride), item, vn.x, vn.y, vn.z, (floatL)0.0f);
 #endif
 }
 
 __kernel void vertex_transform(CLR_PARAMS(vertex_transform)) {
-  uint block = get_global_id(0);
-  if (block < block_count)
-    vertex_transform_impl(block, mesh_pos, mesh_nrm, mesh_stride, block_object, xforms, view, vtx, vtx_stride);
+  uint item = get_global_id(0);
+  if (item < block_count * CLR_BLOCK_PARTS)
+    vertex_transform_impl(item, mesh_pos, mesh_nrm, mesh_stride, block_object, xforms, view, vtx, vtx_stride);
 }
 
 #ifndef CLR_DEPTH_ONLY
 #include "lib/lighting.clh"
 
-CLR_INLINE void store_v3_block(clr_v3 c, uint block, __global float* dst, uint stride) {
-  vstore16(c.x, block, dst);
-  vstore16(c.y, block, dst + stride);
-  vstore16(c.z, block, dst + 2 * stride);
+CLR_INLINE void store_v3_block(clr_v3 c, uint item, __global float* dst, uint stride) {
+  vstoreL(c.x, item, dst);
+  vstoreL(c.y, item, dst + stride);
+  vstoreL(c.z, item, dst + 2 * stride);
 }
 
 /* Writes the colour sets of one side for CLR_LANES items (vertices or triangles). */
 CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p, clr_v3 n,
-                                 clr_v3 v, const clr_Mat16* m, uint side, uint block, __global float* colors,
+                                 clr_v3 v, const clr_MatL* m, uint side, uint item, __global float* colors,
                                  uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
 #if CLR_COLOR_PARTS == 2
@@ -94,13 +107,13 @@ CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_Sha
     clr_light_sum_parts(lights, sp, s - 1, p, n, v, m, &diffuse, &specular);
     if (s == 0)
       diffuse = v3_add(diffuse, clr_ambient(m, sp));
-    store_v3_block(diffuse, block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
-    store_v3_block(specular, block, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
+    store_v3_block(diffuse, item, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+    store_v3_block(specular, item, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
 #else
     clr_v3 c = clr_light_sum(lights, sp, s - 1, p, n, v, m);
     if (s == 0)
       c = v3_add(c, clr_ambient_emissive(m, sp));
-    store_v3_block(c, block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+    store_v3_block(c, item, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
 #endif
   }
 }
@@ -108,7 +121,7 @@ CLR_INLINE void store_color_sets(__global const clr_Light* lights, const clr_Sha
 /* store_color_sets for side 0 (normal n) and side 1 (-n), bit for bit, with
  * the lights' directions and powers shared (clr_light_sum_both_sides). */
 CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, const clr_ShadeParams* sp, clr_v3 p,
-                                            clr_v3 n, clr_v3 v, const clr_Mat16* m, uint block, __global float* colors,
+                                            clr_v3 n, clr_v3 v, const clr_MatL* m, uint item, __global float* colors,
                                             uint stride) {
   for (int s = 0; s < CLR_COLOR_SETS; ++s) {
 #if CLR_COLOR_PARTS == 2
@@ -117,8 +130,8 @@ CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, co
     for (uint side = 0; side < 2; ++side) {
       if (s == 0)
         diffuse[side] = v3_add(diffuse[side], clr_ambient(m, sp));
-      store_v3_block(diffuse[side], block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
-      store_v3_block(specular[side], block, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
+      store_v3_block(diffuse[side], item, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+      store_v3_block(specular[side], item, colors + CLR_COLOR_ROW(side, s, 1, 0) * stride, stride);
     }
 #else
     clr_v3 c[2];
@@ -126,89 +139,88 @@ CLR_INLINE void store_color_sets_both_sides(__global const clr_Light* lights, co
     for (uint side = 0; side < 2; ++side) {
       if (s == 0)
         c[side] = v3_add(c[side], clr_ambient_emissive(m, sp));
-      store_v3_block(c[side], block, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
+      store_v3_block(c[side], item, colors + CLR_COLOR_ROW(side, s, 0, 0) * stride, stride);
     }
 #endif
   }
 }
 
-CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint block) {
+CLR_INLINE clr_v3 load_v3_block(__global const float* vtx, uint stride, int first, uint item) {
   __global const float* rec = vtx + CLR_VTX_AT(first, 0, stride);
-  return v3(load_record_lane(rec, block, 0), load_record_lane(rec, block, 1), load_record_lane(rec, block, 2));
+  return v3(load_record_lane(rec, item, 0), load_record_lane(rec, item, 1), load_record_lane(rec, item, 2));
 }
 
 /* Gouraud: the equation once per vertex with the vertex normal (both sides for
  * two-sided objects: the back side is lit with the flipped normal). */
 __kernel void vertex_light(CLR_PARAMS(vertex_light)) {
-  uint block = get_global_id(0);
-  if (block >= block_count)
+  uint item = get_global_id(0);
+  if (item >= block_count * CLR_BLOCK_PARTS)
     return;
-  __global const clr_ObjectXform* x = xforms + block_object[block];
+  __global const clr_ObjectXform* x = xforms + block_object[item / CLR_BLOCK_PARTS];
   if (x->shading != CLR_SHADING_GOURAUD)
     return;
-  clr_v3 p = load_v3_block(vtx, stride, CLR_VTX_PX, block);
-  clr_v3 n = load_v3_block(vtx, stride, CLR_VTX_NX, block);
+  clr_v3 p = load_v3_block(vtx, stride, CLR_VTX_PX, item);
+  clr_v3 n = load_v3_block(vtx, stride, CLR_VTX_NX, item);
   clr_v3 v = clr_view_vector(p, orthographic);
-  clr_Mat16 m = clr_material_gather(mats, vload16(block, vertex_material));
+  clr_MatL m = clr_material_gather(mats, vloadL(item, vertex_material));
   if (x->two_sided)
-    store_color_sets_both_sides(lights, &sp, p, n, v, &m, block, vtx_colors, stride);
+    store_color_sets_both_sides(lights, &sp, p, n, v, &m, item, vtx_colors, stride);
   else
-    store_color_sets(lights, &sp, p, n, v, &m, 0, block, vtx_colors, stride);
+    store_color_sets(lights, &sp, p, n, v, &m, 0, item, vtx_colors, stride);
 }
 
 /* Flat: the equation once per triangle at its centroid with the face normal. */
 __kernel void face_light(CLR_PARAMS(face_light)) {
-  uint block = get_global_id(0);
-  if (block * CLR_VERTEX_BLOCK >= tri_count)
+  uint item = get_global_id(0);
+  if (item * CLR_LANES >= tri_count)
     return;
-  uint16 ti = min(block * CLR_VERTEX_BLOCK + convert_uint16(CLR_LANE_INDEX), (uint16)(tri_count - 1));
-  /* A whole block reads its CLR_VERTEX_BLOCK consecutive triangle records with four vector
-     loads each (the buffers hold tri_count records: the last, partial block
+  uintL ti = min(item * CLR_LANES + convert_uintL(CLR_LANE_INDEX), (uintL)(tri_count - 1));
+  /* A whole item reads its CLR_LANES consecutive triangle records with four vector
+     loads each (the buffers hold tri_count records: the last, partial item
      gathers); the lanes nearly always share one object: its matrix is loaded
      once. */
-  int whole = (block + 1) * CLR_VERTEX_BLOCK <= tri_count;
+  int whole = (item + 1) * CLR_LANES <= tri_count;
   __global const float* tri_rec = (__global const float*)tris;
-  uint16 obj = whole ? as_uint16(load_record_lane(tri_rec, block, 3)) : CLR_GATHER16_U(tris, ti, w);
-  int one_obj = clr_all(obj == (uint16)obj.s0);
-  uint16 shading = one_obj ? (uint16)xforms[obj.s0].shading : CLR_GATHER16_U(xforms, obj, shading);
-  if (!clr_any(shading == (uint16)CLR_SHADING_FLAT))
+  uintL obj = whole ? as_uintL(load_record_lane(tri_rec, item, 3)) : CLR_GATHER_U(tris, ti, w);
+  int one_obj = clr_all(obj == (uintL)obj.s0);
+  uintL shading = one_obj ? (uintL)xforms[obj.s0].shading : CLR_GATHER_U(xforms, obj, shading);
+  if (!clr_any(shading == (uintL)CLR_SHADING_FLAT))
     return;
-  uint16 i0, i1, i2;
+  uintL i0, i1, i2;
   clr_v3 on;
-  uint16 material;
+  uintL material;
   if (whole) {
-    i0 = as_uint16(load_record_lane(tri_rec, block, 0));
-    i1 = as_uint16(load_record_lane(tri_rec, block, 1));
-    i2 = as_uint16(load_record_lane(tri_rec, block, 2));
+    i0 = as_uintL(load_record_lane(tri_rec, item, 0));
+    i1 = as_uintL(load_record_lane(tri_rec, item, 1));
+    i2 = as_uintL(load_record_lane(tri_rec, item, 2));
     __global const float* nrm = (__global const float*)tri_normal;
-    on = v3(load_record_lane(nrm, block, 0), load_record_lane(nrm, block, 1), load_record_lane(nrm, block, 2));
-    material = vload16(block, tri_material);
+    on = v3(load_record_lane(nrm, item, 0), load_record_lane(nrm, item, 1), load_record_lane(nrm, item, 2));
+    material = vloadL(item, tri_material);
   } else {
-    i0 = CLR_GATHER16_U(tris, ti, x);
-    i1 = CLR_GATHER16_U(tris, ti, y);
-    i2 = CLR_GATHER16_U(tris, ti, z);
-    on = v3(CLR_GATHER16(tri_normal, ti, x), CLR_GATHER16(tri_normal, ti, y), CLR_GATHER16(tri_normal, ti, z));
-    material = CLR_GATHER16_ARRAY_U(tri_material, ti);
+    i0 = CLR_GATHER_U(tris, ti, x);
+    i1 = CLR_GATHER_U(tris, ti, y);
+    i2 = CLR_GATHER_U(tris, ti, z);
+    on = v3(CLR_GATHER(tri_normal, ti, x), CLR_GATHER(tri_normal, ti, y), CLR_GATHER(tri_normal, ti, z));
+    material = CLR_GATHER_ARRAY_U(tri_material, ti);
   }
   __global const float4* pos = (__global const float4*)(vtx + CLR_VTX_AT(CLR_VTX_PX, 0, stride));
-  clr_v3 p0 = v3(CLR_GATHER16(pos, i0, x), CLR_GATHER16(pos, i0, y), CLR_GATHER16(pos, i0, z));
-  clr_v3 p1 = v3(CLR_GATHER16(pos, i1, x), CLR_GATHER16(pos, i1, y), CLR_GATHER16(pos, i1, z));
-  clr_v3 p2 = v3(CLR_GATHER16(pos, i2, x), CLR_GATHER16(pos, i2, y), CLR_GATHER16(pos, i2, z));
-  clr_v3 c = v3_scale(v3_add(v3_add(p0, p1), p2), (float16)(1.0f / 3.0f));
+  clr_v3 p0 = v3(CLR_GATHER(pos, i0, x), CLR_GATHER(pos, i0, y), CLR_GATHER(pos, i0, z));
+  clr_v3 p1 = v3(CLR_GATHER(pos, i1, x), CLR_GATHER(pos, i1, y), CLR_GATHER(pos, i1, z));
+  clr_v3 p2 = v3(CLR_GATHER(pos, i2, x), CLR_GATHER(pos, i2, y), CLR_GATHER(pos, i2, z));
+  clr_v3 c = v3_scale(v3_add(v3_add(p0, p1), p2), (floatL)(1.0f / 3.0f));
   /* The object-space face normal through each lane's normal matrix (as setup
      does): exact for axis-aligned faces, where a view-space cross product
      would leave n.l = 1e-8 instead of 0 for a light in the tangent plane. */
-  float16 nm[9];
+  floatL nm[9];
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k)
-      nm[3 * r + k] =
-          one_obj ? (float16)xforms[obj.s0].normal[4 * r + k] : CLR_GATHER16(xforms, obj, normal[4 * r + k]);
+      nm[3 * r + k] = one_obj ? (floatL)xforms[obj.s0].normal[4 * r + k] : CLR_GATHER(xforms, obj, normal[4 * r + k]);
   clr_v3 n = v3_safe_normalize(v3(mad(nm[0], on.x, mad(nm[1], on.y, nm[2] * on.z)),
                                   mad(nm[3], on.x, mad(nm[4], on.y, nm[5] * on.z)),
                                   mad(nm[6], on.x, mad(nm[7], on.y, nm[8] * on.z))));
   clr_v3 v = clr_view_vector(c, orthographic);
-  clr_Mat16 m = clr_material_gather(mats, material);
+  clr_MatL m = clr_material_gather(mats, material);
   /* Both sides: which one is seen is decided in setup from the snapped area. */
-  store_color_sets_both_sides(lights, &sp, c, n, v, &m, block, tri_colors, tri_stride);
+  store_color_sets_both_sides(lights, &sp, c, n, v, &m, item, tri_colors, tri_stride);
 }
 #endif

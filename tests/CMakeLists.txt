@@ -79,12 +79,13 @@ if(NOT CLRASTER_SANITIZE)
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/kernel_memcheck.sh" "${PROJECT_SOURCE_DIR}"
                    "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-memcheck")
   set_tests_properties(ci.kernel_memcheck PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 COST 1500)
-  # Tile-size independence: 16 x 8 tiles (--tile-height 8) must render every
-  # covering scene bit-identically to 16 x 16 (tests/ci/tile_size.sh).
-  add_test(NAME ci.tile_size_16x8
+  # Tile-size and lane-width independence: 16 x 8 tiles at 8 lanes
+  # (--tile-height 8 --lanes 8) must render every covering scene
+  # bit-identically to 16 x 16 at 16 lanes (tests/ci/tile_size.sh).
+  add_test(NAME ci.tile_size_lanes
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ci/tile_size.sh" "${PROJECT_SOURCE_DIR}"
                    "${PROJECT_SOURCE_DIR}/../shared" "$<TARGET_FILE:clraster>" "${CMAKE_BINARY_DIR}/ci-tile-size")
-  set_tests_properties(ci.tile_size_16x8 PROPERTIES TIMEOUT 1200 COST 900)
+  set_tests_properties(ci.tile_size_lanes PROPERTIES TIMEOUT 1200 COST 900)
 endif()
 # The installed C++ package used from a project outside this tree (tests/consumer).
 if(CLRASTER_INSTALL)

@@ -17,9 +17,9 @@ template <class T> class DeviceBuffer {
 public:
   explicit DeviceBuffer(std::string name = "buffer") : name_(std::move(name)) {}
 
-  // Elements allocated for a request of `count`: at least CLR_LANES, so the
+  // Elements allocated for a request of `count`: at least CLR_BLOCK, so the
   // buffer can always be bound and cleared in whole vectors.
-  static std::size_t allocation(std::size_t count) { return std::max<std::size_t>(count, CLR_LANES); }
+  static std::size_t allocation(std::size_t count) { return std::max<std::size_t>(count, CLR_BLOCK); }
   static std::size_t allocation_bytes(std::size_t count) { return allocation(count) * sizeof(T); }
 
   // Ensures room for `count` elements (allocation(count)); returns true when

@@ -129,7 +129,7 @@ template <class Args> class StageKernel {
 public:
   StageKernel() = default;
   StageKernel(ProgramCache& cache, const std::string& file, const std::vector<std::string>& defines)
-      : kernel_(cache.kernel(file, defines, Args::kernel_name)) {
+      : kernel_(cache.kernel(file, defines, Args::kernel_name)), lanes_(cache.lanes()) {
     check_kernel_arg_count(kernel_, Args::count);
   }
   // Sets every argument; returns the kernel for the launch.
@@ -139,9 +139,13 @@ public:
     return kernel_;
   }
   explicit operator bool() const { return kernel_() != nullptr; }
+  // The vector lanes the kernel was built for (ProgramCache::lanes): samples,
+  // vertices or triangles per work-item of the per-lane kernels.
+  std::uint32_t lanes() const { return lanes_; }
 
 private:
   cl::Kernel kernel_;
+  std::uint32_t lanes_ = 16;
 };
 
 } // namespace clr

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace clr {
@@ -155,9 +156,13 @@ const RuntimeCacheCheck& runtime_cache_check() {
 }
 
 ProgramCache::ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines,
-                           std::filesystem::path shared_dir)
+                           std::filesystem::path shared_dir, std::uint32_t lanes)
     : device_(device), disk_dir_(std::move(disk_dir)), shared_dir_(std::move(shared_dir)),
-      common_defines_(std::move(common_defines)) {
+      common_defines_(std::move(common_defines)), lanes_(lanes) {
+  if (lanes != 8 && lanes != 16)
+    throw std::invalid_argument("ProgramCache: lanes must be 8 or 16 (got " + std::to_string(lanes) + ")");
+  if (lanes == 8) // 16 is clr_shared.h's default
+    common_defines_.push_back("CLR_LANES_LOG2=3");
   if (shared_dir_ == disk_dir_)
     shared_dir_.clear();
   if (disk_dir_.empty() || !cache_dir_verdicts().problem(disk_dir_))

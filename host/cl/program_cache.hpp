@@ -45,8 +45,10 @@ public:
   // every pass's programs must agree on it). `shared_dir`, when not empty, is
   // a read-only cache consulted after `disk_dir` misses: one that
   // `clraster warm` filled for every user of the machine (default_shared_dir()).
+  // `lanes` (16 or 8) is the kernels' vector width (clr_shared.h, CLR_LANES):
+  // every program is built for it, and passes size their launches by lanes().
   ProgramCache(ClDevice& device, std::filesystem::path disk_dir, std::vector<std::string> common_defines = {},
-               std::filesystem::path shared_dir = {});
+               std::filesystem::path shared_dir = {}, std::uint32_t lanes = 16);
   // Seals what the runtime added to its (owned) cache while this one was in
   // use, so the next process checks those files by content, not only by form.
   // Binaries still pending are not written (see save_pending_binaries).
@@ -69,6 +71,7 @@ public:
   cl::Program& program(const std::string& file, const std::vector<std::string>& defines);
   cl::Kernel kernel(const std::string& file, const std::vector<std::string>& defines, const std::string& name);
   const CompileStats& stats() const { return stats_; }
+  std::uint32_t lanes() const { return lanes_; }
   // The options string a program is built with (also part of the cache key).
   static std::string build_options(const std::vector<std::string>& defines);
 
@@ -84,6 +87,7 @@ private:
   std::filesystem::path disk_dir_;
   std::filesystem::path shared_dir_;
   std::vector<std::string> common_defines_;
+  std::uint32_t lanes_;
   struct PendingSave {
     std::string key;
     std::filesystem::path path;

@@ -31,7 +31,7 @@ static_assert(offsetof(clr_Texture, width) == 8);
 static_assert(sizeof(clr_MaterialMaps) == 32);
 static_assert(offsetof(clr_MaterialMaps, wrap) == 16);
 static_assert(offsetof(clr_MaterialMaps, anisotropy) == 24);
-static_assert(CLR_TEX_TILE * CLR_TEX_TILE == CLR_LANES, "a texel tile is one block of lanes");
+static_assert(CLR_TEX_TILE * CLR_TEX_TILE == CLR_BLOCK, "a texel tile is one block");
 static_assert(offsetof(clr_Material, ns) == 64);
 static_assert(offsetof(clr_Material, alpha_cutoff) == 72);
 static_assert(sizeof(clr_Light) == 80);

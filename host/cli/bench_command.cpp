@@ -35,6 +35,8 @@ int run_bench(const BenchArgs& a) {
   clr::RenderOptions options;
   options.device = a.device;
   options.memory_limit = a.memory_limit;
+  options.lanes = a.lanes;
+  options.tile_height = a.tile_height;
   clr::Renderer renderer(options);
   auto t0 = std::chrono::steady_clock::now();
   renderer.prepare(scene);
@@ -73,7 +75,7 @@ int run_bench(const BenchArgs& a) {
   const clr::RenderStats& st = renderer.stats();
   std::printf("scene: %s  %dx%d  %d samples  %llu triangles\n", a.scene.c_str(), scene.image.width, scene.image.height,
               scene.render.samples, static_cast<unsigned long long>(st.counters.triangles_in));
-  std::printf("device: %s\n", st.device.c_str());
+  std::printf("device: %s; %u lanes\n", st.device.c_str(), unsigned(st.lanes));
   std::printf("compile: %.1f ms (%d built, %d from disk cache); prepare %.1f ms; first frame %.1f ms\n",
               st.compile.compile_ms, st.compile.built_from_source, st.compile.loaded_from_disk, prepare_ms,
               first_frame_ms);

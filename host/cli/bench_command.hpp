@@ -17,6 +17,8 @@ struct BenchArgs {
   bool orbit = false;
   bool rebuild_shadow_maps = false;
   std::uint64_t memory_limit = 0;
+  std::uint32_t lanes = 0;        // RenderOptions::lanes
+  std::uint32_t tile_height = 16; // RenderOptions::tile_height
   clr::ReadLimits read_limits;
   std::vector<std::string> overrides;
 };

@@ -61,6 +61,7 @@ struct RenderArgs {
   clr::ReadLimits read_limits;    // --max-scene-size, --max-mesh-size, --max-material-size
   bool stats = false, srgb = false, no_cache = false;
   std::uint32_t tile_height = 16; // RenderOptions::tile_height
+  std::uint32_t lanes = 0;        // RenderOptions::lanes (0: the device's choice)
   std::vector<std::string> overrides;
 };
 
@@ -129,6 +130,7 @@ int run_render(const RenderArgs& a) {
   options.oit_memory_cap = std::size_t(a.oit_memory_mib * 1024.0 * 1024.0);
   options.memory_limit = a.memory_limit;
   options.tile_height = a.tile_height;
+  options.lanes = a.lanes;
   options.format = kind == clr::ImageKind::png8 ? clr::OutputFormat::rgb8 : clr::OutputFormat::float_rgb;
   if (!a.frames.empty()) {
     clr::sequence::SequenceOptions sequence;
@@ -281,6 +283,11 @@ int main(int argc, char** argv) {
   cmd_render->add_option("--tile-height", render.tile_height, "rows of a screen tile, 16 or 8 (same image; speed)")
       ->check(CLI::IsMember({8, 16}));
   cmd_render
+      ->add_option("--lanes", render.lanes,
+                   "vector lanes of the kernels, 16 or 8; default: the width measured fastest for the device "
+                   "(16 on the CPUs measured) (same image; speed)")
+      ->check(CLI::IsMember({8, 16}));
+  cmd_render
       ->add_option("--oit-memory", render.oit_memory_mib,
                    "cap of the transparency node pool in MiB (default 2048); fragments beyond it are "
                    "dropped and counted in --stats")
@@ -382,6 +389,10 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--device", bench.device, "OpenCL device");
   cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
+  cmd_bench->add_option("--lanes", bench.lanes, "vector lanes of the kernels, 16 or 8 (default: the device's choice)")
+      ->check(CLI::IsMember({8, 16}));
+  cmd_bench->add_option("--tile-height", bench.tile_height, "rows of a screen tile, 16 or 8")
+      ->check(CLI::IsMember({8, 16}));
   add_memory_limit(cmd_bench, bench.memory_limit);
   add_read_limits(cmd_bench, bench.read_limits);
   clr::cli::WarmArgs warm;

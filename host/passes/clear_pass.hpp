@@ -9,7 +9,7 @@ namespace clr {
 class ClearPass {
 public:
   explicit ClearPass(ProgramCache& cache);
-  // Clears the first `count` elements (rounded up to CLR_LANES; buffers hold
+  // Clears the first `count` elements (rounded up to whole vectors; buffers hold
   // at least that many, cl/device_buffer.hpp).
   void u32(Launcher& l, const cl::Buffer& buffer, std::size_t count, std::uint32_t value);
   void u64(Launcher& l, const cl::Buffer& buffer, std::size_t count, std::uint64_t value);

@@ -20,11 +20,12 @@ kargs::shade_inputs inputs(const OitFrame& f) {
   return shade_inputs(f.scene, f.view, f.shade, f.shadows, f.sp, f.grid);
 }
 
-// The per-tile kernels: one work-group per tile, one work-item per row (they
-// read their local id: the group is never resized).
-void launch_tile_rows(Launcher& l, const std::string& stage, cl::Kernel& k, const OitFrame& f) {
-  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y, rows = std::size_t(1) << f.params.tile_h_log2;
-  l.launch_fixed_group(stage, k, cl::NDRange(tiles * rows), cl::NDRange(rows));
+// The per-tile kernels: one work-group per tile, one work-item per row part
+// of `lanes` samples (they read their local id: the group is never resized).
+void launch_tile_rows(Launcher& l, const std::string& stage, cl::Kernel& k, std::uint32_t lanes, const OitFrame& f) {
+  std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
+  std::size_t items = (std::size_t(1) << f.params.tile_h_log2) * (CLR_TILE_W / lanes);
+  l.launch_fixed_group(stage, k, cl::NDRange(tiles * items), cl::NDRange(items));
 }
 
 // The per-sample kernels: one work-item per sample of the padded grid.
@@ -62,7 +63,7 @@ void OitPass::before_shade(Launcher& l, const OitFrame& f) {
                                    .nodes = f.shade.oit_nodes,
                                    .node_capacity = f.node_capacity,
                                    .counters = f.view.view_counters}),
-                     f);
+                     insert_.lanes(), f);
   } else if (method_ == Transparency::sorted) {
     std::size_t tiles = std::size_t(f.params.tiles_x) * f.params.tiles_y;
     l.launch("transparency sort",
@@ -73,7 +74,8 @@ void OitPass::before_shade(Launcher& l, const OitFrame& f) {
              cl::NDRange(tiles), cl::NDRange(launch::kTileSortGroup));
   } else if (method_ == Transparency::weighted) {
     launch_tile_rows(l, "transparency accumulate",
-                     accumulate_.bind({.tiles = tile_args(f), .inputs = inputs(f), .accum = f.shade.oit_accum}), f);
+                     accumulate_.bind({.tiles = tile_args(f), .inputs = inputs(f), .accum = f.shade.oit_accum}),
+                     accumulate_.lanes(), f);
   }
 }
 
@@ -92,7 +94,8 @@ void OitPass::after_shade(Launcher& l, const OitFrame& f) {
                    f);
   } else if (method_ == Transparency::sorted) {
     launch_tile_rows(l, "transparency blend",
-                     blend_.bind({.tiles = tile_args(f), .inputs = inputs(f), .color = f.shade.color}), f);
+                     blend_.bind({.tiles = tile_args(f), .inputs = inputs(f), .color = f.shade.color}), blend_.lanes(),
+                     f);
   } else if (method_ == Transparency::weighted) {
     launch_samples(l, "transparency composite",
                    composite_.bind({.accum = f.shade.oit_accum,

@@ -17,8 +17,8 @@ void OutputPass::enqueue(Launcher& l, ShadeBuffers& shade, const SampleGrid& gri
                             .height = height};
   cl_uint srgb_flag = srgb ? 1 : 0;
   bool rgb8 = format == PixelFormat::rgb8;
-  if (samples_log2 == 0) { // no filter: CLR_LANES pixels per work-item
-    cl::NDRange global(launch::items_for(width, CLR_LANES), height), local(1, launch::kOutputRowGroupY);
+  if (samples_log2 == 0) { // no filter: lanes() pixels per work-item
+    cl::NDRange global(launch::items_for(width, rgb8_row_.lanes()), height), local(1, launch::kOutputRowGroupY);
     l.launch("output",
              rgb8 ? rgb8_row_.bind({.image = image, .srgb = srgb_flag, .out = shade.out_rgb8})
                   : float_row_.bind({.image = image, .out = shade.out_float}),

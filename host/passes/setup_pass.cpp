@@ -9,7 +9,7 @@ SetupPass::SetupPass(ProgramCache& cache, const FeaturePlan& plan, bool depth_on
 
 void SetupPass::enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl::Buffer& vtx, std::uint32_t stride,
                                   ViewBuffers& view, const clr_ViewParams& params) {
-  // CLR_LANES triangles per work-item, CLR_SETUP_GROUP items a group (the
+  // lanes() triangles per work-item, CLR_SETUP_GROUP items a group (the
   // kernel adds the group's counts once; a group has at most
   // CLR_COUNT_GROUP_MAX items).
   l.launch("setup",
@@ -20,7 +20,7 @@ void SetupPass::enqueue_triangles(Launcher& l, const cl::Buffer& tris, const cl:
                         .view = params,
                         .setup_tris = view.setup_tris,
                         .counters = view.view_counters}),
-           cl::NDRange(launch::items_for(params.tri_count, CLR_LANES)), cl::NDRange(launch::kSetupGroup));
+           cl::NDRange(launch::items_for(params.tri_count, setup_.lanes())), cl::NDRange(launch::kSetupGroup));
 }
 
 void SetupPass::enqueue(Launcher& l, const SceneBuffers& scene, ViewBuffers& view, const clr_ViewParams& params) {

@@ -43,7 +43,7 @@ void ShadePass::enqueue(Launcher& l, const SceneBuffers& scene, const ViewBuffer
                                .view = params,
                                .inputs = shade_inputs(scene, view, shade, shadows, sp, grid),
                                .color = shade.color});
-  l.launch("shade", k, cl::NDRange(grid.pitch / CLR_LANES, grid.rows), cl::NDRange(launch::kShadeGroupX, 1));
+  l.launch("shade", k, cl::NDRange(grid.pitch / shade_.lanes(), grid.rows), cl::NDRange(launch::kShadeGroupX, 1));
 }
 
 } // namespace clr

@@ -28,7 +28,7 @@ void VertexPass::transform(Launcher& l, const SceneBuffers& scene, ViewBuffers& 
                             .vtx = view.vtx,
                             .vtx_stride = scene.vertex_stride,
                             .block_count = scene.block_count}),
-           cl::NDRange(scene.block_count), cl::NDRange(launch::kVertexGroup));
+           cl::NDRange(scene.block_count * (CLR_BLOCK / transform_.lanes())), cl::NDRange(launch::kVertexGroup));
 }
 
 void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers& view, ShadeBuffers& shade,
@@ -47,7 +47,7 @@ void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers
                                  .vertex_material = scene.vertex_material,
                                  .vtx_colors = shade.vtx_colors,
                                  .block_count = scene.block_count}),
-             cl::NDRange(scene.block_count), cl::NDRange(launch::kVertexGroup));
+             cl::NDRange(scene.block_count * (CLR_BLOCK / vertex_light_.lanes())), cl::NDRange(launch::kVertexGroup));
   if (plan_.runs_face_light())
     l.launch("face_light",
              face_light_.bind({.lighting = lighting,
@@ -57,7 +57,7 @@ void VertexPass::light(Launcher& l, const SceneBuffers& scene, const ViewBuffers
                                .tri_colors = shade.tri_colors,
                                .tri_stride = scene.tri_stride,
                                .tri_count = scene.tri_count}),
-             cl::NDRange(scene.tri_stride / CLR_VERTEX_BLOCK), cl::NDRange(launch::kVertexGroup));
+             cl::NDRange(scene.tri_stride / face_light_.lanes()), cl::NDRange(launch::kVertexGroup));
 }
 
 } // namespace clr

@@ -27,7 +27,7 @@ struct GeometryLayout {
 };
 
 // The padded sample grid of a view of width x height samples: whole tiles,
-// so CLR_LANES-sample rows never go out of bounds.
+// so CLR_BLOCK-sample rows never go out of bounds.
 inline std::uint32_t tiles_across(std::uint32_t samples, std::uint32_t tile) {
   return (samples + tile - 1) / tile;
 }

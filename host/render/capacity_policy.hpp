@@ -26,13 +26,13 @@ constexpr std::size_t items_for(std::size_t count, std::size_t per_item) {
 // not depend on them.
 constexpr std::size_t kClearGroup = 64;
 constexpr std::size_t kVertexGroup = 8;                // CLR_VERTEX_BLOCK vertices (or triangles) per item
-constexpr std::size_t kSetupGroup = CLR_SETUP_GROUP;   // CLR_LANES triangles per item
+constexpr std::size_t kSetupGroup = CLR_SETUP_GROUP;   // lanes() triangles per item
 constexpr std::size_t kBinGroup = 64;                  // CLR_BIN_COUNT_TRIS raster triangles per item
 constexpr std::size_t kRasterGroup = CLR_RASTER_GROUP; // one tile per item
-// shade: neighbouring CLR_LANES-sample blocks of one row per group (one
+// shade: neighbouring lanes()-sample parts of one row per group (one
 // stream of visibility keys; docs/performance.md)
 constexpr std::size_t kShadeGroupX = 8;
-constexpr std::size_t kOutputRowGroupY = 8;      // output, no filter: rows of CLR_LANES pixels
+constexpr std::size_t kOutputRowGroupY = 8;      // output, no filter: rows of lanes() pixels
 constexpr std::size_t kPixelGroupX = 64;         // one item per pixel or sample: output, resolve, composite
 constexpr std::size_t kShadowGeometryGroup = 64; // planar projection, volume extrusion: a triangle per item
 constexpr std::size_t kTileSortGroup = 16;       // transparency `sorted`: a tile per item

@@ -420,6 +420,17 @@ std::vector<std::string> tile_height_defines(std::uint32_t tile_height) {
   return {"CLR_TILE_H_LOG2=" + std::to_string(log2)};
 }
 
+std::uint32_t kernel_lanes(std::uint32_t requested) {
+  // 0: 16 on every CPU measured, AVX2 (native 8 floats) included, where 8
+  // lanes were 1.0-1.17x slower, the shading most (docs/performance.md, "Lane
+  // width and tile shape", bench/kernel_shape.py).
+  if (requested == 0)
+    return 16;
+  if (requested != 8 && requested != 16)
+    throw std::runtime_error("lanes must be 8 or 16 (got " + std::to_string(requested) + ")");
+  return requested;
+}
+
 FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options, const GeometryLayout& layout) {
   FeaturePlan p;
   p.aov = options.aov;

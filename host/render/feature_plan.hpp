@@ -106,6 +106,9 @@ FeaturePlan make_feature_plan(const Scene& scene, const PlanOptions& options = {
 // ProgramCache adds them: the passes' own defines leave them out).
 std::uint32_t tile_height_log2(std::uint32_t tile_height);
 std::vector<std::string> tile_height_defines(std::uint32_t tile_height);
+// RenderOptions::lanes resolved (16 or 8; 0 is the width measured fastest;
+// anything else is an error).
+std::uint32_t kernel_lanes(std::uint32_t requested);
 // The same for a scene whose flattened geometry is already built (the
 // renderer): its layout sizes the buffers.
 struct GeometryLayout;

@@ -57,7 +57,8 @@ std::filesystem::path shared_cache_dir(const RenderOptions& o) {
 
 RenderPipeline::RenderPipeline(const RenderOptions& options)
     : options_(options), device_(options.device),
-      cache_(device_, cache_dir(options), tile_height_defines(options.tile_height), shared_cache_dir(options)) {}
+      cache_(device_, cache_dir(options), tile_height_defines(options.tile_height), shared_cache_dir(options),
+             kernel_lanes(options.lanes)) {}
 
 RenderPipeline::~RenderPipeline() = default;
 
@@ -87,6 +88,7 @@ void RenderPipeline::prepare(const Scene& s) {
   oit_ = plan_.transparency != Transparency::none ? std::make_unique<OitPass>(cache_, plan_) : nullptr;
 #endif
   stats_.device = device_.info().describe();
+  stats_.lanes = cache_.lanes();
   stats_.plan = plan_.describe();
   stats_.prepare_ms = ms_since(t0);
   stats_.compile = cache_.stats();

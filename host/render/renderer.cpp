@@ -67,7 +67,7 @@ std::string RenderStats::describe() const {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(3);
-  s << "device: " << device << "\n";
+  s << "device: " << device << "; " << lanes << " lanes\n";
   s << "compile: " << compile.compile_ms << " ms (" << compile.built_from_source << " built, "
     << compile.loaded_from_disk << " from disk cache, " << compile.loaded_from_shared << " from the shared cache, "
     << compile.reused_in_memory << " reused in memory)\n";

@@ -13,7 +13,7 @@ std::uint32_t tiles(int texels) {
 }
 
 std::uint64_t level_texels(const TextureImage::Level& l) {
-  return std::uint64_t(tiles(l.width)) * tiles(l.height) * CLR_LANES;
+  return std::uint64_t(tiles(l.width)) * tiles(l.height) * CLR_BLOCK;
 }
 
 std::uint32_t filter_code(TextureFilter f) {

@@ -1,7 +1,7 @@
 // The device form of a scene's textures (kernels/clr_shared.h, "textures"):
 // per material its maps (clr_MaterialMaps), per texture its level range, per
 // level its place in one texel array of 4x4-texel tiles (CLR_TEX_TILE, so a
-// block of CLR_LANES neighbouring samples reads few cache lines). Built once
+// block of neighbouring samples reads few cache lines). Built once
 // per scene on the host from the pyramids loading made; the plan sizes the
 // texel buffer with texture_texel_count, the same layout.
 #pragma once
@@ -57,7 +57,7 @@ clr_MaterialMaps device_material_maps(const MaterialMaps& maps, const Render& re
 inline std::uint64_t tiled_texel_index(std::uint32_t x, std::uint32_t y, std::uint32_t tiles_x) {
   const std::uint32_t mask = CLR_TEX_TILE - 1;
   const std::uint64_t tile = std::uint64_t(y >> CLR_TEX_TILE_LOG2) * tiles_x + (x >> CLR_TEX_TILE_LOG2);
-  return tile * CLR_LANES + ((y & mask) << CLR_TEX_TILE_LOG2) + (x & mask);
+  return tile * CLR_BLOCK + ((y & mask) << CLR_TEX_TILE_LOG2) + (x & mask);
 }
 
 } // namespace clr

@@ -97,9 +97,14 @@ struct RenderOptions {
   // warm`); "off" = none.
   std::filesystem::path shared_cache_dir;
   WorkGroupSizes work_groups = WorkGroupSizes::standard; // for determinism tests
-  // Rows of a screen tile, 16 or 8 (columns are the 16 lanes): a speed knob
+  // Rows of a screen tile, 16 or 8 (it is 16 columns wide): a speed knob
   // whose images are bit-identical (tests/ci/tile_size.sh checks it).
   std::uint32_t tile_height = 16;
+  // Lanes of the kernels' vectors (samples of a row, vertices or triangles
+  // per work-item), 16 or 8, or 0: the width measured fastest for the device
+  // (16 on AVX-512 and AVX2 CPUs alike: docs/performance.md). A speed knob:
+  // the images are bit-identical (ci.tile_size_lanes renders with both).
+  std::uint32_t lanes = 0;
 };
 
 struct RenderResult {

@@ -42,6 +42,7 @@ struct FrameCounters {
 
 struct RenderStats {
   std::string device;
+  std::uint32_t lanes = 0;       // the kernels' vector lanes (RenderOptions::lanes, resolved)
   std::string plan;              // the feature plan's description (clraster plan)
   CompileStats compile;          // program builds, apart from render time
   double prepare_ms = 0;         // scene upload and pass creation (host wall time)

@@ -12,8 +12,8 @@ __kernel void alpha_mask_probe(CLR_PARAMS(alpha_mask_inputs), uint tri, uint wid
   AlphaMaskInputs in = {mask_tris, mask_vtx, mask_vtx_stride, mask_tri_material,
                         mask_mats, mask_uvs, mask_mat_maps,   {mask_textures, mask_tex_levels, mask_tex_texels}};
   AlphaMaskTri m = alpha_mask_tri(&in, tri);
-  long16 k = (long16)(-1L);
+  longL k = (longL)(-1L);
   if (m.cutoff > 0.0f)
-    k = alpha_mask_keep(&in, &m, convert_float16((int16)x0 + CLR_LANE_INDEX) + 0.5f, (float)y + 0.5f);
-  vstore16(-convert_int16(k), 0, keep + (size_t)y * width + x0);
+    k = alpha_mask_keep(&in, &m, convert_floatL((intL)x0 + CLR_LANE_INDEX) + 0.5f, (float)y + 0.5f);
+  vstoreL(-convert_intL(k), 0, keep + (size_t)y * width + x0);
 }

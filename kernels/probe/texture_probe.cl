@@ -16,15 +16,15 @@ __kernel void texture_sample_probe(__global const clr_Texture* textures, __globa
   if (block * CLR_LANES >= n)
     return;
   TexInputs t = {textures, tex_levels, tex_texels};
-  float16 c[6];
+  floatL c[6];
   for (int k = 0; k < 6; ++k)
-    c[k] = vload16(block, in + k * n);
-  TexColor r = texture_sample(&t, vload16(block, tex), c[0], c[1], c[2], c[3], c[4], c[5], (uint16)wrap, (uint16)filter,
-                              (uint16)aniso);
-  vstore16(r.r, block, out);
-  vstore16(r.g, block, out + n);
-  vstore16(r.b, block, out + 2 * n);
-  vstore16(r.a, block, out + 3 * n);
+    c[k] = vloadL(block, in + k * n);
+  TexColor r = texture_sample(&t, vloadL(block, tex), c[0], c[1], c[2], c[3], c[4], c[5], (uintL)wrap, (uintL)filter,
+                              (uintL)aniso);
+  vstoreL(r.r, block, out);
+  vstoreL(r.g, block, out + n);
+  vstoreL(r.b, block, out + 2 * n);
+  vstoreL(r.a, block, out + 3 * n);
 }
 
 /* Texture coordinates at sample positions (sx, sy) on triangles tri: `out`
@@ -45,12 +45,12 @@ __kernel void uv_probe(__global const uint4* tris, __global const clr_ObjectXfor
   in.tri_material = tri_material;
   in.uvs = vtx_uvs;
   in.mat_maps = mat_maps;
-  TriLanes L = tri_lanes(vload16(block, tri), (int16)0, vload16(block, pos), vload16(block, pos + n), &in);
+  TriLanes L = tri_lanes(vloadL(block, tri), (intL)0, vloadL(block, pos), vloadL(block, pos + n), &in);
   for (int c = 0; c < 2; ++c) {
-    float16 x, dx, dy;
+    floatL x, dx, dy;
     interpolate_uv(&L, &in, c, &x, &dx, &dy);
-    vstore16(x, block, out + (3 * c) * n);
-    vstore16(dx, block, out + (3 * c + 1) * n);
-    vstore16(dy, block, out + (3 * c + 2) * n);
+    vstoreL(x, block, out + (3 * c) * n);
+    vstoreL(dx, block, out + (3 * c + 1) * n);
+    vstoreL(dy, block, out + (3 * c + 2) * n);
   }
 }

@@ -66,7 +66,7 @@ protected:
     o.material_override = 0;
     s.objects.push_back(o);
     const TextureArrays a = build_texture_arrays(s);
-    const std::uint32_t stride = CLR_LANES; // three vertices, padded to a block
+    const std::uint32_t stride = CLR_BLOCK; // three vertices, padded to a block
     std::vector<float> vtx(std::size_t(CLR_VTX_FLOATS) * stride, 0.0f), uvs(2 * stride, 0.0f);
     for (std::uint32_t k = 0; k < 3; ++k) {
       vtx[CLR_VTX_AT(CLR_VTX_X, k, stride)] = float(t.xyw[k].x * t.xyw[k].z);
@@ -117,7 +117,7 @@ protected:
     k.setArg(index++, kWidth);
     k.setArg(index++, keep.buffer());
     Launcher l(queue());
-    l.launch("probe", k, cl::NDRange(kWidth / CLR_LANES, kHeight), cl::NDRange(1, 1));
+    l.launch("probe", k, cl::NDRange(kWidth / CLR_BLOCK, kHeight), cl::NDRange(1, 1));
     l.collect();
     return download(keep, std::size_t(kWidth) * kHeight);
   }

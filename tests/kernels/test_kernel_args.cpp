@@ -71,31 +71,31 @@ TEST_F(KernelArgs, AnUnsetArgumentIsRefusedByName) {
   dst.reserve(ctx(), 16);
   kargs::clear_u32 args;
   args.dst = dst;
-  args.value = 1u; // count16 left out (with designated initializers GCC warns too)
+  args.value = 1u; // items left out (with designated initializers GCC warns too)
   try {
     clear.bind(args);
     ADD_FAILURE() << "no error";
   } catch (const std::logic_error& e) {
-    EXPECT_NE(std::string(e.what()).find("'count16'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'items'"), std::string::npos) << e.what();
   }
 }
 
-// clear_u32(dst, value, count16): two uint arguments side by side, so a
+// clear_u32(dst, value, items): two uint arguments side by side, so a
 // binding that swapped them would fill another count with another value.
 TEST_F(KernelArgs, MembersReachTheKernelInTheListsOrder) {
   StageKernel<kargs::clear_u32> clear(cache(), "clear.cl", {});
   DeviceBuffer<std::uint32_t> dst("dst");
-  upload(dst, std::vector<std::uint32_t>(4 * CLR_LANES, 7u));
+  upload(dst, std::vector<std::uint32_t>(4 * CLR_BLOCK, 7u));
   kargs::clear_u32 args;
-  args.count16 = 2u; // assigned out of the list's order on purpose
+  args.items = 2u; // assigned out of the list's order on purpose
   args.value = 5u;
   args.dst = dst;
   Launcher l(queue());
   l.launch("clear", clear.bind(args), cl::NDRange(2), cl::NDRange(1));
   l.collect();
-  std::vector<std::uint32_t> out = download(dst, 4 * CLR_LANES);
+  std::vector<std::uint32_t> out = download(dst, 4 * CLR_BLOCK);
   for (std::size_t i = 0; i < out.size(); ++i)
-    ASSERT_EQ(out[i], i < 2 * CLR_LANES ? 5u : 7u) << "element " << i;
+    ASSERT_EQ(out[i], i < 2 * CLR_BLOCK ? 5u : 7u) << "element " << i;
 }
 
 } // namespace

@@ -96,7 +96,7 @@ protected:
   // `ids`: the texture per lookup (default: texture 0 for all).
   std::vector<glm::dvec4> sample(const TextureArrays& a, const std::vector<Lookup>& qs, std::uint32_t filter,
                                  std::uint32_t wrap, std::uint32_t aniso, std::vector<std::uint32_t> ids = {}) {
-    const std::size_t n = (qs.size() + CLR_LANES - 1) / CLR_LANES * CLR_LANES;
+    const std::size_t n = (qs.size() + CLR_BLOCK - 1) / CLR_BLOCK * CLR_BLOCK;
     std::vector<float> in(6 * n, 0.0f);
     for (std::size_t i = 0; i < qs.size(); ++i) {
       const double v[6] = {qs[i].u, qs[i].v, qs[i].dudx, qs[i].dvdx, qs[i].dudy, qs[i].dvdy};
@@ -121,7 +121,7 @@ protected:
     set_args(k, textures.buffer(), levels.buffer(), texels.buffer(), tex.buffer(), b_in.buffer(), cl_uint(n), wrap,
              filter, aniso, b_out.buffer());
     Launcher l(queue());
-    l.launch("probe", k, cl::NDRange(n / CLR_LANES), cl::NDRange(1));
+    l.launch("probe", k, cl::NDRange(n / CLR_BLOCK), cl::NDRange(1));
     l.collect();
     const std::vector<float> out = download(b_out, 4 * n);
     std::vector<glm::dvec4> rgba(qs.size());
@@ -221,7 +221,7 @@ class FloorUvTest : public TextureSampleTest {
 protected:
   // The probe's (u, v) and derivatives at the samples, on one floor triangle.
   std::vector<Lookup> interpolate(const FloorView& view, const std::vector<glm::dvec2>& samples) {
-    const std::uint32_t stride = CLR_LANES;
+    const std::uint32_t stride = CLR_BLOCK;
     std::vector<float> vtx(CLR_VTX_FLOATS * stride, 0.0f), uvs(2 * stride, 0.0f);
     const glm::dvec3 p[3] = {{-60, -1, -0.5}, {60, -1, -0.5}, {0, -1, -1000}};
     for (std::uint32_t v = 0; v < 3; ++v) {
@@ -235,7 +235,7 @@ protected:
     }
     clr_ObjectXform x{};
     x.shading = CLR_SHADING_PHONG;
-    const std::size_t n = (samples.size() + CLR_LANES - 1) / CLR_LANES * CLR_LANES;
+    const std::size_t n = (samples.size() + CLR_BLOCK - 1) / CLR_BLOCK * CLR_BLOCK;
     std::vector<float> pos(2 * n, 0.0f);
     for (std::size_t i = 0; i < samples.size(); ++i)
       pos[i] = float(samples[i].x), pos[n + i] = float(samples[i].y);
@@ -262,7 +262,7 @@ protected:
     set_args(k, tris.buffer(), xforms.buffer(), b_vtx.buffer(), stride, normals.buffer(), mats.buffer(), b_uvs.buffer(),
              maps.buffer(), tri.buffer(), b_pos.buffer(), cl_uint(n), b_out.buffer());
     Launcher l(queue());
-    l.launch("probe", k, cl::NDRange(n / CLR_LANES), cl::NDRange(1));
+    l.launch("probe", k, cl::NDRange(n / CLR_BLOCK), cl::NDRange(1));
     l.collect();
     const std::vector<float> out = download(b_out, 6 * n);
     std::vector<Lookup> got;

@@ -681,5 +681,23 @@ TEST(FeaturePlan, TexturedProgramsCompileOnlyTheFiltersAndWrapModesTheMaterialsU
   EXPECT_EQ(texture_defines(s), sorted({"CLR_HAS_TEXTURES", "CLR_TEX_FILTERS=9", "CLR_TEX_WRAPS=6"}));
 }
 
+// The lane width: 8 and 16 as asked, 0 the measured default (16), any other
+// width an error naming it (the CLI's --lanes only offers 8 and 16).
+TEST(FeaturePlan, LaneWidthIsEightOrSixteen) {
+  EXPECT_EQ(kernel_lanes(0), 16u);
+  EXPECT_EQ(kernel_lanes(8), 8u);
+  EXPECT_EQ(kernel_lanes(16), 16u);
+  for (std::uint32_t bad : {1u, 4u, 12u, 32u}) {
+    try {
+      kernel_lanes(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("lanes must be 8 or 16 (got " + std::to_string(bad) + ")"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 } // namespace
 } // namespace clr::test
