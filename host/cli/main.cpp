@@ -61,7 +61,7 @@ struct RenderArgs {
   clr::ReadLimits read_limits;    // --max-scene-size, --max-mesh-size, --max-material-size
   bool stats = false, srgb = false, no_cache = false;
   std::uint32_t tile_height = 16; // RenderOptions::tile_height
-  std::uint32_t lanes = 0;        // RenderOptions::lanes (0: the device's choice)
+  std::uint32_t lanes = 0;        // RenderOptions::lanes (0: the measured default)
   std::vector<std::string> overrides;
 };
 
@@ -389,7 +389,9 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--device", bench.device, "OpenCL device");
   cmd_bench->add_option("--quality", bench.quality, "accuracy preset (docs/accuracy.md), applied after --set")
       ->check(CLI::IsMember(clr::quality_preset_names()));
-  cmd_bench->add_option("--lanes", bench.lanes, "vector lanes of the kernels, 16 or 8 (default: the device's choice)")
+  cmd_bench
+      ->add_option("--lanes", bench.lanes,
+                   "vector lanes of the kernels, 16 or 8 (default: the width measured fastest, 16)")
       ->check(CLI::IsMember({8, 16}));
   cmd_bench->add_option("--tile-height", bench.tile_height, "rows of a screen tile, 16 or 8")
       ->check(CLI::IsMember({8, 16}));

@@ -422,8 +422,9 @@ std::vector<std::string> tile_height_defines(std::uint32_t tile_height) {
 
 std::uint32_t kernel_lanes(std::uint32_t requested) {
   // 0: 16 on every CPU measured, AVX2 (native 8 floats) included, where 8
-  // lanes were 1.0-1.17x slower, the shading most (docs/performance.md, "Lane
-  // width and tile shape", bench/kernel_shape.py).
+  // lanes took 0.93-1.26x the time of 16 (about 1.2x at the median), the
+  // shading most (docs/performance.md, "Lane width and tile shape",
+  // bench/kernel_shape.py).
   if (requested == 0)
     return 16;
   if (requested != 8 && requested != 16)
