@@ -43,6 +43,7 @@ std::string RenderStats::to_json() const {
     stage_list.push_back(stage_json(s));
   OrderedJson out = {{"schema", kStatsSchema},
                      {"device", device},
+                     {"lanes", lanes},
                      {"plan", plan},
                      {"compile",
                       {{"ms", compile.compile_ms},

@@ -203,7 +203,9 @@ class Renderer:
     (cache_dir overrides the default ~/.cache/clraster). oit_memory_mib caps the
     transparency fragment pool (default 2048). memory_limit (bytes, or a size such as "512M")
     caps what a render plans and grows to, host plus device: over it, render
-    raises OutOfMemoryError before it starts.
+    raises OutOfMemoryError before it starts. lanes (8 or 16; None: the width
+    measured fastest, 16) and tile_height (8 or 16 rows; None: 16) shape the
+    kernels' work (docs/performance.md): the images are the same either way.
     """
 
     def __init__(
@@ -213,13 +215,20 @@ class Renderer:
         cache_dir: Optional[PathLike] = None,
         oit_memory_mib: Optional[float] = None,
         memory_limit: Union[None, int, str] = None,
+        lanes: Optional[int] = None,
+        tile_height: Optional[int] = None,
     ):
+        for name, value in (("lanes", lanes), ("tile_height", tile_height)):
+            if value is not None and (isinstance(value, bool) or value not in (8, 16)):
+                raise ValueError(f"{name} must be 8 or 16, not {value!r}")
         self._options = dict(
             device=device or "",
             disk_cache=bool(cache),
             cache_dir=os.fspath(cache_dir) if cache_dir else "",
             oit_memory_mib=2048.0 if oit_memory_mib is None else float(oit_memory_mib),
             memory_limit=_memory_limit(memory_limit),
+            lanes=0 if lanes is None else int(lanes),
+            tile_height=16 if tile_height is None else int(tile_height),
         )
         limit = self._options["memory_limit"]
         if limit and oit_memory_mib is not None and float(oit_memory_mib) * 2**20 > limit:

@@ -45,7 +45,7 @@ py::array_t<float> to_array(RenderResult&& result) {
 class PyRenderer {
 public:
   PyRenderer(const std::string& device, const std::string& aov, bool disk_cache, const std::string& cache_dir,
-             double oit_memory_mib, std::uint64_t memory_limit) {
+             double oit_memory_mib, std::uint64_t memory_limit, std::uint32_t lanes, std::uint32_t tile_height) {
     RenderOptions o;
     o.device = device;
     o.aov = aov;
@@ -53,6 +53,8 @@ public:
     o.cache_dir = cache_dir;
     o.oit_memory_cap = std::size_t(oit_memory_mib * 1024.0 * 1024.0);
     o.memory_limit = memory_limit;
+    o.lanes = lanes;             // 0: the measured default (RenderOptions::lanes)
+    o.tile_height = tile_height; // checked by the plan: 8 or 16
     renderer_ = std::make_unique<Renderer>(o);
   }
   void prepare(const PyScene& scene) {
@@ -182,9 +184,10 @@ PYBIND11_MODULE(_clraster, m) {
   py::register_exception_translator(translate_errors);
   bind_scene(m);
   py::class_<PyRenderer>(m, "_Renderer")
-      .def(py::init<const std::string&, const std::string&, bool, const std::string&, double, std::uint64_t>(),
+      .def(py::init<const std::string&, const std::string&, bool, const std::string&, double, std::uint64_t,
+                    std::uint32_t, std::uint32_t>(),
            py::arg("device"), py::arg("aov"), py::arg("disk_cache"), py::arg("cache_dir"), py::arg("oit_memory_mib"),
-           py::arg("memory_limit"))
+           py::arg("memory_limit"), py::arg("lanes"), py::arg("tile_height"))
       .def("prepare", &PyRenderer::prepare)
       .def("render_frame", &PyRenderer::render_frame, py::arg("camera") = std::nullopt)
       .def("stats_json", &PyRenderer::stats_json)

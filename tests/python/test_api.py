@@ -182,3 +182,22 @@ def test_cli_writes_the_image_to_stdout(root, cli, renderer, tmp_path):
     mismatch = subprocess.run([str(cli), "render", str(scene), "-o", str(tmp_path / "a.png"), "--format", "exr"],
                               capture_output=True, text=True)
     assert mismatch.returncode == 1 and "disagrees" in mismatch.stderr
+
+
+def test_lane_width_and_tile_height_change_no_pixel(renderer):
+    # The CLI's --lanes and --tile-height: another shape of the kernels' work,
+    # the same image (the suite's ci.tile_size_lanes checks the covering scenes).
+    scene = json.loads(json.dumps(SMALL))
+    scene["objects"].append({"primitive": "plane", "size": [4, 4], "material": "white"})
+    base = renderer.render(scene)
+    assert renderer.stats["lanes"] == 16
+    narrow = clraster.Renderer(lanes=8, tile_height=8)
+    image = narrow.render(scene)
+    assert narrow.stats["lanes"] == 8
+    assert np.array_equal(image, base) and image.max() > 0.0
+
+
+@pytest.mark.parametrize("option", [{"lanes": 4}, {"lanes": True}, {"tile_height": 32}, {"lanes": "16"}])
+def test_lane_width_and_tile_height_outside_eight_or_sixteen_are_value_errors(option):
+    with pytest.raises(ValueError, match="must be 8 or 16"):
+        clraster.Renderer(**option)
