@@ -71,7 +71,14 @@ typedef ulongL keyL;
  * work-item, a plain store; for shared tiles, a merge (test first, atomic
  * only where nearer). */
 CLR_INLINE void raster_store_row(__global clr_key* dst, keyL best) {
+#if defined(CLR_DEPTH_ONLY) && defined(__clang__)
+  /* A shadow map's face (16 MiB at 2048^2) is not read again by this pass:
+     streaming stores skip reading each line for ownership first. Rows are
+     whole CLR_LANES-texel blocks at 64-byte-aligned offsets (sub-buffers). */
+  __builtin_nontemporal_store(best, (__global keyL*)dst);
+#else
   vstoreL(best, 0, dst);
+#endif
 }
 CLR_INLINE void raster_merge_row(volatile __global clr_key* dst, keyL best) {
   keyL cur = vloadL(0, (__global clr_key*)dst);
