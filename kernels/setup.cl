@@ -166,10 +166,15 @@ CLR_INLINE uint popcount_lanes(intL m) {
 
 /* ---- the common case: triangles inside the guard band, in lanes ---------- */
 
-CLR_INLINE floatL gather_component(__global const float* vtx, uint stride, int comp, uintL v) {
-  __global const float* a = vtx + CLR_VTX_AT(comp, 0, stride);
-  uintL idx = v * 4u;
-  return CLR_GATHER_ARRAY(a, idx);
+/* The clip record (X, Y, W, D: 16 bytes, adjacent in vtx) of vertex v per
+ * lane: one 16-byte load per lane, transposed into the four components,
+ * instead of four gathers (most of this kernel's time was in them). */
+CLR_INLINE void gather_clip_record(__global const float* vtx, uintL v, floatL* X, floatL* Y, floatL* W, floatL* D) {
+  CLR_LOAD_RECORDS(r, vtx + CLR_VTX_AT(CLR_VTX_X, 0, 0), v);
+  *X = CLR_RECORD_LANES(r, x);
+  *Y = CLR_RECORD_LANES(r, y);
+  *W = CLR_RECORD_LANES(r, z);
+  *D = CLR_RECORD_LANES(r, w);
 }
 
 CLR_INLINE intL inside_guard(const VertsL* v, int k, const clr_ViewParams* view) {
@@ -393,10 +398,7 @@ CLR_INLINE void setup_block(uint first, __global const uint4* tris, __global con
   intL cull_back = CLR_GATHER_U(xforms, obj, cull_back) != 0u;
   VertsL v;
   for (int k = 0; k < 3; ++k) {
-    v.X[k] = gather_component(vtx, stride, CLR_VTX_X, vi[k]);
-    v.Y[k] = gather_component(vtx, stride, CLR_VTX_Y, vi[k]);
-    v.W[k] = gather_component(vtx, stride, CLR_VTX_W, vi[k]);
-    v.D[k] = gather_component(vtx, stride, CLR_VTX_D, vi[k]);
+    gather_clip_record(vtx, vi[k], &v.X[k], &v.Y[k], &v.W[k], &v.D[k]);
   }
   *outside = active & outside_view_lanes(&v, view);
   active &= !*outside;
