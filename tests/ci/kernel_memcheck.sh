@@ -6,9 +6,15 @@
 # around each allocation, or into freed or unallocated memory) is reported
 # with the kernel's source line. The kernels are built unoptimised with debug
 # information (POCL_EXTRA_BUILD_FLAGS="-g -cl-opt-disable", so no access is
-# optimised away), once outside Valgrind to fill a private PoCL cache (LLVM
-# under Valgrind would take minutes per program), then each scene is rendered
+# optimised away), once outside memcheck to fill a private PoCL cache (LLVM
+# under memcheck would take minutes per program), then each scene is rendered
 # under memcheck at 64 x 48; any error fails.
+# Valgrind's virtual CPU has no AVX-512, so on an AVX-512 host PoCL picks
+# another target under Valgrind than outside it, misses that cache, and
+# compiled every program under memcheck (over ctest's 30 minutes on a 2-core
+# AVX-512 host): there the cache is filled under Valgrind's `--tool=none`
+# (no instrumentation: 3 minutes a scene there instead of 10+), so both see
+# the same CPU.
 # --max-stackframe: unoptimised, a kernel's work-group function keeps every
 # work-item's private values in one stack frame (sorted_blend's is 1.09 MB,
 # long16 row temporaries for 16 work-items); without the flag memcheck does not
@@ -54,6 +60,8 @@ if [ "${4:-}" != all ]; then
   renders=("$lecture/25-shadow-volume-camera-inside.json|png|objects[1].shading=\"flat\";objects[2].shading=\"gouraud\""
     "${renders[8]}")
 fi
+warm=()
+grep -q avx512f /proc/cpuinfo 2> /dev/null && warm=(valgrind -q --tool=none)
 status=0
 for r in "${renders[@]}"; do
   IFS='|' read -r scene ext overrides <<< "$r"
@@ -64,7 +72,10 @@ for r in "${renders[@]}"; do
   fi
   name="$(basename "$scene" .json).$ext"
   out="$work/$name"
-  "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/warm.log" 2>&1 || { cat "$work/warm.log"; exit 1; }
+  "${warm[@]}" "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/warm.log" 2>&1 || {
+    cat "$work/warm.log"
+    exit 1
+  }
   if valgrind -q --error-exitcode=99 --max-stackframe=16000000 --suppressions="$src/tests/ci/valgrind.supp" \
       "$clraster" render "$scene" -o "$out" "${args[@]}" > "$work/$name.log" 2>&1; then
     echo "kernel_memcheck: $name: no error"
