@@ -384,8 +384,8 @@ __attribute__((noinline)) void setup_clipped(intL to_clip, uint first, __global 
  * cube-map face does not see, view_layout.cpp) gathers no vertex and counts
  * nothing. */
 CLR_INLINE void setup_block(uint first, __global const uint4* tris, __global const clr_ObjectXform* xforms,
-                            __global const float* vtx, uint stride, const clr_ViewParams* view, RasterTriL* r,
-                            intL* outside, intL* culled, intL* to_clip) {
+                            __global const float* vtx, const clr_ViewParams* view, RasterTriL* r, intL* outside,
+                            intL* culled, intL* to_clip) {
   uintL tid = first + convert_uintL(CLR_LANE_INDEX);
   intL valid = tid < (uintL)view->tri_count;
   uintL tc = min(tid, (uintL)(max(view->tri_count, 1u) - 1));
@@ -423,7 +423,7 @@ __kernel void setup_triangles(CLR_PARAMS(setup_triangles)) {
      barriers at the one call. */
   RasterTriL r;
   intL outside, culled, to_clip;
-  setup_block(first, tris, xforms, vtx, stride, &view, &r, &outside, &culled, &to_clip);
+  setup_block(first, tris, xforms, vtx, &view, &r, &outside, &culled, &to_clip);
   uint n_emit = popcount_lanes(r.emit);
   uint slot = group_slots(&group, popcount_lanes(outside), popcount_lanes(culled), n_emit, counters);
   if (n_emit)

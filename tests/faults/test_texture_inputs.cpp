@@ -29,8 +29,14 @@ fs::path textured_scene(const fs::path& dir, const std::string& texture) {
   return path;
 }
 
+RunOptions timeout(int seconds) {
+  RunOptions o;
+  o.timeout_s = seconds;
+  return o;
+}
+
 void expect_one_line_error(const fs::path& dir, const std::string& texture, const std::string& reason) {
-  const Outcome o = clraster({"plan", textured_scene(dir, texture).string()}, {.timeout_s = 10});
+  const Outcome o = clraster({"plan", textured_scene(dir, texture).string()}, timeout(10));
   EXPECT_EQ(o.exit_code, 1) << o.all();
   EXPECT_EQ(line_count(o.err), 1) << o.all();
   EXPECT_THAT(o.err, HasSubstr("textured.json: materials.m.map_kd: texture '" + (dir / texture).string() + "': "))
@@ -64,7 +70,7 @@ TEST(TextureInputs, BrokenAndHugeImagesNameTheReason) {
   expect_one_line_error(dir, "truncated.png", "cannot read its pixels");
   expect_one_line_error(dir, "text.png", "not an image OpenImageIO can read");
   expect_one_line_error(dir, "wide.png", "8200 x 1 is over the limit of 8192 texels per side");
-  const Outcome ok = clraster({"plan", textured_scene(dir, "good.png").string()}, {.timeout_s = 30});
+  const Outcome ok = clraster({"plan", textured_scene(dir, "good.png").string()}, timeout(30));
   EXPECT_EQ(ok.exit_code, 0) << ok.all();
   EXPECT_THAT(ok.out, HasSubstr("-DCLR_HAS_TEXTURES")) << ok.all();
   EXPECT_THAT(ok.out, HasSubstr("tex_texels")) << ok.all();
