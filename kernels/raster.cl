@@ -157,7 +157,7 @@ CLR_INLINE uint raster_tile(uint tile, __global const clr_RasterTri* setup_tris,
       for (int p = p0; p <= p1; ++p) {
         int q = r * CLR_BLOCK_PARTS + p, xp = x0 + p * CLR_LANES;
         floatL z_row = 0.0f;
-        longL mask = raster_row(t, xp, row_sample_x(xp), sample_subpixel(y), &z_row);
+        longL mask = raster_row(t, xp, sample_subpixel(y), &z_row);
         if (!clr_any(mask))
           continue;
 #if defined(CLR_RASTER_COUNT)

@@ -100,7 +100,7 @@ CLR_INLINE void raster_tris_lanes(const VertsL* v, const SnappedL* s, intL drawn
   intL back = convert_intL(s->area2 > 0);
   r->bias = (as_uintL(ntl[0]) & 1u) | ((as_uintL(ntl[1]) & 1u) << 1) | ((as_uintL(ntl[2]) & 1u) << 2) |
             (as_uintL(back) & CLR_RASTER_BACK) | (as_uintL(small) & CLR_RASTER_SMALL);
-  r->inv_area = 1.0f / convert_floatL(area);
+  r->inv_area = 1.0f / fixed_to_floatL(area);
   r->tri_id = tri_id;
   r->sort_depth = fmax(sort_depth, 0.0f);
 }
