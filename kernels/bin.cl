@@ -1,6 +1,10 @@
 /* bin.cl - binning: raster triangles into per-tile lists.
  * bin_count:   for each raster triangle, count it in every tile it overlaps
- *              (bounding box, then an exact edge test against the tile).
+ *              (bounding box, then an exact edge test against the tile);
+ *              wide triangles (a box of CLR_BIN_WIDE_TILES tiles or more) are
+ *              only listed in bin_wide_ids for bin_count_wide.
+ * bin_count_wide: the wide triangles' walks, each split by tile rows into
+ *              CLR_BIN_WIDE_SPLIT parts on as many work-items.
  * bin_offsets: exclusive prefix sum of the counts (one work-item, serial: it
  *              is ~1 ns per tile, pocl-notes rule 5).
  * bin_scatter: the same walk, writing triangle indices into each tile's range;
@@ -8,6 +12,7 @@
  *              so every counter is 0 again when it ends: the next view or
  *              frame counts from there without a clear pass (the host clears
  *              the buffer only when it is allocated).
+ * bin_scatter_wide: the same for the wide triangles.
  * Both take runs of consecutive single-tile triangles with one atomic a run.
  * The order inside a tile depends on thread timing; nothing downstream cares
  * (depth|id keys and (depth, id) sorts make every result order independent).
@@ -18,16 +23,14 @@
 #define BIN_COUNT 0
 #define BIN_SCATTER 1
 
-/* Walks the tiles of one raster triangle, counting or scattering; returns
- * the number of tiles it entered. */
-CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
-                         volatile __global uint* tile_counts, __global const uint* tile_offsets,
-                         __global uint* bin_tri_ids, volatile __global clr_Counters* counters, int mode) {
+/* Walks the tiles of one raster triangle in its tile rows [ty0, ty1],
+ * counting or scattering. */
+CLR_INLINE void bin_walk_rows(uint tri, int ty0, int ty1, __global const clr_RasterTri* setup_tris,
+                              const clr_ViewParams* view, volatile __global uint* tile_counts,
+                              __global const uint* tile_offsets, __global uint* bin_tri_ids, int mode) {
   __global const clr_RasterTri* t = setup_tris + tri;
   int tx0 = t->min_x >> CLR_TILE_W_LOG2, tx1 = t->max_x >> CLR_TILE_W_LOG2;
-  int ty0 = t->min_y >> CLR_TILE_H_LOG2, ty1 = t->max_y >> CLR_TILE_H_LOG2;
-  bool single = tx0 == tx1 && ty0 == ty1;
-  uint entries = 0;
+  bool single = tx0 == tx1 && (t->min_y >> CLR_TILE_H_LOG2) == (t->max_y >> CLR_TILE_H_LOG2); /* a one-tile box */
   for (int ty = ty0; ty <= ty1; ++ty) {
     int y0 = max(ty << CLR_TILE_H_LOG2, t->min_y), y1 = min(((ty + 1) << CLR_TILE_H_LOG2) - 1, t->max_y);
     int rtx0 = tx0, rtx1 = tx1;
@@ -43,7 +46,6 @@ CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, con
       if (!single && !triangle_overlaps_rect(t, x0, y0, x1, y1))
         continue;
       uint tile = (uint)ty * view->tiles_x + (uint)tx;
-      ++entries;
       if (mode == BIN_COUNT) {
         atomic_inc(&tile_counts[tile]);
       } else {
@@ -53,7 +55,52 @@ CLR_INLINE uint bin_walk(uint tri, __global const clr_RasterTri* setup_tris, con
       }
     }
   }
-  return entries;
+}
+
+/* The whole walk of one raster triangle. */
+CLR_INLINE void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
+                         volatile __global uint* tile_counts, __global const uint* tile_offsets,
+                         __global uint* bin_tri_ids, int mode) {
+  __global const clr_RasterTri* t = setup_tris + tri;
+  bin_walk_rows(tri, t->min_y >> CLR_TILE_H_LOG2, t->max_y >> CLR_TILE_H_LOG2, setup_tris, view, tile_counts,
+                tile_offsets, bin_tri_ids, mode);
+}
+
+/* A wide triangle: its box spans CLR_BIN_WIDE_TILES tiles or more over two
+ * tile rows or more. Walked alone by the work-item of its run it held up the
+ * pass: a floor under a 2048^2 shadow map is two triangles of 8,000 tiles
+ * each, so one work-item walked 16,000 tiles in each of the count and the
+ * scatter while the other thread had finished (docs/performance.md). Its walk
+ * is split by tile rows over CLR_BIN_WIDE_SPLIT work-items instead. */
+#ifndef CLR_BIN_WIDE_TILES
+#define CLR_BIN_WIDE_TILES 64
+#endif
+CLR_INLINE bool is_wide(__global const clr_RasterTri* t) {
+  int cols = (t->max_x >> CLR_TILE_W_LOG2) - (t->min_x >> CLR_TILE_W_LOG2) + 1;
+  int rows = (t->max_y >> CLR_TILE_H_LOG2) - (t->min_y >> CLR_TILE_H_LOG2) + 1;
+  return rows > 1 && cols * rows >= CLR_BIN_WIDE_TILES;
+}
+
+/* bin_count lists each wide triangle (the first CLR_BIN_WIDE_MAX of them;
+ * it walks any more itself) for the wide kernels. */
+CLR_INLINE bool list_wide(uint tri, __global uint* bin_wide_ids, volatile __global clr_Counters* counters) {
+  uint slot = atomic_inc(&counters->bin_wide);
+  if (slot >= CLR_BIN_WIDE_MAX)
+    return false;
+  bin_wide_ids[slot] = tri;
+  return true;
+}
+
+/* bin_scatter skips exactly the triangles bin_count listed: all wide ones
+ * unless the list overflowed, then those found in it. */
+CLR_INLINE bool was_listed_wide(uint tri, __global const uint* bin_wide_ids, volatile __global clr_Counters* counters) {
+  uint n = counters->bin_wide;
+  if (n <= CLR_BIN_WIDE_MAX)
+    return true;
+  for (uint k = 0; k < CLR_BIN_WIDE_MAX; ++k)
+    if (bin_wide_ids[k] == tri)
+      return true;
+  return false;
 }
 
 CLR_INLINE uint raster_tri_count(const clr_ViewParams* view, volatile __global clr_Counters* counters) {
@@ -123,7 +170,8 @@ __kernel void bin_count(CLR_PARAMS(bin_count)) {
       ++run_len;
     } else {
       run_tile = CLR_NO_TILE;
-      bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, counters, BIN_COUNT);
+      if (!is_wide(setup_tris + tri) || !list_wide(tri, bin_wide_ids, counters))
+        bin_walk(tri, setup_tris, &view, tile_counts, 0, 0, BIN_COUNT);
     }
   }
   if (run_len)
@@ -175,9 +223,41 @@ __kernel void bin_scatter(CLR_PARAMS(bin_scatter)) {
       ++run_len;
     } else {
       run_tile = CLR_NO_TILE;
-      bin_walk(tri, setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, counters, BIN_SCATTER);
+      if (!is_wide(setup_tris + tri) || !was_listed_wide(tri, bin_wide_ids, counters))
+        bin_walk(tri, setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, BIN_SCATTER);
     }
   }
   if (run_len)
     scatter_run(run_tile, run_first, run_len, &view, tile_fill, tile_offsets, bin_tri_ids);
+}
+
+/* The wide triangles' walks: part p of listed triangle w covers its tile rows
+ * [ty0 + p * rows / S, ty0 + (p + 1) * rows / S) for S = CLR_BIN_WIDE_SPLIT.
+ * The parts are spread evenly over the launch, as bin_tri_range spreads the
+ * runs (so both threads get some); a launch smaller than the parts loops. */
+CLR_INLINE void bin_wide_parts(__global const clr_RasterTri* setup_tris, const clr_ViewParams* view,
+                               volatile __global uint* tile_counts, __global const uint* tile_offsets,
+                               __global uint* bin_tri_ids, __global const uint* bin_wide_ids,
+                               volatile __global clr_Counters* counters, int mode) {
+  uint parts = min(counters->bin_wide, (uint)CLR_BIN_WIDE_MAX) * CLR_BIN_WIDE_SPLIT;
+  uint items = (uint)get_global_size(0), item = (uint)get_global_id(0);
+  uint stride = max(items / max(parts, 1u), 1u);
+  if (item % stride != 0)
+    return;
+  for (uint part = item / stride; part < parts; part += items / stride) {
+    uint tri = bin_wide_ids[part / CLR_BIN_WIDE_SPLIT], p = part % CLR_BIN_WIDE_SPLIT;
+    __global const clr_RasterTri* t = setup_tris + tri;
+    int ty0 = t->min_y >> CLR_TILE_H_LOG2, rows = (t->max_y >> CLR_TILE_H_LOG2) - ty0 + 1;
+    int r0 = ty0 + (int)p * rows / CLR_BIN_WIDE_SPLIT, r1 = ty0 + ((int)p + 1) * rows / CLR_BIN_WIDE_SPLIT - 1;
+    if (r0 <= r1)
+      bin_walk_rows(tri, r0, r1, setup_tris, view, tile_counts, tile_offsets, bin_tri_ids, mode);
+  }
+}
+
+__kernel void bin_count_wide(CLR_PARAMS(bin_count_wide)) {
+  bin_wide_parts(setup_tris, &view, tile_counts, 0, 0, bin_wide_ids, counters, BIN_COUNT);
+}
+
+__kernel void bin_scatter_wide(CLR_PARAMS(bin_scatter_wide)) {
+  bin_wide_parts(setup_tris, &view, tile_fill, tile_offsets, bin_tri_ids, bin_wide_ids, counters, BIN_SCATTER);
 }

@@ -73,6 +73,14 @@
   BUF(const clr_RasterTri, setup_tris)                                                                                 \
   VAL(clr_ViewParams, view)                                                                                            \
   BUF(volatile uint, tile_counts)                                                                                      \
+  BUF(uint, bin_wide_ids) /* CLR_BIN_WIDE_MAX */                                                                       \
+  BUF(volatile clr_Counters, counters)
+
+#define CLR_ARGS_bin_count_wide(BUF, VAL, GROUP)                                                                       \
+  BUF(const clr_RasterTri, setup_tris)                                                                                 \
+  VAL(clr_ViewParams, view)                                                                                            \
+  BUF(volatile uint, tile_counts)                                                                                      \
+  BUF(const uint, bin_wide_ids)                                                                                        \
   BUF(volatile clr_Counters, counters)
 
 #define CLR_ARGS_bin_offsets(BUF, VAL, GROUP)                                                                          \
@@ -87,7 +95,10 @@
   BUF(volatile uint, tile_fill) /* bin_count's counts, left at 0 */                                                    \
   BUF(const uint, tile_offsets)                                                                                        \
   BUF(uint, bin_tri_ids)                                                                                               \
+  BUF(const uint, bin_wide_ids)                                                                                        \
   BUF(volatile clr_Counters, counters)
+
+#define CLR_ARGS_bin_scatter_wide(BUF, VAL, GROUP) CLR_ARGS_bin_scatter(BUF, VAL, GROUP)
 
 /* target: clr_raster_target, the element type of the variant (raster.cl). */
 #define CLR_ARGS_raster_tiles(BUF, VAL, GROUP)                                                                         \

@@ -127,7 +127,9 @@ struct alignas(16) clr_f32x4 { /* float4 by value (a kernel argument) */
 #define CLR_BLOCK (1 << CLR_BLOCK_LOG2)
 #define CLR_TILE_W_LOG2 CLR_BLOCK_LOG2 /* tile width in pixels */
 #define CLR_TILE_W (1 << CLR_TILE_W_LOG2)
-#define CLR_BIN_COUNT_TRIS 8 /* raster triangles per work-item of bin_count and bin_scatter */
+#define CLR_BIN_COUNT_TRIS 8  /* raster triangles per work-item of bin_count and bin_scatter */
+#define CLR_BIN_WIDE_MAX 1024 /* wide triangles listed per view for bin_count_wide (bin.cl); more walk alone */
+#define CLR_BIN_WIDE_SPLIT 16 /* work-items sharing one wide triangle's walk */
 /* Tile height: rows of one raster work-item, work-items of one transparency
  * work-group. A render option (RenderOptions::tile_height, 16 or 8): the
  * renderer's ProgramCache passes -DCLR_TILE_H_LOG2=3 to every program for 8;
@@ -414,7 +416,9 @@ typedef struct clr_Counters {
   clr_u32 fragments;    /* 0: covered samples tested against depth */
   clr_u32 oit_nodes;    /* 0: transparent fragments to store (may exceed the pool) */
   clr_u32 oit_max_list; /* 0: longest per-sample transparent list the resolve walked */
-} clr_Counters;         /* 32 bytes */
+  clr_u32 bin_wide;     /* 0: wide triangles bin_count listed (may exceed CLR_BIN_WIDE_MAX) */
+  clr_u32 pad[7];       /* to 64 bytes: views' slots lie 128-byte aligned (sub-buffers) */
+} clr_Counters;         /* 64 bytes */
 
 #include "clr_kernel_args.h"
 

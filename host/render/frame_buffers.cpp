@@ -60,11 +60,12 @@ void ViewBuffers::reserve(cl::Context& ctx, const FrameBufferSizes& sizes, std::
   reserve_bin_counts(ctx, sizes.max_view_tiles);
   bin_offsets.reserve(ctx, sizes.max_view_tiles + 1);
   bin_tri_ids.reserve(ctx, sizes.bin_tri_ids);
+  bin_wide_ids.reserve(ctx, CLR_BIN_WIDE_MAX);
   counters.reserve(ctx, kCounterStride * view_count);
 }
 
 void ViewBuffers::report(std::vector<AllocatedBuffer>& out) const {
-  report_all(out, xforms, vtx, setup_tris, bin_counts, bin_offsets, bin_tri_ids, counters);
+  report_all(out, xforms, vtx, setup_tris, bin_counts, bin_offsets, bin_tri_ids, bin_wide_ids, counters);
 }
 
 void ShadeBuffers::reserve(cl::Context& ctx, cl::CommandQueue& q, const FrameBufferSizes& sizes,

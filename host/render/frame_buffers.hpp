@@ -45,7 +45,8 @@ void upload_texture_buffers(cl::Context& ctx, cl::CommandQueue& q, const Scene& 
 
 // Per-view counters sit kCounterStride elements apart so each view's slot is
 // a sub-buffer at a 128-byte-aligned offset.
-constexpr std::size_t kCounterStride = 4;
+constexpr std::size_t kCounterStride = 2;
+static_assert(kCounterStride * sizeof(clr_Counters) == 128);
 
 struct ViewBuffers {
   DeviceBuffer<clr_ObjectXform> xforms{"xforms"}; // every view's, object_count apart
@@ -54,7 +55,8 @@ struct ViewBuffers {
   DeviceBuffer<std::uint32_t> bin_counts{"bin_counts"};   // per tile; 0 between bin passes (bin.cl)
   DeviceBuffer<std::uint32_t> bin_offsets{"bin_offsets"}; // per tile + 1 (total)
   DeviceBuffer<std::uint32_t> bin_tri_ids{"bin_tri_ids"};
-  DeviceBuffer<clr_Counters> counters{"counters"}; // kCounterStride per view
+  DeviceBuffer<std::uint32_t> bin_wide_ids{"bin_wide_ids"}; // CLR_BIN_WIDE_MAX: bin_count's wide triangles
+  DeviceBuffer<clr_Counters> counters{"counters"};          // kCounterStride per view
   // The view being enqueued: sub-buffers of xforms and counters; and the
   // camera view's xforms, which shading reads after other views ran.
   cl::Buffer view_xforms, view_counters, camera_xforms;

@@ -7,6 +7,7 @@
 #include "render/buffer_sizes.hpp"
 #include "render/texture_upload.hpp"
 
+#include <cmath>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -77,12 +78,38 @@ ObjectVertices object_vertices(const Object& obj) {
   return out;
 }
 
+// Sets range.planar (and the plane) when every vertex of the object lies on
+// the plane of its largest triangle, within 1e-6 of its box's diagonal.
+template <class Sources> void find_plane(const Mesh& mesh, const Sources& source, ObjectRange& range) {
+  glm::dvec3 lo(range.box_lo), hi(range.box_hi);
+  double diagonal = glm::length(hi - lo);
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal))
+    return;
+  glm::dvec3 best(0.0), point(0.0);
+  for (const glm::uvec3& t : mesh.triangles) {
+    glm::dvec3 a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
+    glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::dot(n, n) > glm::dot(best, best))
+      best = n, point = a;
+  }
+  if (!(glm::dot(best, best) > 0.0))
+    return;
+  glm::dvec3 normal = glm::normalize(best);
+  for (const auto& s : source)
+    if (std::abs(glm::dot(normal, glm::dvec3(mesh.positions[s.first]) - point)) > 1e-6 * diagonal)
+      return;
+  range.planar = true;
+  range.plane_point = point;
+  range.plane_normal = normal;
+}
+
 void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry& g, std::vector<glm::vec3>& pos,
                    std::vector<glm::vec3>& nrm, std::vector<glm::vec2>* uvs) {
   ObjectVertices ov = object_vertices(obj);
   ObjectRange range;
   range.first_vertex = std::uint32_t(pos.size());
   range.vertex_count = pad_to_block(ov.source.size());
+  range.used_vertices = std::uint32_t(ov.source.size());
   range.first_tri = std::uint32_t(g.tris.size());
   range.tri_count = std::uint32_t(ov.tris.size());
   range.transparent = obj.transparent;
@@ -140,6 +167,7 @@ void append_object(const Object& obj, std::uint32_t object_index, SceneGeometry&
     g.tris.push_back({range.first_vertex + a, range.first_vertex + b, range.first_vertex + c, object_index});
     g.tri_material.push_back(obj.material_of(t));
   }
+  find_plane(mesh, ov.source, range);
   g.objects.push_back(range);
 }
 

@@ -18,11 +18,18 @@ namespace clr {
 
 struct ObjectRange {
   std::uint32_t first_vertex = 0, vertex_count = 0; // padded range in the vertex arrays
+  std::uint32_t used_vertices = 0;                  // of them, the object's own (the rest is padding)
   std::uint32_t first_tri = 0, tri_count = 0;
   bool transparent = false;
   // The object-space box of its vertices (box_lo > box_hi: none): a view whose
   // frustum the box misses skips the whole object (box_outside_view).
   glm::vec3 box_lo{std::numeric_limits<float>::infinity()}, box_hi{-std::numeric_limits<float>::infinity()};
+  // Whether every vertex lies on one plane (within 1e-6 of the box's
+  // diagonal): then `plane_point` and the unit `plane_normal` (object space)
+  // give it, and a shadow view may leave the object out where it can shadow
+  // nothing (object_shadows_nothing, render/view_setup.hpp).
+  bool planar = false;
+  glm::dvec3 plane_point{0.0}, plane_normal{0.0};
 };
 
 struct SceneGeometry {

@@ -23,16 +23,29 @@ std::vector<clr_ObjectXform> ViewLayout::object_records(const Scene& scene, cons
   out.insert(out.end(), camera.begin(), camera.end());
   for (std::size_t o = 0; o < objects; ++o)
     out[o].skip = unseen[o] || (transparent_ && scene.objects[o].transparent) ? 1 : 0;
+  std::vector<std::vector<bool>> shadows_nothing; // per slot and object
+  for (const ShadowSlot& s : shadows.slots) {
+    // Only under the default depth tolerance, which lets no plane shadow its
+    // own points (lib/shadow_lookup.clh): a scene's own bias asks for the
+    // map as it is, acne included (scenes/lecture/23-*).
+    std::vector<bool> nothing(objects, false);
+    for (std::size_t o = 0; o < objects && s.method == ShadowMethod::map && s.bias < 0; ++o)
+      nothing[o] = planes_.shadows_nothing(scene, geometry, o, s.emitter);
+    shadows_nothing.push_back(std::move(nothing));
+  }
   for (const ShadowSlot& s : shadows.slots)
     for (const ShadowFace& f : s.faces) {
       // Shadow views: no back-face culling (open meshes and back faces cast);
       // casters only, and of those only the ones whose box meets the face's
       // frustum (a cube map's face sees a part of the scene).
+      // A plane with the whole scene on the light's side (a floor) shadows
+      // nothing: left out of every face of the light (PlaneShadowTest, render/view_setup.hpp).
       std::vector<clr_ObjectXform> face = object_xforms(scene, geometry, f.light_view, false);
       for (std::size_t o = 0; o < objects; ++o) {
         const ObjectRange& r = geometry.objects[o];
         bool seen = !box_outside_view(r.box_lo, r.box_hi, f.light_view * scene.objects[o].model, f.params);
-        face[o].skip = scene.objects[o].casts_shadows && seen ? 0 : 1;
+        bool casts = scene.objects[o].casts_shadows && !shadows_nothing[&s - shadows.slots.data()][o];
+        face[o].skip = casts && seen ? 0 : 1;
       }
       out.insert(out.end(), face.begin(), face.end());
     }

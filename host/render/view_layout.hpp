@@ -7,6 +7,7 @@
 
 #include "render/feature_plan.hpp"
 #include "render/scene_geometry.hpp"
+#include "render/view_setup.hpp"
 
 #include <cstddef>
 #include <glm/glm.hpp>
@@ -38,6 +39,9 @@ public:
 private:
   std::size_t faces_ = 0, planar_ = 0, volumes_ = 0;
   bool transparent_ = false;
+  // Which planes shadow nothing, kept between frames (a cache: the records
+  // are a function of their arguments).
+  mutable PlaneShadowTest planes_;
 };
 
 } // namespace clr

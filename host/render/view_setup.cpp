@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace clr {
 
@@ -99,6 +100,75 @@ bool box_outside_view(const glm::vec3& lo, const glm::vec3& hi, const glm::dmat4
     if (o)
       return true;
   return false;
+}
+
+// Vertices this far (relative to the scene's size) beyond the plane count as
+// on it: meshes resting on a floor sink their lowest vertices into it by
+// modelling or rounding (bunny-shadow's bunny by 1.4e-5 of its scene's size,
+// heavy's meshes by 6.7e-5). Those points are hidden by the floor from any
+// camera on the light's side, and the default map bias (several texels of
+// depth) already leaves them lit.
+constexpr double kRestingTolerance = 1e-4;
+
+bool PlaneShadowTest::shadows_nothing(const Scene& scene, const SceneGeometry& geometry, std::size_t o,
+                                      const Emitter& e) {
+  const ObjectRange& r = geometry.objects[o];
+  if (!r.planar)
+    return false;
+  const glm::dmat4& model = scene.objects[o].model;
+  glm::dmat3 linear(model);
+  if (!(std::abs(glm::determinant(linear)) > 0.0))
+    return false;
+  glm::dvec3 point = glm::dvec3(model * glm::dvec4(r.plane_point, 1.0));
+  glm::dvec3 normal = glm::normalize(glm::transpose(glm::inverse(linear)) * r.plane_normal);
+  if (!std::isfinite(glm::dot(normal, point)))
+    return false;
+  std::size_t objects = scene.objects.size();
+  if (extents_.size() != objects)
+    extents_.assign(objects, {});
+  std::vector<Extent>& extents = extents_[o];
+  extents.resize(objects);
+  double lo = 0.0, hi = 0.0, scale = 0.0; // over every other object's vertices
+  for (std::size_t q = 0; q < objects; ++q) {
+    if (q == o)
+      continue;
+    Extent& x = extents[q];
+    if (!x.valid || x.model_o != model || x.model_q != scene.objects[q].model ||
+        x.positions != geometry.positions.data())
+      x = extent(geometry, q, scene.objects[q].model, point, normal, model);
+    if (!std::isfinite(x.lo) || !std::isfinite(x.hi))
+      return false;
+    lo = std::min(lo, x.lo), hi = std::max(hi, x.hi), scale = std::max(scale, x.reach);
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(scale))
+    return false;
+  scale = std::max(scale, 1e-30);
+  // The light's side of the plane: +1 or -1 (0: on it, or parallel to it).
+  double light =
+      e.type == LightType::directional ? -glm::dot(normal, e.direction) : glm::dot(normal, e.position - point) / scale;
+  if (!(std::abs(light) > 1e-9))
+    return false;
+  double beyond = light > 0 ? -lo : hi; // the farthest vertex past the plane, away from the light
+  return beyond <= kRestingTolerance * scale;
+}
+
+PlaneShadowTest::Extent PlaneShadowTest::extent(const SceneGeometry& geometry, std::size_t q, const glm::dmat4& model_q,
+                                                const glm::dvec3& point, const glm::dvec3& normal,
+                                                const glm::dmat4& model_o) {
+  const ObjectRange& r = geometry.objects[q];
+  Extent x{model_o, model_q, geometry.positions.data(), 0.0, 0.0, 0.0, true};
+  const std::size_t stride = geometry.vertex_stride;
+  const float* p = geometry.positions.data();
+  for (std::size_t v = r.first_vertex; v < std::size_t(r.first_vertex) + r.used_vertices; ++v) {
+    glm::dvec3 w = glm::dvec3(model_q * glm::dvec4(p[v], p[stride + v], p[2 * stride + v], 1.0)) - point;
+    double d = glm::dot(normal, w);
+    if (!std::isfinite(d)) { // NaN or infinite vertices: never left out
+      x.lo = x.hi = std::numeric_limits<double>::quiet_NaN();
+      return x;
+    }
+    x.lo = std::min(x.lo, d), x.hi = std::max(x.hi, d), x.reach = std::max(x.reach, glm::length(w));
+  }
+  return x;
 }
 
 glm::dvec4 emitter_in_view(const Emitter& e, const glm::dmat4& view) {

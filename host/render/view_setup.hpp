@@ -43,6 +43,37 @@ struct Emitter {
   int slot = -1;                                 // shadow slot, -1: no shadow
 };
 
+// PlaneShadowTest::shadows_nothing: true when object `o` is planar
+// (ObjectRange::planar) and every vertex of every other object lies on the
+// emitter's side of that plane, or on it: a plane
+// occludes only points strictly beyond it as seen from the light, so `o`
+// shadows nothing and a shadow-map face may leave it out (a floor under the
+// scene: most of every face's raster). Its own points lie on the plane; in a
+// map it could only shadow them by acne. Conservative: an emitter within
+// 1e-9 of the scene's size of the plane (or a directional light parallel to
+// it), a vertex beyond it by more than 1e-4 of the scene's size (a mesh
+// resting on a floor sinks a little into it), or a non-finite value keeps
+// the object.
+// Each other object's vertex extent along the plane's normal is kept while
+// both objects' transforms stay the same (per-vertex work once, not per
+// frame; a box is too loose: a bowl resting on a floor, rotated, has box
+// corners below it).
+class PlaneShadowTest {
+public:
+  bool shadows_nothing(const Scene& scene, const SceneGeometry& geometry, std::size_t o, const Emitter& e);
+
+private:
+  struct Extent {
+    glm::dmat4 model_o{1.0}, model_q{1.0};
+    const float* positions = nullptr;
+    double lo = 0.0, hi = 0.0, reach = 0.0; // signed distances from the plane; largest distance from its point
+    bool valid = false;
+  };
+  static Extent extent(const SceneGeometry& geometry, std::size_t q, const glm::dmat4& model_q, const glm::dvec3& point,
+                       const glm::dvec3& normal, const glm::dmat4& model_o);
+  std::vector<std::vector<Extent>> extents_; // [planar object][other object]
+};
+
 // The emitter in the view of `view` (world -> view) as shadow geometry takes
 // it: its position (w = 1), or for a directional light the unit direction
 // its light travels in (w = 0).

@@ -30,6 +30,8 @@ TEST_F(KernelArgs, EveryKernelTakesItsListsArguments) {
   expect_matches<kargs::bin_count>(cache(), "bin.cl", {});
   expect_matches<kargs::bin_offsets>(cache(), "bin.cl", {});
   expect_matches<kargs::bin_scatter>(cache(), "bin.cl", {});
+  expect_matches<kargs::bin_count_wide>(cache(), "bin.cl", {});
+  expect_matches<kargs::bin_scatter_wide>(cache(), "bin.cl", {});
   for (const char* mode : {"", "CLR_DEPTH_ONLY", "CLR_RASTER_MASK", "CLR_RASTER_STENCIL", "CLR_RASTER_COUNT"})
     expect_matches<kargs::raster_tiles>(cache(), "raster.cl",
                                         *mode ? std::vector<std::string>{mode} : std::vector<std::string>{});

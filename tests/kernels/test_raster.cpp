@@ -4,6 +4,7 @@
 #include "support/raster_harness.hpp"
 #include "support/ref_raster.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
@@ -21,13 +22,20 @@ SnappedTri snapped(const HarnessTri& t) {
   return snap({t.v[0].X, t.v[1].X, t.v[2].X}, {t.v[0].Y, t.v[1].Y, t.v[2].Y});
 }
 
-// Reference count of covering triangles per sample.
+// Reference count of covering triangles per sample (each triangle tested over
+// its snapped bounding box, clamped to the view).
 std::vector<std::uint32_t> ref_counts(const std::vector<HarnessTri>& tris, int w, int h) {
   std::vector<std::uint32_t> counts(std::size_t(w) * h, 0);
   for (const HarnessTri& t : tris) {
     SnappedTri s = snapped(t);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
+    auto lo = [](std::int64_t a, std::int64_t b, std::int64_t c) { return std::min({a, b, c}) / 256 - 1; };
+    auto hi = [](std::int64_t a, std::int64_t b, std::int64_t c) { return std::max({a, b, c}) / 256 + 1; };
+    int x0 = int(std::max<std::int64_t>(0, lo(s.x[0], s.x[1], s.x[2])));
+    int x1 = int(std::min<std::int64_t>(w - 1, hi(s.x[0], s.x[1], s.x[2])));
+    int y0 = int(std::max<std::int64_t>(0, lo(s.y[0], s.y[1], s.y[2])));
+    int y1 = int(std::min<std::int64_t>(h - 1, hi(s.y[0], s.y[1], s.y[2])));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
         counts[std::size_t(y) * w + x] += ref_covers(s, x, y);
   }
   return counts;
@@ -82,6 +90,79 @@ TEST(Raster, RandomTrianglesMatchExactTopLeftCoverage) {
     HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
     ASSERT_EQ(count_mismatches(r, ref_counts(tris, kRasterW, kRasterH), kRasterW, kRasterH), 0) << "batch " << batch;
   }
+}
+
+// Triangles over a view of w x h with each vertex anywhere in it (most span
+// many tiles), a quarter with an axis-aligned edge.
+std::vector<HarnessTri> random_view_triangles(std::mt19937& rng, int count, int w, int h) {
+  std::vector<HarnessTri> tris;
+  for (int i = 0; i < count; ++i) {
+    double x0 = grid_coord(rng, w), y0 = grid_coord(rng, h);
+    double x1 = grid_coord(rng, w), y1 = grid_coord(rng, h);
+    double x2 = grid_coord(rng, w), y2 = grid_coord(rng, h);
+    if (rng() % 4 == 0)
+      y1 = y0;
+    tris.push_back(tri2d(x0, y0, x1, y1, x2, y2));
+  }
+  return tris;
+}
+
+// bin.cl shares a wide triangle's tile walk out over CLR_BIN_WIDE_SPLIT
+// work-items (bin_count_wide, bin_scatter_wide). With the threshold at 2
+// tiles nearly every triangle takes that path; a tile missing from a list, or
+// listed twice, shows as a wrong count.
+TEST(Raster, WideTrianglesSharedOutMatchExactCoverage) {
+  std::mt19937 rng(4321);
+  HarnessOptions o;
+  o.width = 256;
+  o.height = 192;
+  o.bin_wide_tiles = 2;
+  for (int batch = 0; batch < 8; ++batch) {
+    std::vector<HarnessTri> tris = random_view_triangles(rng, 60, o.width, o.height);
+    HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+    EXPECT_GT(r.counters.bin_wide, 30u) << "batch " << batch << ": the wide path was not taken";
+    EXPECT_LE(r.counters.bin_wide, 60u) << "batch " << batch;
+    ASSERT_EQ(count_mismatches(r, ref_counts(tris, o.width, o.height), o.width, o.height), 0) << "batch " << batch;
+  }
+}
+
+// More wide triangles than bin_count lists (CLR_BIN_WIDE_MAX): the rest walk
+// alone, and bin_scatter must skip exactly the listed ones.
+TEST(Raster, WideTrianglesBeyondTheListWalkAlone) {
+  std::mt19937 rng(777);
+  HarnessOptions o;
+  o.width = 128;
+  o.height = 96;
+  o.bin_wide_tiles = 2;
+  o.reverse_bin_order = true;
+  std::vector<HarnessTri> tris;
+  std::uniform_real_distribution<double> at(-4.0, 132.0), size(20.0, 40.0);
+  for (int i = 0; i < CLR_BIN_WIDE_MAX + 400; ++i) { // boxes of 2x2 tiles or more
+    double x = at(rng), y = at(rng) * 0.75, s = size(rng);
+    tris.push_back(tri2d(x, y, x + s, y + s * 0.25, x + s * 0.5, y + s));
+  }
+  HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+  EXPECT_GT(r.counters.bin_wide, std::uint32_t(CLR_BIN_WIDE_MAX));
+  ASSERT_EQ(count_mismatches(r, ref_counts(tris, o.width, o.height), o.width, o.height), 0);
+}
+
+// At the default threshold: a floor of two triangles over a 1024^2 view (64x64
+// tiles; each triangle's box is the whole view) and a few small ones on it.
+TEST(Raster, FloorUnderManySmallTrianglesCoversOnce) {
+  HarnessOptions o;
+  o.width = 1024;
+  o.height = 1024;
+  std::vector<HarnessTri> tris = {tri2d(-3.3, -2.1, 1030.7, -2.1, 1030.7, 1027.5),
+                                  tri2d(-3.3, -2.1, 1030.7, 1027.5, -3.3, 1027.5)};
+  std::mt19937 rng(55);
+  std::uniform_real_distribution<double> at(0.0, 1000.0);
+  for (int i = 0; i < 200; ++i) {
+    double x = at(rng), y = at(rng);
+    tris.push_back(tri2d(x, y, x + 9.5, y + 1.25, x + 3.75, y + 7.0));
+  }
+  HarnessResult r = run_raster(tris, RasterMode::coverage_count, o);
+  EXPECT_EQ(r.counters.bin_wide, 2u);
+  ASSERT_EQ(count_mismatches(r, ref_counts(tris, o.width, o.height), o.width, o.height), 0);
 }
 
 TEST(Raster, EdgesThroughSampleCentresFollowTopLeftRule) {

@@ -94,7 +94,7 @@ static HarnessResult raster_pass(const std::vector<HarnessTri>& tris, RasterMode
   plan.programs.push_back({"setup.cl", {"CLR_HAS_PHONG"}, "test"});
   ClearPass clear(env.cache);
   SetupPass setup(env.cache, plan, false);
-  BinPass bin(env.cache);
+  BinPass bin(env.cache, o.bin_wide_tiles);
   RasterPass raster(env.cache, mode);
   std::size_t tiles = std::size_t(params.tiles_x) * params.tiles_y;
   HarnessResult r;

@@ -42,6 +42,9 @@ struct HarnessOptions {
   // previous build of the map), then the triangles under test without a
   // clear, as a rebuilt shadow map is; the result must not show the first.
   std::vector<HarnessTri> earlier;
+  // CLR_BIN_WIDE_TILES for the bin programs (0: bin.cl's default): low, so
+  // small views share out their triangles' walks too.
+  int bin_wide_tiles = 0;
 };
 
 // A vertex at sample-space position (x, y) with depth d, w = 1.

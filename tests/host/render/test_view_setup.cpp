@@ -151,5 +151,93 @@ TEST(ViewSetup, CameraSkipsTheObjectsItsFrustumMisses) {
   EXPECT_EQ(all[layout.camera() + 1].skip, 0u) << "without the camera's parameters nothing is culled";
 }
 
+// A floor (object 0) under a sphere resting on it (object 1): from a light
+// above, no point of the scene lies beyond the floor's plane, so the floor
+// shadows nothing and shadow views leave it out; from below, or with the
+// sphere through the floor, it is kept.
+TEST(ViewSetup, AFloorWithTheSceneOnItsLightsSideShadowsNothing) {
+  Scene scene = empty_scene(8, 8);
+  add_object(scene, make_plane(10.0, 10.0), 0);
+  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {1.0, 0.5, 0.0}));
+  const SceneGeometry geometry = build_scene_geometry(scene);
+  ASSERT_TRUE(geometry.objects[0].planar);
+  ASSERT_FALSE(geometry.objects[1].planar);
+  auto emitter = [](LightType type, glm::dvec3 v) {
+    Emitter e;
+    e.type = type;
+    (type == LightType::directional ? e.direction : e.position) = v;
+    return e;
+  };
+  PlaneShadowTest planes;
+  EXPECT_TRUE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::point, {0, 5, 0}))) << "light above";
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::point, {0, -5, 0}))) << "light below";
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::point, {3, 0, 0}))) << "light on it";
+  EXPECT_TRUE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::directional, {0.6, -0.8, 0})));
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::directional, {0.6, 0.8, 0})));
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, emitter(LightType::directional, {1, 0, 0}))) << "parallel";
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 1, emitter(LightType::point, {0, 5, 0}))) << "not planar";
+  // Moved: the kept extents follow the transform.
+  const Emitter above = emitter(LightType::point, {0, 5, 0});
+  scene.objects[1].model = glm::translate(glm::dmat4(1.0), {1.0, 0.3, 0.0});
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, above)) << "sphere through the floor";
+  scene.objects[1].model = glm::translate(glm::dmat4(1.0), {1.0, 0.5 - 1e-5, 0.0});
+  EXPECT_TRUE(planes.shadows_nothing(scene, geometry, 0, above)) << "sunk by 1e-6 of the scene's size: resting";
+  scene.objects[1].model = glm::translate(glm::dmat4(1.0), {1.0, 0.5, 0.0});
+  // A tilted floor (and the sphere above it along its normal).
+  const glm::dmat4 tilt = glm::rotate(glm::dmat4(1.0), 0.5, glm::dvec3(0, 0, 1));
+  scene.objects[0].model = tilt;
+  scene.objects[1].model = tilt * glm::translate(glm::dmat4(1.0), {1.0, 0.6, 0.0});
+  EXPECT_TRUE(
+      planes.shadows_nothing(scene, geometry, 0, emitter(LightType::point, glm::dvec3(tilt * glm::dvec4(0, 4, 1, 1)))));
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0,
+                                      emitter(LightType::point, glm::dvec3(tilt * glm::dvec4(0, -4, 1, 1)))));
+}
+
+TEST(ViewSetup, ANonPlanarOrNanMeshIsNeverLeftOut) {
+  Scene scene = empty_scene(8, 8);
+  Mesh bent = make_plane(10.0, 10.0);
+  bent.positions[3].y = 0.01f;
+  add_object(scene, bent, 0);
+  add_object(scene, make_plane(10.0, 10.0), 0, glm::translate(glm::dmat4(1.0), {0.0, -1.0, 0.0}));
+  Mesh broken = make_sphere(0.5, 12, 6);
+  broken.positions[5].x = std::numeric_limits<float>::quiet_NaN();
+  add_object(scene, broken, 0, glm::translate(glm::dmat4(1.0), {0.0, 2.0, 0.0}));
+  const SceneGeometry geometry = build_scene_geometry(scene);
+  EXPECT_FALSE(geometry.objects[0].planar) << "one vertex 0.01 off the plane of a 10-unit floor";
+  ASSERT_TRUE(geometry.objects[1].planar);
+  Emitter e;
+  e.position = {0, 5, 0};
+  PlaneShadowTest planes;
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 0, e));
+  EXPECT_FALSE(planes.shadows_nothing(scene, geometry, 1, e)) << "a sphere with a NaN vertex above it";
+}
+
+// The records: a map face of a light above leaves the floor out, under the
+// default bias.
+TEST(ViewSetup, ShadowFacesLeaveOutAFloorThatShadowsNothing) {
+  Scene scene = empty_scene(8, 8);
+  add_object(scene, make_plane(10.0, 10.0), 0);
+  add_object(scene, make_sphere(0.5, 12, 6), 0, glm::translate(glm::dmat4(1.0), {0.0, 0.5, 0.0}));
+  const SceneGeometry geometry = build_scene_geometry(scene);
+  FeaturePlan plan;
+  ShadowSlot slot;
+  slot.method = ShadowMethod::map;
+  slot.emitter.position = {0, 5, 0};
+  ShadowFace face;
+  face.light_view = glm::lookAt(glm::dvec3(0, 5, 0), glm::dvec3(0.0), glm::dvec3(0, 0, -1));
+  face.params = test_view(false);
+  slot.faces.push_back(face);
+  plan.shadows.slots.push_back(slot);
+  const ViewLayout layout(plan);
+  const std::vector<clr_ObjectXform> records = layout.object_records(scene, geometry, plan.shadows, glm::dmat4(1.0));
+  EXPECT_EQ(records[layout.shadow_face(0) * 2 + 0].skip, 1u) << "the floor";
+  EXPECT_EQ(records[layout.shadow_face(0) * 2 + 1].skip, 0u) << "the sphere";
+  EXPECT_EQ(records[layout.camera() + 0].skip, 0u) << "the camera still draws the floor";
+  // A scene's own bias asks for the map as it is (acne included).
+  plan.shadows.slots[0].bias = 0.0;
+  const ViewLayout biased(plan);
+  EXPECT_EQ(biased.object_records(scene, geometry, plan.shadows, glm::dmat4(1.0))[biased.shadow_face(0) * 2].skip, 0u);
+}
+
 } // namespace
 } // namespace clr::test
