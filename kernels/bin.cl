@@ -67,10 +67,10 @@ CLR_INLINE void bin_walk(uint tri, __global const clr_RasterTri* setup_tris, con
 }
 
 /* A wide triangle: its box spans CLR_BIN_WIDE_TILES tiles or more over two
- * tile rows or more. Walked alone by the work-item of its run it held up the
- * pass: a floor under a 2048^2 shadow map is two triangles of 8,000 tiles
- * each, so one work-item walked 16,000 tiles in each of the count and the
- * scatter while the other thread had finished (docs/performance.md). Its walk
+ * tile rows or more. Walked alone by the work-item of its run, it kept one
+ * thread busy after the other had finished: a floor's two triangles at
+ * 3840 x 2160 span thousands of tiles each, and binning them took twice as long as
+ * split (docs/performance.md, "Wide triangles' binning shared out"). Its walk
  * is split by tile rows over CLR_BIN_WIDE_SPLIT work-items instead. */
 #ifndef CLR_BIN_WIDE_TILES
 #define CLR_BIN_WIDE_TILES 64
